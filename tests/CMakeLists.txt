@@ -1,0 +1,27 @@
+# Test executables, one per area (tests/<area>/CMakeLists.txt). Each Catch2 test case becomes its
+# own ctest entry (catch_discover_tests), labelled by area; slow integration tests carry the extra
+# label "slow" so `ctest -LE slow` skips them.
+include(Catch)
+add_library(isee_catch_main OBJECT main.cpp)
+target_link_libraries(isee_catch_main PUBLIC Catch2::Catch2)
+
+# isee_add_test(<name> LABELS <labels...> SOURCES <files...> LIBS <targets...>)
+function(isee_add_test name)
+  cmake_parse_arguments(T "" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:isee_catch_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    ISEE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ISEE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    ISEE_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TEST_PREFIX "${name}: "
+                       DISCOVERY_TIMEOUT 30)
+endfunction()
+
+file(GLOB areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${areas})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
