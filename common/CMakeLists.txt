@@ -4,3 +4,7 @@ add_library(isee_common STATIC app.cpp paths.cpp)
 target_include_directories(isee_common PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_compile_definitions(isee_common PRIVATE ISEE_DATA_DIR_DEFAULT="${ISEE_DATA_DIR}")
 target_link_libraries(isee_common PUBLIC spdlog::spdlog CLI11::CLI11)
+
+# isee_rng: header-only deterministic random streams, safe for the no-I/O cores.
+add_library(isee_rng INTERFACE)
+target_include_directories(isee_rng INTERFACE ${CMAKE_SOURCE_DIR})
