@@ -1,0 +1,7 @@
+#pragma once
+#include "common/app.hpp"
+
+namespace yars::wire {
+// Registers `yars serve`.
+void add_serve_command(isee::Program& program);
+}

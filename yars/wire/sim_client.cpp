@@ -1,0 +1,76 @@
+#include "yars/wire/sim_client.hpp"
+
+#include <fmt/format.h>
+
+#include <zmq.hpp>
+
+#include "yars/wire/codec.hpp"
+
+namespace yars::wire {
+
+struct SimClient::Socket {
+  zmq::context_t context{1};
+  zmq::socket_t dealer{context, zmq::socket_type::dealer};
+};
+
+isee::sim::v1::Hello make_hello(const std::string& peer) {
+  isee::sim::v1::Hello h;
+  h.set_protocol(kSimProtocol);
+  h.set_major(kSimMajor);
+  h.set_minor(kSimMinor);
+  h.set_peer(peer);
+  return h;
+}
+
+SimClient::SimClient(const std::string& endpoint, std::chrono::milliseconds timeout, const std::string& peer)
+    : socket_(std::make_unique<Socket>()), timeout_(timeout) {
+  socket_->dealer.set(zmq::sockopt::linger, 0);
+  socket_->dealer.connect(endpoint);
+  isee::sim::v1::Request req;
+  *req.mutable_hello() = make_hello(peer);
+  auto reply = call(req);
+  if (!reply.has_welcome()) throw SimClientError("simulator at " + endpoint + " answered Hello without a Welcome");
+  welcome_ = reply.welcome();
+}
+
+SimClient::~SimClient() = default;
+
+std::string SimClient::call_raw(const std::string& payload) {
+  auto& s = socket_->dealer;
+  s.send(zmq::buffer(payload), zmq::send_flags::none);
+  zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
+  if (zmq::poll(&item, 1, timeout_) == 0)
+    throw SimClientError(fmt::format("no reply from the simulator within {} ms", timeout_.count()));
+  zmq::message_t msg;
+  (void)s.recv(msg, zmq::recv_flags::none);
+  return msg.to_string();
+}
+
+isee::sim::v1::Reply SimClient::call(isee::sim::v1::Request& request) {
+  const std::uint64_t id = next_request_id_++;
+  request.set_request_id(id);
+  auto& s = socket_->dealer;
+  s.send(zmq::buffer(request.SerializeAsString()), zmq::send_flags::none);
+  const auto deadline = std::chrono::steady_clock::now() + timeout_;
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
+    if (left.count() <= 0 || zmq::poll(&item, 1, left) == 0)
+      throw SimClientError(fmt::format("no reply from the simulator within {} ms", timeout_.count()));
+    zmq::message_t msg;
+    (void)s.recv(msg, zmq::recv_flags::none);
+    isee::sim::v1::Reply reply;
+    if (!reply.ParseFromArray(msg.data(), static_cast<int>(msg.size())))
+      throw SimClientError("the simulator sent an unparsable reply");
+    if (reply.request_id() != id) continue;  // a late answer to an earlier request
+    if (reply.has_error())
+      throw SimClientError(fmt::format("simulator refused the request: {} ({})", reply.error().text(),
+                                       isee::sim::v1::ErrorCode_Name(reply.error().code())));
+    if (static_cast<int>(reply.results_size()) != request.commands_size())
+      throw SimClientError(fmt::format("simulator answered {} of {} commands", reply.results_size(),
+                                       request.commands_size()));
+    return reply;
+  }
+}
+
+}  // namespace yars::wire

@@ -1,0 +1,49 @@
+#pragma once
+// Client side of isee.sim over ZeroMQ: a DEALER that says Hello and then exchanges batched
+// requests in lockstep. Used by hinton, the tests and the benchmarks.
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "proto/sim.pb.h"
+
+namespace yars::wire {
+
+// The simulator did not answer in time, answered garbage or refused the whole request.
+class SimClientError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class SimClient {
+ public:
+  // Connects and performs the Hello; throws SimClientError with the simulator's reason on refusal.
+  explicit SimClient(const std::string& endpoint, std::chrono::milliseconds timeout = std::chrono::seconds(30),
+                     const std::string& peer = "yars-client");
+  ~SimClient();
+  SimClient(const SimClient&) = delete;
+  SimClient& operator=(const SimClient&) = delete;
+
+  const isee::sim::v1::Welcome& welcome() const { return welcome_; }
+
+  // Sends the request (request_id is filled in) and waits for its reply. Replies to other
+  // (earlier, timed-out) requests are discarded. Throws SimClientError on timeout or when the
+  // reply carries a request-level error.
+  isee::sim::v1::Reply call(isee::sim::v1::Request& request);
+
+  // Sends raw bytes and returns the raw reply (conformance tests send malformed frames).
+  std::string call_raw(const std::string& payload);
+
+ private:
+  struct Socket;
+  std::unique_ptr<Socket> socket_;
+  std::chrono::milliseconds timeout_;
+  std::uint64_t next_request_id_ = 1;
+  isee::sim::v1::Welcome welcome_;
+};
+
+// A Hello with this library's protocol name and version.
+isee::sim::v1::Hello make_hello(const std::string& peer);
+
+}  // namespace yars::wire

@@ -1,0 +1,77 @@
+#pragma once
+// The transport-free heart of `yars serve`: sessions (one per connection), their episodes, and the
+// execution of a set of requests. Requests of one call are processed together: commands of
+// different episodes run concurrently on the thread pool, commands of one episode in order.
+// Sockets live in sim_server.cpp; tests drive this class directly as well.
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "proto/sim.pb.h"
+#include "yars/core/episode.hpp"
+#include "yars/wire/thread_pool.hpp"
+
+namespace yars::wire {
+
+struct ServiceLimits {
+  unsigned max_episodes = 4096;  // open episodes per connection
+  unsigned max_commands = 4096;  // commands per request
+  std::chrono::seconds idle_timeout{600};  // a silent connection's episodes are dropped after this
+};
+
+struct ServiceStats {
+  std::uint64_t requests = 0;
+  std::uint64_t steps = 0;
+  std::uint64_t errors = 0;
+};
+
+class SimService {
+ public:
+  SimService(std::shared_ptr<const RobotModel> model, unsigned threads, ServiceLimits limits = {},
+             bool realtime = false);
+
+  // One incoming request: the session key (ZeroMQ routing id) and the raw payload frame.
+  struct Incoming {
+    std::string session;
+    std::string payload;
+  };
+
+  // Parses and executes every request; returns one serialised Reply per request, same order.
+  std::vector<std::string> handle(const std::vector<Incoming>& requests);
+
+  // The same for already-parsed requests (tests).
+  std::vector<isee::sim::v1::Reply> handle_parsed(const std::vector<std::string>& sessions,
+                                                  const std::vector<isee::sim::v1::Request>& requests);
+
+  // Drops sessions silent for longer than the idle timeout; returns how many.
+  std::size_t reap_idle(std::chrono::steady_clock::time_point now);
+
+  const RobotDescription& robot() const { return robot_; }
+  const ServiceStats& stats() const { return stats_; }
+  std::size_t session_count() const { return sessions_.size(); }
+  std::size_t episode_count() const;
+
+ private:
+  struct Slot {
+    std::unique_ptr<Episode> episode;
+    std::chrono::steady_clock::time_point started;  // wall clock at reset (realtime pacing)
+  };
+  struct Session {
+    bool greeted = false;
+    std::unordered_map<std::uint64_t, Slot> episodes;
+    std::chrono::steady_clock::time_point last_seen;
+  };
+
+  std::shared_ptr<const RobotModel> model_;
+  RobotDescription robot_;
+  ThreadPool pool_;
+  ServiceLimits limits_;
+  bool realtime_;
+  std::unordered_map<std::string, Session> sessions_;
+  ServiceStats stats_;
+};
+
+}  // namespace yars::wire
