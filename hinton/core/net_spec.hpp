@@ -4,11 +4,22 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hinton {
 
 enum class Role : std::uint8_t { Input, Hidden, Output };
+
+// "INPUT", "HIDDEN", "OUTPUT" (the network.proto enum names), "?" for a value outside the enum.
+constexpr std::string_view role_name(Role role) {
+  switch (role) {
+    case Role::Input: return "INPUT";
+    case Role::Hidden: return "HIDDEN";
+    case Role::Output: return "OUTPUT";
+  }
+  return "?";
+}
 
 struct Neuron {
   std::uint32_t id = 0;  // unique within the network
