@@ -15,7 +15,9 @@ function(isee_add_test name)
     ISEE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ISEE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
     ISEE_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TEST_PREFIX "${name}: "
+  # --warn NoTests: a ctest entry whose name matches no test case fails instead of passing vacuously
+  # (test names must not contain ";", which CMake splits on).
+  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${T_LABELS}" TEST_PREFIX "${name}: "
                        DISCOVERY_TIMEOUT 30)
 endfunction()
 

@@ -1,0 +1,155 @@
+#include "hinton/eval/fitness.hpp"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace hinton {
+namespace {
+
+constexpr std::array<std::pair<TermKind, std::string_view>, 6> kNames{{
+    {TermKind::Sum, "sum"},
+    {TermKind::SumOfSquares, "sum_of_squares"},
+    {TermKind::SignedSquareSum, "signed_square_sum"},
+    {TermKind::Final, "final"},
+    {TermKind::Mean, "mean"},
+    {TermKind::DirectionChanges, "direction_changes"},
+}};
+
+std::vector<std::size_t> matches(std::string_view pattern, const std::vector<std::string>& names) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (glob_match(pattern, names[i])) out.push_back(i);
+  return out;
+}
+
+}  // namespace
+
+std::string_view term_kind_name(TermKind kind) {
+  for (auto [k, n] : kNames)
+    if (k == kind) return n;
+  return "?";
+}
+
+std::optional<TermKind> term_kind_from_name(std::string_view name) {
+  for (auto [k, n] : kNames)
+    if (n == name) return k;
+  return std::nullopt;
+}
+
+std::string term_label(const FitnessTerm& term) {
+  if (!term.name.empty()) return term.name;
+  return std::string(term_kind_name(term.kind)) + "(" + term.channel + ")";
+}
+
+bool glob_match(std::string_view p, std::string_view t) {
+  // Iterative '*' matcher with backtracking to the last star: linear in practice.
+  std::size_t pi = 0, ti = 0, star = std::string_view::npos, mark = 0;
+  while (ti < t.size()) {
+    if (pi < p.size() && p[pi] == '*') {
+      star = pi++;
+      mark = ti;
+    } else if (pi < p.size() && p[pi] == t[ti]) {
+      ++pi;
+      ++ti;
+    } else if (star != std::string_view::npos) {
+      pi = star + 1;
+      ti = ++mark;
+    } else {
+      return false;
+    }
+  }
+  while (pi < p.size() && p[pi] == '*') ++pi;
+  return pi == p.size();
+}
+
+std::vector<BoundTerm> bind_terms(std::span<const FitnessTerm> terms, const ChannelSet& channels) {
+  std::vector<BoundTerm> out;
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    const auto& term = terms[i];
+    if (!std::isfinite(term.weight) || !std::isfinite(term.deadband) || term.deadband < 0)
+      throw std::invalid_argument("fitness term #" + std::to_string(i) + " '" + term_label(term) +
+                                  "': weight and deadband must be finite, deadband >= 0");
+    BoundTerm b{term, ChannelSource::Observable, matches(term.channel, channels.observables)};
+    if (b.channels.empty()) b = {term, ChannelSource::Motor, matches(term.channel, channels.motors)};
+    if (b.channels.empty()) b = {term, ChannelSource::Sensor, matches(term.channel, channels.sensors)};
+    if (b.channels.empty())
+      throw std::invalid_argument("fitness term #" + std::to_string(i) + " '" + term_label(term) +
+                                  "': channel '" + term.channel +
+                                  "' matches no observable, motor or sensor of the simulator");
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+TrialFitness::TrialFitness(const std::vector<BoundTerm>& terms) : terms_(&terms), acc_(terms.size()) {
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    acc_[i].prev.assign(terms[i].channels.size(), 0.0);
+    acc_[i].prev_sign.assign(terms[i].channels.size(), 0);
+  }
+}
+
+void TrialFitness::add_tick(std::span<const double> observables, std::span<const double> motors,
+                            std::span<const double> sensors) {
+  for (std::size_t i = 0; i < acc_.size(); ++i) {
+    const BoundTerm& b = (*terms_)[i];
+    const std::span<const double> src = b.source == ChannelSource::Observable ? observables
+                                        : b.source == ChannelSource::Motor    ? motors
+                                                                              : sensors;
+    Acc& a = acc_[i];
+    double tick_value = 0.0;
+    for (std::size_t c = 0; c < b.channels.size(); ++c) {
+      const double v = src[b.channels[c]];
+      switch (b.term.kind) {
+        case TermKind::Sum:
+        case TermKind::Final:
+        case TermKind::Mean: tick_value += v; break;
+        case TermKind::SumOfSquares: tick_value += v * v; break;
+        case TermKind::SignedSquareSum: tick_value += v * std::abs(v); break;
+        case TermKind::DirectionChanges: {
+          // Hysteresis: the reference moves only when the value left the deadband around it, so
+          // slow movements count and sensor-noise jitter does not.
+          if (ticks_ == 0) {
+            a.prev[c] = v;
+          } else if (const double d = v - a.prev[c]; std::abs(d) > b.term.deadband || (b.term.deadband == 0 && d != 0)) {
+            const int sign = d > 0 ? 1 : -1;
+            if (a.prev_sign[c] != 0 && sign != a.prev_sign[c]) ++a.changes;
+            a.prev_sign[c] = sign;
+            a.prev[c] = v;
+          }
+          break;
+        }
+      }
+    }
+    a.sum += tick_value;
+    a.last = tick_value;
+  }
+  ++ticks_;
+}
+
+std::vector<double> TrialFitness::term_values() const {
+  std::vector<double> out(acc_.size());
+  for (std::size_t i = 0; i < acc_.size(); ++i) {
+    const auto& t = (*terms_)[i].term;
+    const Acc& a = acc_[i];
+    double v = 0.0;
+    switch (t.kind) {
+      case TermKind::Sum:
+      case TermKind::SumOfSquares:
+      case TermKind::SignedSquareSum: v = a.sum; break;
+      case TermKind::Final: v = ticks_ > 0 ? a.last : 0.0; break;
+      case TermKind::Mean: v = ticks_ > 0 ? a.sum / static_cast<double>(ticks_) : 0.0; break;
+      case TermKind::DirectionChanges: v = static_cast<double>(a.changes); break;
+    }
+    out[i] = t.weight * v;
+  }
+  return out;
+}
+
+double TrialFitness::total() const {
+  double s = 0.0;
+  for (double v : term_values()) s += v;
+  return s;
+}
+
+}  // namespace hinton

@@ -1,0 +1,72 @@
+#pragma once
+// SimPort: what the closed loop needs of a simulator, batched. LocalSimPort (yars in process) and
+// RemoteSimPort (isee.sim over ZeroMQ) implement it in hinton/sim; tests use fakes. The layout of
+// sensors, motors and observables comes from the simulator, so hinton works with any robot.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace hinton {
+
+// Episode settings, mirroring isee.sim.v1.Reset (see proto/sim.proto for meanings and units).
+struct SimSettings {
+  enum class Terrain : std::uint8_t { Flat, Barriers };
+  Terrain terrain = Terrain::Flat;
+  std::optional<double> barrier_height_m, barrier_depth_m, barrier_spacing_m, barrier_first_x_m;
+  std::optional<std::uint32_t> barrier_count;
+  double rand_body_mass = 0, rand_motor_strength = 0, rand_ground_friction = 0;
+  double rand_start_position_m = 0, rand_start_yaw_rad = 0, rand_start_joint_rad = 0;
+  std::optional<double> sensor_noise;
+  std::optional<bool> contact_sensors;
+  std::optional<std::uint32_t> substeps;
+  bool operator==(const SimSettings&) const = default;
+};
+
+struct SimLayout {
+  std::string robot;
+  double control_period_s = 0.008;
+  std::vector<std::string> sensors, motors, observables;
+};
+
+enum class SimStatus : std::uint8_t { Running, StepLimit, Fell, Diverged, Error };
+
+struct SimObservation {
+  std::uint64_t step = 0;
+  double t = 0.0;
+  std::vector<double> sensors;
+  std::vector<double> observables;
+  bool done = false;
+  SimStatus status = SimStatus::Running;
+  std::string error;  // status Error: the simulator's text
+};
+
+struct SimReset {
+  std::uint64_t episode_id = 0;
+  std::uint64_t seed = 0;
+  std::uint32_t max_steps = 0;
+  const SimSettings* settings = nullptr;
+};
+
+struct SimStep {
+  std::uint64_t episode_id = 0;
+  std::uint64_t step = 0;
+  std::span<const double> motors;
+};
+
+class SimPort {
+ public:
+  virtual ~SimPort() = default;
+  virtual const SimLayout& layout() const = 0;
+  // Starts (or restarts) episodes; out[i] receives the step-0 observation of resets[i].
+  virtual void reset(std::span<const SimReset> resets, std::span<SimObservation> out) = 0;
+  // Advances episodes by one tick; out[i] answers steps[i]. Per-episode failures come back as
+  // status Error; transport failures throw.
+  virtual void step(std::span<const SimStep> steps, std::span<SimObservation> out) = 0;
+  virtual void close(std::span<const std::uint64_t> episode_ids) = 0;
+  // A fresh episode id, unique for this port.
+  virtual std::uint64_t new_episode_id() = 0;
+};
+
+}  // namespace hinton

@@ -1,0 +1,4 @@
+# hinton_sim: SimPort adapters: yars in process (LocalSimPort) and isee.sim over ZeroMQ (RemoteSimPort).
+add_library(hinton_sim STATIC local_sim_port.cpp remote_sim_port.cpp)
+target_include_directories(hinton_sim PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(hinton_sim PUBLIC hinton_eval yars_core yars_wire)

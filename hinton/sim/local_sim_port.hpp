@@ -1,0 +1,34 @@
+#pragma once
+// LocalSimPort: yars in process. Episodes of a batch step concurrently on `threads` threads; results
+// are identical for any thread count (yars episodes share nothing).
+#include <map>
+#include <memory>
+
+#include "hinton/eval/sim_port.hpp"
+#include "yars/core/episode.hpp"
+#include "yars/wire/thread_pool.hpp"
+
+namespace hinton {
+
+class LocalSimPort final : public SimPort {
+ public:
+  LocalSimPort(std::shared_ptr<const yars::RobotModel> model, unsigned threads = 1);
+
+  const SimLayout& layout() const override { return layout_; }
+  void reset(std::span<const SimReset> resets, std::span<SimObservation> out) override;
+  void step(std::span<const SimStep> steps, std::span<SimObservation> out) override;
+  void close(std::span<const std::uint64_t> episode_ids) override;
+  std::uint64_t new_episode_id() override { return next_id_++; }
+
+ private:
+  std::shared_ptr<const yars::RobotModel> model_;
+  SimLayout layout_;
+  yars::wire::ThreadPool pool_;
+  std::map<std::uint64_t, std::unique_ptr<yars::Episode>> episodes_;
+  std::uint64_t next_id_ = 1;
+};
+
+// yars::EpisodeSpec for a reset (shared with the remote port's encoder through the same fields).
+yars::EpisodeSpec to_episode_spec(const SimReset& reset);
+
+}  // namespace hinton

@@ -1,0 +1,110 @@
+#include "hinton/sim/remote_sim_port.hpp"
+
+#include <algorithm>
+
+namespace hinton {
+namespace {
+
+namespace pb = isee::sim::v1;
+
+SimStatus status_of(pb::EpisodeStatus s) {
+  switch (s) {
+    case pb::RUNNING: return SimStatus::Running;
+    case pb::STEP_LIMIT: return SimStatus::StepLimit;
+    case pb::FELL: return SimStatus::Fell;
+    case pb::DIVERGED: return SimStatus::Diverged;
+    default: return SimStatus::Error;
+  }
+}
+
+void decode(const pb::Result& r, SimObservation& out) {
+  out = SimObservation{};
+  if (r.has_error()) {
+    out.done = true;
+    out.status = SimStatus::Error;
+    out.error = pb::ErrorCode_Name(r.error().code()) + ": " + r.error().text();
+    return;
+  }
+  const auto& o = r.observation();
+  out.step = o.step();
+  out.t = o.t();
+  out.sensors.assign(o.sensors().begin(), o.sensors().end());
+  out.observables.assign(o.observables().begin(), o.observables().end());
+  out.done = o.done();
+  out.status = status_of(o.status());
+  if (out.status == SimStatus::Error) out.error = "unknown episode status " + std::to_string(o.status());
+}
+
+void encode(const SimReset& r, pb::Reset& out) {
+  out.set_episode_id(r.episode_id);
+  out.set_seed(r.seed);
+  out.set_max_steps(r.max_steps);
+  if (r.settings == nullptr) return;
+  const SimSettings& s = *r.settings;
+  auto* env = out.mutable_environment();
+  env->set_terrain(s.terrain == SimSettings::Terrain::Barriers ? pb::Environment::BARRIERS : pb::Environment::FLAT);
+  if (s.barrier_height_m) env->set_barrier_height_m(*s.barrier_height_m);
+  if (s.barrier_depth_m) env->set_barrier_depth_m(*s.barrier_depth_m);
+  if (s.barrier_spacing_m) env->set_barrier_spacing_m(*s.barrier_spacing_m);
+  if (s.barrier_count) env->set_barrier_count(*s.barrier_count);
+  if (s.barrier_first_x_m) env->set_barrier_first_x_m(*s.barrier_first_x_m);
+  auto* rnd = out.mutable_randomization();
+  rnd->set_body_mass(s.rand_body_mass);
+  rnd->set_motor_strength(s.rand_motor_strength);
+  rnd->set_ground_friction(s.rand_ground_friction);
+  rnd->set_start_position_m(s.rand_start_position_m);
+  rnd->set_start_yaw_rad(s.rand_start_yaw_rad);
+  rnd->set_start_joint_rad(s.rand_start_joint_rad);
+  if (s.sensor_noise) out.set_sensor_noise(*s.sensor_noise);
+  if (s.contact_sensors) out.set_contact_sensors(*s.contact_sensors);
+  if (s.substeps) out.set_substeps(*s.substeps);
+}
+
+}  // namespace
+
+RemoteSimPort::RemoteSimPort(const std::string& endpoint, std::chrono::milliseconds timeout, const std::string& peer)
+    : client_(endpoint, timeout, peer) {
+  const auto& robot = client_.welcome().robot();
+  layout_.robot = robot.robot();
+  layout_.control_period_s = robot.control_period_s();
+  for (const auto& c : robot.sensors()) layout_.sensors.push_back(c.name());
+  for (const auto& c : robot.motors()) layout_.motors.push_back(c.name());
+  for (const auto& c : robot.observables()) layout_.observables.push_back(c.name());
+  max_commands_ = std::max<std::size_t>(1, client_.welcome().max_commands());
+}
+
+void RemoteSimPort::reset(std::span<const SimReset> resets, std::span<SimObservation> out) {
+  for (std::size_t begin = 0; begin < resets.size(); begin += max_commands_) {
+    const std::size_t end = std::min(resets.size(), begin + max_commands_);
+    pb::Request req;
+    for (std::size_t i = begin; i < end; ++i) encode(resets[i], *req.add_commands()->mutable_reset());
+    const auto reply = client_.call(req);
+    for (std::size_t i = begin; i < end; ++i) decode(reply.results(static_cast<int>(i - begin)), out[i]);
+  }
+}
+
+void RemoteSimPort::step(std::span<const SimStep> steps, std::span<SimObservation> out) {
+  for (std::size_t begin = 0; begin < steps.size(); begin += max_commands_) {
+    const std::size_t end = std::min(steps.size(), begin + max_commands_);
+    pb::Request req;
+    for (std::size_t i = begin; i < end; ++i) {
+      auto* s = req.add_commands()->mutable_step();
+      s->set_episode_id(steps[i].episode_id);
+      s->set_step(steps[i].step);
+      s->mutable_motors()->Assign(steps[i].motors.begin(), steps[i].motors.end());
+    }
+    const auto reply = client_.call(req);
+    for (std::size_t i = begin; i < end; ++i) decode(reply.results(static_cast<int>(i - begin)), out[i]);
+  }
+}
+
+void RemoteSimPort::close(std::span<const std::uint64_t> ids) {
+  for (std::size_t begin = 0; begin < ids.size(); begin += max_commands_) {
+    const std::size_t end = std::min(ids.size(), begin + max_commands_);
+    pb::Request req;
+    for (std::size_t i = begin; i < end; ++i) req.add_commands()->mutable_close()->set_episode_id(ids[i]);
+    client_.call(req);  // per-episode errors (already gone) are harmless here
+  }
+}
+
+}  // namespace hinton

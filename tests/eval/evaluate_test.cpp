@@ -1,0 +1,187 @@
+// The closed loop against FakeSim: timing contract, warm-up, trials, statuses, batching limits.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "hinton/eval/evaluate.hpp"
+#include "tests/eval/fake_sim.hpp"
+
+using namespace hinton;
+using evaltest::constant_speed_net;
+using evaltest::FakeSim;
+
+namespace {
+
+EvalTask task(std::uint64_t id, NetSpec net, std::uint32_t steps = 10) {
+  EvalTask t;
+  t.task_id = id;
+  t.network = std::move(net);
+  t.spec.steps = steps;
+  return t;
+}
+
+// x.sense -> v.cmd with weight w, output bias b: v_k = tanh(b + w * sense_k).
+NetSpec feedback_net(double w, double b) {
+  NetSpec n;
+  n.neurons.push_back({1, Role::Input, 0.0, "x.sense", ""});
+  n.neurons.push_back({2, Role::Output, b, "v.cmd", ""});
+  n.synapses.push_back({1, 2, w});
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("default fitness is eq. 3.1 signed: sum of x*|x| over the counted ticks", "[eval][loop]") {
+  FakeSim sim;
+  const double v = std::tanh(0.5);
+  std::vector<EvalTask> tasks{task(1, constant_speed_net(0.5)), task(2, constant_speed_net(-0.5))};
+  tasks[1].spec.warmup_steps = 3;
+  const auto r = evaluate(tasks, sim);
+  REQUIRE(r.size() == 2);
+  CHECK(r[0].status == EvalStatus::Ok);
+  CHECK(r[0].ticks == 10);
+  // x_k = k*v for k = 1..10 (the first command acts during tick 0 -> 1).
+  CHECK(r[0].fitness == Approx(v * v * 385.0).epsilon(1e-12));
+  REQUIRE(r[0].terms.size() == 1);
+  CHECK(r[0].terms[0].name == "signed_square_sum(x)");
+  // Backwards: negative; warm-up excludes observations 1..3: sum k^2 for k = 4..10 = 371.
+  CHECK(r[1].fitness == Approx(-v * v * 371.0).epsilon(1e-12));
+  CHECK(sim.open() == 0);  // every episode closed
+}
+
+TEST_CASE("one-tick sensor->motor delay: commands from observation k act during tick k -> k+1", "[eval][loop]") {
+  FakeSim sim;
+  std::vector<double> xs;
+  std::vector<double> cmds;
+  EvaluateOptions opt;
+  opt.trace = [&](const TraceTick& t) {
+    xs.push_back(t.observation.observables[0]);
+    cmds.push_back(t.motors[0]);
+  };
+  std::vector<EvalTask> tasks{task(1, feedback_net(-0.8, 0.3), 6)};
+  evaluate(tasks, sim, opt);
+  // Reference loop of the same contract.
+  std::vector<double> ref_x{0.0};
+  std::vector<double> ref_cmd{0.0};
+  double x = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const double v = std::tanh(0.3 - 0.8 * x);
+    x += v;
+    ref_x.push_back(x);
+    ref_cmd.push_back(v);
+  }
+  REQUIRE(xs.size() == 7);  // observations 0..6
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    CHECK(xs[k] == Approx(ref_x[k]).epsilon(1e-14));
+    CHECK(cmds[k] == Approx(ref_cmd[k]).epsilon(1e-14));
+  }
+}
+
+TEST_CASE("trials are combined by mean or sum - each trial has its own seed", "[eval][loop]") {
+  FakeSim sim;
+  auto t = task(1, feedback_net(0.5, 0.1), 8);
+  t.spec.trial_seeds = {0, 2, 4};
+  auto mean_task = t;
+  auto sum_task = t;
+  sum_task.task_id = 2;
+  sum_task.spec.combine = Combine::Sum;
+  std::vector<EvalTask> tasks{mean_task, sum_task};
+  const auto r = evaluate(tasks, sim);
+  REQUIRE(r[0].trial_fitness.size() == 3);
+  CHECK(r[0].trial_fitness[0] != r[0].trial_fitness[1]);  // seeds matter
+  const double s = r[0].trial_fitness[0] + r[0].trial_fitness[1] + r[0].trial_fitness[2];
+  CHECK(r[0].fitness == Approx(s / 3));
+  CHECK(r[1].fitness == Approx(s));
+  CHECK(r[0].ticks == 24);
+}
+
+TEST_CASE("a fall ends the trial early and marks the result", "[eval][loop]") {
+  FakeSim sim;
+  sim.fall_x = 2.5;
+  std::vector<EvalTask> tasks{task(1, constant_speed_net(3.0), 50)};
+  const auto r = evaluate(tasks, sim);
+  CHECK(r[0].status == EvalStatus::Fell);
+  CHECK(r[0].ticks == 3);  // x = 0.995, 1.99, 2.985 > 2.5
+  CHECK(r[0].fitness > 0);
+}
+
+TEST_CASE("a bad task fails alone with a reason - the others are evaluated", "[eval][loop]") {
+  FakeSim sim;
+  NetSpec unbound;
+  unbound.neurons.push_back({1, Role::Output, 0.1, "nope.cmd", ""});
+  NetSpec invalid = constant_speed_net(0.2);
+  invalid.synapses.push_back({1, 99, 1.0});
+  auto bad_spec = task(4, constant_speed_net(0.2));
+  bad_spec.spec.steps = 0;
+  auto bad_term = task(5, constant_speed_net(0.2));
+  bad_term.spec.terms = {{TermKind::Sum, "speed", 1, "", 0}};
+  std::vector<EvalTask> tasks{task(1, unbound), task(2, constant_speed_net(0.2)), task(3, invalid), bad_spec, bad_term};
+  const auto r = evaluate(tasks, sim);
+  CHECK(r[0].status == EvalStatus::Error);
+  CHECK_THAT(r[0].error, Catch::Contains("nope.cmd"));
+  CHECK(r[1].status == EvalStatus::Ok);
+  CHECK(r[1].fitness > 0);
+  CHECK(r[2].status == EvalStatus::Error);
+  CHECK_THAT(r[2].error, Catch::Contains("99"));
+  CHECK(r[3].status == EvalStatus::Error);
+  CHECK_THAT(r[3].error, Catch::Contains("steps"));
+  CHECK(r[4].status == EvalStatus::Error);
+  CHECK_THAT(r[4].error, Catch::Contains("speed"));
+}
+
+TEST_CASE("results do not depend on how many episodes run at once", "[eval][loop]") {
+  std::vector<EvalTask> tasks;
+  for (int i = 0; i < 12; ++i) {
+    auto t = task(static_cast<std::uint64_t>(i), feedback_net(-0.1 * i, 0.05 * i), 5 + static_cast<std::uint32_t>(i));
+    t.spec.trial_seeds = {static_cast<std::uint64_t>(i), 7};
+    tasks.push_back(t);
+  }
+  FakeSim all;
+  const auto wide = evaluate(tasks, all);
+  FakeSim narrow;
+  EvaluateOptions opt;
+  opt.max_concurrent_episodes = 3;
+  const auto r = evaluate(tasks, narrow, opt);
+  CHECK(narrow.max_in_flight <= 3);
+  CHECK(all.max_in_flight == 24);  // every episode's tick in one batch
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    CHECK(r[i].fitness == wide[i].fitness);
+    CHECK(r[i].ticks == wide[i].ticks);
+  }
+}
+
+TEST_CASE("cancellation aborts every unfinished task and closes its episodes", "[eval][loop]") {
+  FakeSim sim;
+  int polls = 0;
+  EvaluateOptions opt;
+  opt.cancelled = [&] { return ++polls > 4; };
+  std::vector<EvalTask> tasks{task(1, constant_speed_net(0.1), 100), task(2, constant_speed_net(0.1), 100)};
+  const auto r = evaluate(tasks, sim, opt);
+  CHECK(r[0].status == EvalStatus::Aborted);
+  CHECK(r[1].status == EvalStatus::Aborted);
+  CHECK(sim.open() == 0);
+}
+
+TEST_CASE("several network updates per tick let a hidden chain act within the first tick", "[eval][loop]") {
+  NetSpec chain;
+  chain.neurons.push_back({1, Role::Hidden, 1.0, "", ""});
+  chain.neurons.push_back({2, Role::Output, 0.0, "v.cmd", ""});
+  chain.synapses.push_back({1, 2, 1.0});
+  FakeSim sim;
+  std::vector<EvalTask> one{task(1, chain, 1)};
+  one[0].spec.terms = {{TermKind::Final, "x", 1, "", 0}};
+  auto two = one;
+  two[0].spec.net_updates_per_tick = 2;
+  CHECK(evaluate(one, sim)[0].fitness == 0.0);
+  CHECK(evaluate(two, sim)[0].fitness == Approx(std::tanh(std::tanh(1.0))).epsilon(1e-14));
+}
+
+TEST_CASE("the wall time is measured only with a clock", "[eval][loop]") {
+  FakeSim sim;
+  double now = 10.0;
+  EvaluateOptions opt;
+  opt.clock = [&] { return now += 0.25; };
+  std::vector<EvalTask> tasks{task(1, constant_speed_net(0.1), 3)};
+  CHECK(evaluate(tasks, sim, opt)[0].wall_time_s == 0.25);
+  CHECK(evaluate(tasks, sim)[0].wall_time_s == 0.0);
+}

@@ -1,0 +1,93 @@
+// Fitness terms: every kind on hand-computed sequences, channel binding and globs.
+#include <catch2/catch.hpp>
+
+#include <limits>
+
+#include "hinton/eval/fitness.hpp"
+
+using namespace hinton;
+
+namespace {
+
+// Runs one term over a sequence of observable values (single observable "x").
+double run_term(TermKind kind, const std::vector<double>& xs, double weight = 1.0, double deadband = 0.0) {
+  const std::vector<FitnessTerm> terms{{kind, "x", weight, "", deadband}};
+  const auto bound = bind_terms(terms, ChannelSet{{"x"}, {}, {}});
+  TrialFitness f(bound);
+  for (double x : xs) f.add_tick(std::vector<double>{x}, {}, {});
+  return f.total();
+}
+
+}  // namespace
+
+TEST_CASE("glob patterns match with '*'", "[eval][fitness]") {
+  CHECK(glob_match("x", "x"));
+  CHECK_FALSE(glob_match("x", "xx"));
+  CHECK(glob_match("*.cmd", "rf1.cmd"));
+  CHECK_FALSE(glob_match("*.cmd", "rf1.angle"));
+  CHECK(glob_match("rf*.cmd", "rf3.cmd"));
+  CHECK_FALSE(glob_match("rf*.cmd", "lf3.cmd"));
+  CHECK(glob_match("*", ""));
+  CHECK(glob_match("a*b*c", "aXXbYYc"));
+  CHECK_FALSE(glob_match("a*b*c", "aXXbYY"));
+}
+
+TEST_CASE("each term kind on a hand-computed sequence", "[eval][fitness]") {
+  const std::vector<double> xs{1, -2, 3};
+  CHECK(run_term(TermKind::Sum, xs) == 2.0);
+  CHECK(run_term(TermKind::SumOfSquares, xs) == 14.0);
+  CHECK(run_term(TermKind::SignedSquareSum, xs) == 6.0);  // 1 - 4 + 9: backwards does not pay
+  CHECK(run_term(TermKind::Final, xs) == 3.0);
+  CHECK(run_term(TermKind::Mean, xs) == Approx(2.0 / 3.0));
+  CHECK(run_term(TermKind::Sum, xs, -0.5) == -1.0);  // weights scale the value
+  CHECK(run_term(TermKind::Mean, {}) == 0.0);
+  CHECK(run_term(TermKind::Final, {}) == 0.0);
+}
+
+TEST_CASE("direction changes count sign flips of the first difference, with hysteresis", "[eval][fitness]") {
+  CHECK(run_term(TermKind::DirectionChanges, {0, 1, 2, 1, 0, 1}) == 2.0);
+  CHECK(run_term(TermKind::DirectionChanges, {0, 1, 1, 1, 2}) == 0.0);  // pauses are no reversal
+  CHECK(run_term(TermKind::DirectionChanges, {0, 1, 0, 1, 0}) == 3.0);
+  // Jitter inside the deadband is not movement; the slow sine-like swing still counts once.
+  const std::vector<double> jittery{0, 0.004, -0.003, 0.002, 0.05, 0.1, 0.15, 0.148, 0.152, 0.1, 0.05, 0};
+  CHECK(run_term(TermKind::DirectionChanges, jittery, 1.0, 0.01) == 1.0);
+  CHECK(run_term(TermKind::DirectionChanges, jittery, 1.0, 0.0) > 1.0);
+  // Slow movement in steps below the deadband still counts as movement once it accumulates.
+  CHECK(run_term(TermKind::DirectionChanges, {0, 0.006, 0.012, 0.018, 0.012, 0.006, 0}, 1.0, 0.01) == 1.0);
+  // eq. 3.2 uses a negative weight: -alpha * c.
+  CHECK(run_term(TermKind::DirectionChanges, {0, 1, 0}, -0.5) == -0.5);
+}
+
+TEST_CASE("terms bind to observables first, then motors, then sensors - globs add channels", "[eval][fitness]") {
+  const ChannelSet ch{{"x", "y"}, {"rf1.cmd", "lf1.cmd", "x"}, {"rf1.angle"}};
+  const std::vector<FitnessTerm> terms{
+      {TermKind::Sum, "x", 1, "", 0}, {TermKind::Sum, "*.cmd", 1, "cmds", 0}, {TermKind::Sum, "rf1.angle", 1, "", 0}};
+  const auto b = bind_terms(terms, ch);
+  REQUIRE(b.size() == 3);
+  CHECK(b[0].source == ChannelSource::Observable);
+  CHECK(b[0].channels == std::vector<std::size_t>{0});
+  CHECK(b[1].source == ChannelSource::Motor);
+  CHECK(b[1].channels == std::vector<std::size_t>{0, 1});
+  CHECK(b[2].source == ChannelSource::Sensor);
+  TrialFitness f(b);
+  f.add_tick(std::vector<double>{2, 0}, std::vector<double>{0.25, 0.5, 9}, std::vector<double>{-1});
+  const auto v = f.term_values();
+  CHECK(v == std::vector<double>{2, 0.75, -1});
+  CHECK(f.total() == 1.75);
+  CHECK(term_label(terms[0]) == "sum(x)");
+  CHECK(term_label(terms[1]) == "cmds");
+}
+
+TEST_CASE("a term whose channel matches nothing, or with a non-finite weight, is an error naming it",
+          "[eval][fitness]") {
+  const ChannelSet ch{{"x"}, {}, {}};
+  const std::vector<FitnessTerm> missing{{TermKind::Sum, "speed", 1, "", 0}};
+  CHECK_THROWS_WITH(bind_terms(missing, ch), Catch::Contains("speed") && Catch::Contains("matches no"));
+  const std::vector<FitnessTerm> nan_weight{{TermKind::Sum, "x", std::numeric_limits<double>::quiet_NaN(), "", 0}};
+  CHECK_THROWS_WITH(bind_terms(nan_weight, ch), Catch::Contains("weight"));
+  CHECK(term_kind_from_name("signed_square_sum") == TermKind::SignedSquareSum);
+  CHECK_FALSE(term_kind_from_name("square").has_value());
+  for (auto k : {TermKind::Sum, TermKind::SumOfSquares, TermKind::SignedSquareSum, TermKind::Final, TermKind::Mean,
+                 TermKind::DirectionChanges})
+    CHECK(term_kind_from_name(term_kind_name(k)) == k);
+}
