@@ -1,0 +1,87 @@
+#pragma once
+// ENS3 parameters of one population (thesis 2.3.1; ISEE EvoSun's PopParam). Defaults are ISEE's
+// constructor defaults (docs/ens3.md, parameter table; a test keeps table and code equal).
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace evosun {
+
+// How much variation a population undergoes.
+//   None:      all operators (thesis: structure and parameter evolution).
+//   Structure: weights and biases change, neurons and synapses are never inserted or deleted.
+//   Full:      no variation and no selection: the members stay as they are (age + 1) and only
+//              serve as partners of the other populations (e.g. a hand-designed CPG module).
+enum class Freeze : std::uint8_t { None, Structure, Full };
+
+std::string_view freeze_name(Freeze freeze);                  // "none", "structure", "full"
+std::optional<Freeze> parse_freeze(std::string_view name);    // inverse of freeze_name
+
+struct Ens3Params {
+  // Selection (eq. for b_i in docs/ens3.md).
+  std::size_t target_size = 50;  // N: expected number of offspring per generation (ISEE popSize)
+  double gamma = 0.55;           // selection pressure (ISEE birthGamma); 0 = all equal
+  std::size_t keep_best = 1;     // the best `keep_best` always get >= 1 offspring (ISEE saveNBest)
+  std::size_t min_size = 2;      // bounds on parents + offspring of the next generation
+  std::size_t max_size = 200;
+  // Structure variation, each a per-element probability.
+  double p_insert_neuron = 0.2;   // per existing neuron
+  double connectivity = 0.5;      // per candidate synapse of a new neuron
+  double p_insert_synapse = 0.3;  // per ordered neuron pair without a synapse
+  double p_delete_neuron = 0.4;   // per hidden neuron
+  double p_delete_synapse = 0.6;  // per synapse
+  std::size_t max_hidden = 100;   // limit on hidden neurons
+  std::size_t max_synapses = 2000;  // limit on synapses
+  // Parameter variation: per element probability, Gaussian step sigma, bound |value| <= limit.
+  double p_bias = 0.4;
+  double sigma_bias = 0.3;
+  double limit_bias = 10.0;
+  double p_weight = 0.9;
+  double sigma_weight = 0.2;
+  double limit_weight = 20.0;
+  // Costs: system fitness P = fitness - cost_neuron * hidden - cost_synapse * synapses.
+  double cost_neuron = 2.5;
+  double cost_synapse = 4.5;
+  Freeze freeze = Freeze::None;
+
+  bool operator==(const Ens3Params&) const = default;
+};
+
+Ens3Params default_ens3_params();
+
+// One message per bad field, naming it (e.g. "p_bias = 1.5: must be a probability in [0, 1]").
+// Empty means valid.
+std::vector<std::string> validation_errors(const Ens3Params& params);
+
+// Visits every field as f(name, field&) in declaration order, so adapters (YAML, docs test) can
+// address fields by name without a second list that could drift. Field types: std::size_t,
+// double, Freeze.
+template <class P, class F>
+void for_each_param(P& params, F&& f) {
+  f("target_size", params.target_size);
+  f("gamma", params.gamma);
+  f("keep_best", params.keep_best);
+  f("min_size", params.min_size);
+  f("max_size", params.max_size);
+  f("p_insert_neuron", params.p_insert_neuron);
+  f("connectivity", params.connectivity);
+  f("p_insert_synapse", params.p_insert_synapse);
+  f("p_delete_neuron", params.p_delete_neuron);
+  f("p_delete_synapse", params.p_delete_synapse);
+  f("max_hidden", params.max_hidden);
+  f("max_synapses", params.max_synapses);
+  f("p_bias", params.p_bias);
+  f("sigma_bias", params.sigma_bias);
+  f("limit_bias", params.limit_bias);
+  f("p_weight", params.p_weight);
+  f("sigma_weight", params.sigma_weight);
+  f("limit_weight", params.limit_weight);
+  f("cost_neuron", params.cost_neuron);
+  f("cost_synapse", params.cost_synapse);
+  f("freeze", params.freeze);
+}
+
+}  // namespace evosun

@@ -1,0 +1,91 @@
+#include "evosun/core/genome.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+namespace evosun {
+
+using hinton::Role;
+
+std::size_t count_hidden(const Genome& genome) {
+  return static_cast<std::size_t>(std::count_if(genome.neurons.begin(), genome.neurons.end(),
+                                                [](const auto& n) { return n.role == Role::Hidden; }));
+}
+
+bool is_port(const hinton::Neuron& neuron) { return !neuron.name.empty() && neuron.name.front() == '@'; }
+
+std::uint32_t next_neuron_id(const Genome& genome) {
+  std::uint32_t next = 0;
+  for (const auto& n : genome.neurons) next = std::max(next, n.id + 1);
+  return next;
+}
+
+void remove_neuron(Genome& genome, std::uint32_t id) {
+  std::erase_if(genome.neurons, [id](const auto& n) { return n.id == id; });
+  std::erase_if(genome.synapses, [id](const auto& s) { return s.source == id || s.target == id; });
+}
+
+void remove_isolated_hidden(Genome& genome) {
+  std::unordered_set<std::uint32_t> connected;
+  for (const auto& s : genome.synapses) {
+    if (s.source == s.target) continue;
+    connected.insert(s.source);
+    connected.insert(s.target);
+  }
+  std::vector<std::uint32_t> isolated;
+  for (const auto& n : genome.neurons)
+    if (n.role == Role::Hidden && !is_port(n) && !connected.contains(n.id)) isolated.push_back(n.id);
+  for (std::uint32_t id : isolated) remove_neuron(genome, id);
+}
+
+std::vector<std::string> genome_errors(const Genome& genome) {
+  std::vector<std::string> errors;
+  std::unordered_map<std::uint32_t, Role> role_of;
+  for (std::size_t i = 0; i < genome.neurons.size(); ++i) {
+    const auto& n = genome.neurons[i];
+    const std::string where = "neuron #" + std::to_string(i) + " (id " + std::to_string(n.id) + ")";
+    if (!role_of.emplace(n.id, n.role).second) errors.push_back(where + ": duplicate id");
+    if (hinton::role_name(n.role) == "?") errors.push_back(where + ": invalid role");
+    if (!std::isfinite(n.bias)) errors.push_back(where + ": bias is not finite");
+    if (n.role == Role::Input && n.bias != 0.0) errors.push_back(where + ": INPUT neuron with bias != 0");
+  }
+  std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::size_t i = 0; i < genome.synapses.size(); ++i) {
+    const auto& s = genome.synapses[i];
+    const std::string where = "synapse #" + std::to_string(i) + " (" + std::to_string(s.source) +
+                              " -> " + std::to_string(s.target) + ")";
+    if (!role_of.contains(s.source)) errors.push_back(where + ": unknown source id");
+    const auto target = role_of.find(s.target);
+    if (target == role_of.end()) errors.push_back(where + ": unknown target id");
+    else if (target->second == Role::Input) errors.push_back(where + ": target is an INPUT neuron");
+    if (!pairs.emplace(s.source, s.target).second) errors.push_back(where + ": duplicate synapse");
+    if (!std::isfinite(s.weight)) errors.push_back(where + ": weight is not finite");
+  }
+  return errors;
+}
+
+std::vector<std::string> start_genome_errors(const Genome& genome, const Ens3Params& params) {
+  auto errors = genome_errors(genome);
+  const std::size_t hidden = count_hidden(genome);
+  if (hidden > params.max_hidden)
+    errors.push_back(std::to_string(hidden) + " hidden neurons exceed max_hidden = " +
+                     std::to_string(params.max_hidden));
+  if (genome.synapses.size() > params.max_synapses)
+    errors.push_back(std::to_string(genome.synapses.size()) + " synapses exceed max_synapses = " +
+                     std::to_string(params.max_synapses));
+  for (const auto& n : genome.neurons)
+    if (std::abs(n.bias) > params.limit_bias)
+      errors.push_back("neuron id " + std::to_string(n.id) + ": |bias| exceeds limit_bias = " +
+                       std::to_string(params.limit_bias));
+  for (const auto& s : genome.synapses)
+    if (std::abs(s.weight) > params.limit_weight)
+      errors.push_back("synapse " + std::to_string(s.source) + " -> " + std::to_string(s.target) +
+                       ": |weight| exceeds limit_weight = " + std::to_string(params.limit_weight));
+  return errors;
+}
+
+}  // namespace evosun
