@@ -55,6 +55,14 @@ std::vector<std::string> validation_errors(const Ens3Params& p) {
   if (p.max_size < p.min_size + 1)
     errors.push_back(field("max_size", p.max_size) + ": must be >= min_size + 1 = " +
                      std::to_string(p.min_size + 1));
+  // N offspring need room next to at least one parent, and a lower bound above N + 1 would
+  // force extra offspring every generation.
+  if (p.target_size + 1 > p.max_size)
+    errors.push_back(field("max_size", p.max_size) + ": must be >= target_size + 1 = " +
+                     std::to_string(p.target_size + 1));
+  if (p.min_size > p.target_size + 1)
+    errors.push_back(field("min_size", p.min_size) + ": must be <= target_size + 1 = " +
+                     std::to_string(p.target_size + 1));
   if (2 * p.keep_best > p.max_size)
     errors.push_back(field("keep_best", p.keep_best) +
                      ": each kept individual needs 2 places (itself + one offspring), "

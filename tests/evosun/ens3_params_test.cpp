@@ -46,17 +46,23 @@ TEST_CASE("validation_errors names every bad field", "[evosun][params]") {
   for (const char* field : {"p_bias", "connectivity", "p_delete_synapse", "sigma_weight", "limit_bias",
                             "target_size", "cost_neuron", "gamma"})
     CHECK(mentions(errors, field));
-  CHECK(errors.size() == 8);
+  CHECK(errors.size() == 9);  // target_size = 0 also breaks min_size <= target_size + 1
 
   Ens3Params sizes = default_ens3_params();
   sizes.min_size = 30;
   sizes.max_size = 30;
   CHECK(mentions(validation_errors(sizes), "max_size"));
-  sizes.max_size = 31;
+  sizes.max_size = 51;
   CHECK(validation_errors(sizes).empty());
-  sizes.keep_best = 16;
+  sizes.max_size = 50;  // no room for N = 50 offspring and a parent
+  CHECK(mentions(validation_errors(sizes), "max_size"));
+  sizes.max_size = 51;
+  sizes.keep_best = 26;
   CHECK(mentions(validation_errors(sizes), "keep_best"));
   sizes.keep_best = 1;
+  sizes.min_size = 52;
+  sizes.max_size = 60;
+  CHECK(mentions(validation_errors(sizes), "min_size"));
   sizes.min_size = 0;
   CHECK(mentions(validation_errors(sizes), "min_size"));
   Ens3Params freeze = default_ens3_params();

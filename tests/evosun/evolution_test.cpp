@@ -220,7 +220,7 @@ TEST_CASE("freeze: a fully frozen population never changes, structure freeze kee
   for (const auto& t : evo.tasks()) REQUIRE(genome_errors(t.network).empty());
 }
 
-TEST_CASE("set_params takes effect at the next advance; bad names and values rejected", "[evosun][evolution]") {
+TEST_CASE("set_params takes effect at the next advance, bad names and values are rejected", "[evosun][evolution]") {
   Evolution evo(single_population_config(10), 4);
   FingerprintEvaluator eval;
   run_generation(evo, eval);

@@ -95,6 +95,7 @@ TEST_CASE("selection: the best always survives, ties go to the lowest id", "[evo
 
 TEST_CASE("population size bounds are enforced deterministically", "[evosun][selection]") {
   Ens3Params p = default_ens3_params();
+  p.target_size = 9;
   p.min_size = 10;
   p.max_size = 20;
   const std::vector<Candidate> c = {{1, 5.0}, {2, 9.0}, {3, 1.0}, {4, 7.0}};  // best: 2, 4, 1, 3
@@ -110,21 +111,26 @@ TEST_CASE("population size bounds are enforced deterministically", "[evosun][sel
   CHECK(counts[3] == 8);
 
   // The others die first; the best keeps what fits.
+  p.target_size = 1;
   p.max_size = 3;
   p.min_size = 2;
+  REQUIRE(validation_errors(p).empty());
   counts = {5, 5, 5, 5};
   enforce_size_bounds(c, counts, p);
   CHECK(counts == std::vector<std::size_t>{0, 2, 0, 0});
   // The kept best keeps its floor of one.
   p.max_size = 2;
   p.min_size = 1;
+  REQUIRE(validation_errors(p).empty());
   counts = {5, 5, 5, 5};
   enforce_size_bounds(c, counts, p);
   CHECK(counts == std::vector<std::size_t>{0, 1, 0, 0});
 
   // Too small: the best gets the extra offspring.
+  p.target_size = 9;
   p.min_size = 10;
   p.max_size = 20;
+  REQUIRE(validation_errors(p).empty());
   counts = {0, 1, 0, 1};  // size 4
   enforce_size_bounds(c, counts, p);
   CHECK(counts == std::vector<std::size_t>{0, 7, 0, 1});
