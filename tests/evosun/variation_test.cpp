@@ -327,3 +327,39 @@ TEST_CASE("port neurons are never deleted by variation", "[evosun][variation]") 
   delete_neurons(g, p, rng);
   CHECK(g.neurons.size() == 3);
 }
+
+TEST_CASE("insert_neurons: trial rate p_insert_neuron and synapse rate connectivity", "[evosun][variation]") {
+  const Genome base = make_genome(3, 2);  // 5 neurons: 5 trials per call
+  Ens3Params p = quiet_params();
+  p.p_insert_neuron = 0.3;
+  p.connectivity = 1.0;  // every inserted neuron is kept, so hidden count = successful trials
+  std::size_t inserted = 0;
+  for (int draw = 0; draw < 400; ++draw) {
+    Genome g = base;
+    isee::Rng rng(900 + draw);
+    insert_neurons(g, p, rng);
+    inserted += count_hidden(g);
+  }
+  CHECK(std::abs(double(inserted) - 0.3 * 2000) < tolerance(2000, 0.3));
+
+  // 2 inputs + 2 outputs, p = 1, at most one hidden neuron: the kept neuron's candidates are
+  // 4 incoming + self-loop + 2 outgoing, each with prob connectivity.
+  p.p_insert_neuron = 1.0;
+  p.connectivity = 0.6;
+  p.max_hidden = 1;
+  std::size_t synapses = 0, kept = 0;
+  for (int draw = 0; draw < 1000; ++draw) {
+    Genome g = make_genome(2, 2);
+    isee::Rng rng(5000 + draw);
+    insert_neurons(g, p, rng);
+    if (count_hidden(g) == 1) ++kept, synapses += g.synapses.size();
+  }
+  // A neuron is kept with >= 1 of the 4 inputs and >= 1 of the 2 outputs: q = (1 - 0.4^4)(1 - 0.4^2);
+  // a removed one leaves room, so the 4 trials retry: P(one hidden neuron) = 1 - (1 - q)^4.
+  const double q = (1 - std::pow(0.4, 4)) * (1 - std::pow(0.4, 2));
+  const double p_kept = 1 - std::pow(1 - q, 4);
+  CHECK(std::abs(double(kept) - 1000 * p_kept) < tolerance(1000, p_kept));
+  // E[synapses | kept] = E[in | in >= 1] + 0.6 + E[out | out >= 1].
+  const double expected = 4 * 0.6 / (1 - std::pow(0.4, 4)) + 0.6 + 2 * 0.6 / (1 - std::pow(0.4, 2));
+  CHECK(double(synapses) / kept == Approx(expected).epsilon(0.05));
+}
