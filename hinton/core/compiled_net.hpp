@@ -19,9 +19,11 @@ namespace hinton {
 enum class Representation : std::uint8_t { Auto, Dense, Sparse };
 
 // Auto uses the sparse (CSR) matrix when nnz / (n_non_input * n_neuron) is at most this and the
-// net has at least kSparseMinNeurons neurons; bench_net_step measures the trade-off (docs/network.md).
-inline constexpr double kSparseMaxDensity = 0.30;
-inline constexpr std::size_t kSparseMinNeurons = 64;
+// net has at least kSparseMinNeurons neurons. bench_net_step (docs/network.md): sparse wins by
+// 1.2-3.4x at 50-500 neurons and 2-20 % density, dense wins from ~30 % (100 neurons) / ~40 % (500);
+// below ~30 neurons both are within 10 % (tanh dominates) and dense avoids the index indirection.
+inline constexpr double kSparseMaxDensity = 0.25;
+inline constexpr std::size_t kSparseMinNeurons = 32;
 
 struct CompileOptions {
   Representation representation = Representation::Auto;

@@ -136,8 +136,9 @@ std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks, SimPort& port,
     if (r.obs.status == SimStatus::Fell) a.fell = true;
     if (r.obs.status == SimStatus::Error && a.error.empty())
       a.error = "simulator error in trial " + std::to_string(r.trial) + ": " + r.obs.error;
-    if (r.obs.status == SimStatus::Diverged && a.error.empty())
-      a.error = "physics diverged in trial " + std::to_string(r.trial) + " at step " + std::to_string(r.obs.step);
+    // A diverged simulation ends the trial like a fall: the controller drove the physics out of its
+    // valid range, which must cost fitness but must not stop a long run.
+    if (r.obs.status == SimStatus::Diverged) a.fell = true;
     to_close.push_back(r.episode_id);
   };
 

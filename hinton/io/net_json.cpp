@@ -1,9 +1,13 @@
 #include "hinton/io/net_json.hpp"
 
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <google/protobuf/util/json_util.h>
+#include <google/protobuf/util/type_resolver_util.h>
 
 #include <cctype>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "hinton/io/net_proto.hpp"
@@ -43,6 +47,19 @@ std::string keep_negative_zero(const std::string& json) {
   return out;
 }
 
+// Binary serialisation with sorted map keys: protobuf's Map iterates in an unspecified order, so
+// MessageToJsonString could print `metadata` differently for equal networks.
+std::string deterministic_binary(const pb::Network& message) {
+  std::string binary;
+  {
+    google::protobuf::io::StringOutputStream stream(&binary);
+    google::protobuf::io::CodedOutputStream coded(&stream);
+    coded.SetSerializationDeterministic(true);
+    message.SerializeToCodedStream(&coded);
+  }
+  return binary;
+}
+
 }  // namespace
 
 std::string net_to_json(const NetSpec& spec) {
@@ -50,8 +67,14 @@ std::string net_to_json(const NetSpec& spec) {
   options.add_whitespace = true;
   options.preserve_proto_field_names = true;
   options.always_print_primitive_fields = true;  // explicit files: ids 0, biases 0, empty names
+  static const std::unique_ptr<google::protobuf::util::TypeResolver> resolver(
+      google::protobuf::util::NewTypeResolverForDescriptorPool(
+          "type.googleapis.com", google::protobuf::DescriptorPool::generated_pool()));
+  const pb::Network message = to_proto(spec);
   std::string json;
-  const auto status = google::protobuf::util::MessageToJsonString(to_proto(spec), &json, options);
+  const auto status = google::protobuf::util::BinaryToJsonString(
+      resolver.get(), "type.googleapis.com/" + message.GetDescriptor()->full_name(),
+      deterministic_binary(message), &json, options);
   if (!status.ok()) throw std::runtime_error("cannot print network as JSON: " + status.ToString());
   return keep_negative_zero(json);
 }
