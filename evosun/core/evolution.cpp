@@ -20,8 +20,6 @@ std::string joined(const std::vector<std::string>& errors) {
 
 }  // namespace
 
-std::vector<std::string> state_errors(const EvolutionState& state);  // evolution_config.cpp
-
 Evolution::Evolution(const EvolutionConfig& config, std::uint64_t run_seed) {
   if (const auto errors = config_errors(config); !errors.empty()) throw ConfigError(joined(errors));
   state_.run_seed = run_seed;

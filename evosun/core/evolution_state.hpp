@@ -65,6 +65,11 @@ struct EvolutionState {
   bool operator==(const EvolutionState&) const = default;
 };
 
+// Consistency of a saved state (what Evolution(EvolutionState) checks before resuming): every
+// population valid and non-empty, unique ids below next_id, valid genomes and params, one partner
+// per population, a blueprint that fits. (The number of result slots is checked by Evolution.)
+std::vector<std::string> state_errors(const EvolutionState& state);
+
 struct EvalTask {
   TaskId id = 0;
   std::uint64_t generation = 0;
