@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
   std::printf("%-24s %8s %8s %8s %12s %12s %8s %7s\n", "network", "neurons", "synapses", "density",
               "dense ns", "sparse ns", "d/s", "auto");
   for (const Case& c : cases) {
-    const auto spec = hinton::testing::random_net(42, c.n_input, c.n_hidden, c.n_output, c.n_synapse);
+    const auto spec =
+        hinton::testing::random_net(42, c.n_input, c.n_hidden, c.n_output, c.n_synapse);
     const auto dense = hinton::compile(spec, {hinton::Representation::Dense});
     const auto sparse = hinton::compile(spec, {hinton::Representation::Sparse});
     const auto automatic = hinton::compile(spec);

@@ -1,11 +1,12 @@
 // hinton net-dot: the network as Graphviz DOT on stdout, optionally rendered to SVG.
+#include "hinton/io/net_dot.hpp"
+
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "common/paths.hpp"
 #include "hinton/cli/commands.hpp"
-#include "hinton/io/net_dot.hpp"
 #include "hinton/io/net_json.hpp"
 
 namespace hinton::cli {

@@ -22,8 +22,9 @@ int role_rank(Role role) { return role == Role::Input ? 0 : role == Role::Hidden
 
 std::optional<std::size_t> CompiledNet::position_of(std::uint32_t id) const {
   // positions_by_id_ is sorted by id: binary search keeps the lookup allocation-free.
-  const auto it = std::lower_bound(positions_by_id_.begin(), positions_by_id_.end(), id,
-                                   [this](std::size_t p, std::uint32_t v) { return neuron_id_[p] < v; });
+  const auto it =
+      std::lower_bound(positions_by_id_.begin(), positions_by_id_.end(), id,
+                       [this](std::size_t p, std::uint32_t v) { return neuron_id_[p] < v; });
   if (it == positions_by_id_.end() || neuron_id_[*it] != id) return std::nullopt;
   return *it;
 }
@@ -31,9 +32,9 @@ std::optional<std::size_t> CompiledNet::position_of(std::uint32_t id) const {
 Representation choose_representation(std::size_t n_neuron, std::size_t n_non_input,
                                      std::size_t n_synapse) {
   const double cells = static_cast<double>(n_neuron) * static_cast<double>(n_non_input);
-  const double density = cells > 0 ? static_cast<double>(n_synapse) / cells : 0.0;
-  return n_neuron >= kSparseMinNeurons && density <= kSparseMaxDensity ? Representation::Sparse
-                                                                       : Representation::Dense;
+  if (cells == 0) return Representation::Dense;  // nothing to multiply
+  const double density = static_cast<double>(n_synapse) / cells;
+  return density <= kSparseMaxDensity ? Representation::Sparse : Representation::Dense;
 }
 
 CompiledNet compile(const NetSpec& spec, const CompileOptions& options) {

@@ -1,8 +1,8 @@
 #pragma once
 // CompiledNet: the immutable runtime form of a NetSpec (the model of the model/data split; the
-// mutable data is NetState). Neurons live at dense positions: INPUT neurons first, then HIDDEN, then
-// OUTPUT, each group in ascending id order. Row r of the weight matrix belongs to the non-input
-// neuron at position n_input + r; column c is the presynaptic neuron at position c.
+// mutable data is NetState). Neurons live at dense positions: INPUT neurons first, then HIDDEN,
+// then OUTPUT, each group in ascending id order. Row r of the weight matrix belongs to the
+// non-input neuron at position n_input + r; column c is the presynaptic neuron at position c.
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 #include <cstdint>
@@ -18,12 +18,10 @@ namespace hinton {
 // How the synaptic weight matrix is stored; Auto picks by density (see kSparseMaxDensity).
 enum class Representation : std::uint8_t { Auto, Dense, Sparse };
 
-// Auto uses the sparse (CSR) matrix when nnz / (n_non_input * n_neuron) is at most this and the
-// net has at least kSparseMinNeurons neurons. bench_net_step (docs/network.md): sparse wins by
-// 1.2-3.4x at 50-500 neurons and 2-20 % density, dense wins from ~30 % (100 neurons) / ~40 % (500);
-// below ~30 neurons both are within 10 % (tanh dominates) and dense avoids the index indirection.
+// Auto uses the sparse (CSR) matrix when nnz / (n_non_input * n_neuron) is at most this.
+// bench_net_step (docs/network.md): sparse is 1.1-3.5x faster from 20 to 500 neurons at 2-20 %
+// density; dense wins at 30 % (100 neurons) and 40 % (500 neurons).
 inline constexpr double kSparseMaxDensity = 0.25;
-inline constexpr std::size_t kSparseMinNeurons = 32;
 
 struct CompileOptions {
   Representation representation = Representation::Auto;
@@ -87,7 +85,7 @@ class CompiledNet {
 // message (one per line) if the spec is invalid.
 CompiledNet compile(const NetSpec& spec, const CompileOptions& options = {});
 
-// The representation Auto resolves to for a net of this shape.
+// The representation Auto resolves to for a net of this shape (Dense if there is no weight).
 Representation choose_representation(std::size_t n_neuron, std::size_t n_non_input,
                                      std::size_t n_synapse);
 

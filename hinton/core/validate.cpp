@@ -33,8 +33,8 @@ void check_neurons(const NetSpec& spec, std::unordered_map<std::uint32_t, std::s
     const std::string what = describe_neuron(spec, i);
     const auto [it, inserted] = first_by_id.emplace(n.id, i);
     if (!inserted) {
-      errors.push_back(what + ": duplicate id " + std::to_string(n.id) + " (first used by neuron #" +
-                       std::to_string(it->second) + ")");
+      errors.push_back(what + ": duplicate id " + std::to_string(n.id) +
+                       " (first used by neuron #" + std::to_string(it->second) + ")");
     }
     if (!is_known_role(n.role)) {
       errors.push_back(what + ": role is not INPUT, HIDDEN or OUTPUT (value " +

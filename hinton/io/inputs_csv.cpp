@@ -21,7 +21,8 @@ std::vector<std::string> split_cells(const std::string& line) {
   std::size_t start = 0;
   while (true) {
     const auto comma = line.find(',', start);
-    cells.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    cells.push_back(
+        trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -40,8 +41,9 @@ std::vector<std::vector<double>> read_input_rows(std::istream& in, std::size_t n
     const std::vector<std::string> cells =
         trim(line).empty() ? std::vector<std::string>{} : split_cells(line);
     if (cells.size() != n_columns) {
-      throw isee::InputError(where + ": has " + std::to_string(cells.size()) + " column(s), expected " +
-                             std::to_string(n_columns) + " (one per INPUT neuron, ascending id)");
+      throw isee::InputError(where + ": has " + std::to_string(cells.size()) +
+                             " column(s), expected " + std::to_string(n_columns) +
+                             " (one per INPUT neuron, ascending id)");
     }
     std::vector<double>& values = rows.emplace_back(n_columns);
     for (std::size_t c = 0; c < n_columns; ++c) {

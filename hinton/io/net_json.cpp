@@ -31,8 +31,10 @@ std::string keep_negative_zero(const std::string& json) {
     const char c = json[i];
     out.push_back(c);
     if (in_string) {
-      if (c == '\\' && i + 1 < json.size()) out.push_back(json[++i]);
-      else if (c == '"') in_string = false;
+      if (c == '\\' && i + 1 < json.size())
+        out.push_back(json[++i]);
+      else if (c == '"')
+        in_string = false;
       continue;
     }
     if (c == '"') {

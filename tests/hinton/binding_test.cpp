@@ -1,9 +1,10 @@
 // Binding input/output neurons to a robot's sensor and motor channels by name.
+#include "hinton/core/binding.hpp"
+
 #include <catch2/catch.hpp>
 #include <string>
 #include <vector>
 
-#include "hinton/core/binding.hpp"
 #include "hinton/core/step.hpp"
 
 using hinton::NetSpec;
@@ -54,10 +55,12 @@ TEST_CASE("gather and scatter move values through the binding", "[hinton][bindin
   CHECK(motors[2] == 7.0);                     // rf2.cmd: no neuron, untouched
   std::vector<double> wrong(2);
   CHECK_THROWS_AS(hinton::scatter_outputs(binding, net, state, wrong), std::invalid_argument);
-  CHECK_THROWS_AS(hinton::gather_inputs(binding, std::vector<double>(3), inputs), std::invalid_argument);
+  CHECK_THROWS_AS(hinton::gather_inputs(binding, std::vector<double>(3), inputs),
+                  std::invalid_argument);
 }
 
-TEST_CASE("a neuron without its channel is an error naming it and the choices", "[hinton][binding]") {
+TEST_CASE("a neuron without its channel is an error naming it and the choices",
+          "[hinton][binding]") {
   const auto net = hinton::compile(reflex());
   const std::vector<std::string> sensors{"rf2.angle", "lh2.angle"};
   const std::vector<std::string> motors{"rf1.cmd"};

@@ -1,9 +1,10 @@
 // Input schedules for run-net: one row per step, one column per INPUT neuron.
+#include "hinton/io/inputs_csv.hpp"
+
 #include <catch2/catch.hpp>
 #include <sstream>
 
 #include "common/app.hpp"
-#include "hinton/io/inputs_csv.hpp"
 
 namespace {
 
@@ -26,8 +27,9 @@ TEST_CASE("input rows parse numbers exactly", "[hinton][csv]") {
 }
 
 TEST_CASE("bad input rows name row and column", "[hinton][csv]") {
-  CHECK_THROWS_WITH(parse("1,2\n3\n", 2), "in.csv: row 2: has 1 column(s), expected 2 (one per INPUT "
-                                          "neuron, ascending id)");
+  CHECK_THROWS_WITH(parse("1,2\n3\n", 2),
+                    "in.csv: row 2: has 1 column(s), expected 2 (one per INPUT "
+                    "neuron, ascending id)");
   CHECK_THROWS_WITH(parse("1,2\n3,x\n", 2), "in.csv: row 2, column 2: 'x' is not a finite number");
   CHECK_THROWS_WITH(parse("1,\n", 2), "in.csv: row 1, column 2: '' is not a finite number");
   CHECK_THROWS_WITH(parse("nan,1\n", 2), Catch::Contains("row 1, column 1: 'nan'"));

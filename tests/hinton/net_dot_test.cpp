@@ -1,4 +1,6 @@
 // DOT output in the thesis' Fig. 2.2 conventions, and SVG rendering through Graphviz.
+#include "hinton/io/net_dot.hpp"
+
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -8,7 +10,6 @@
 #include <sstream>
 
 #include "common/app.hpp"
-#include "hinton/io/net_dot.hpp"
 
 using hinton::NetSpec;
 using hinton::Role;
@@ -36,7 +37,8 @@ TEST_CASE("DOT colours neurons and synapses as in thesis Fig. 2.2", "[hinton][do
   CHECK_THAT(dot, Catch::Contains("n2 [label=\"2\\nrf1.cmd\", fillcolor=green"));
   CHECK_THAT(dot, Catch::Contains("n0 -> n1 [color=red, fontcolor=red, label=\"0.123\"]"));
   CHECK_THAT(dot, Catch::Contains("n1 -> n2 [color=blue, fontcolor=blue, label=\"-1.5\"]"));
-  CHECK_THAT(dot, Catch::Contains("n1 -> n1 [color=red, fontcolor=red, label=\"1.23e+04\"]"));  // self-loop
+  CHECK_THAT(dot, Catch::Contains(
+                      "n1 -> n1 [color=red, fontcolor=red, label=\"1.23e+04\"]"));  // self-loop
   CHECK_THAT(dot, Catch::Contains("n2 -> n1 [color=gray"));
 }
 
@@ -54,7 +56,8 @@ TEST_CASE("DOT clusters neurons by module and escapes names", "[hinton][dot]") {
 }
 
 TEST_CASE("render_svg writes an SVG with Graphviz, or says dot is missing", "[hinton][dot]") {
-  const auto svg = std::filesystem::temp_directory_path() / ("hinton_net_dot_test_" + std::to_string(::getpid()) + ".svg");
+  const auto svg = std::filesystem::temp_directory_path() /
+                   ("hinton_net_dot_test_" + std::to_string(::getpid()) + ".svg");
   std::filesystem::remove(svg);
   if (std::system("command -v dot > /dev/null 2>&1") == 0) {
     hinton::render_svg(hinton::net_to_dot(fig_2_2()), svg);
@@ -68,6 +71,7 @@ TEST_CASE("render_svg writes an SVG with Graphviz, or says dot is missing", "[hi
   const char* old_path = std::getenv("PATH");
   const std::string saved = old_path ? old_path : "";
   ::setenv("PATH", "/nonexistent", 1);
-  CHECK_THROWS_WITH(hinton::render_svg("digraph {}", svg), Catch::Contains("Graphviz 'dot' is not installed"));
+  CHECK_THROWS_WITH(hinton::render_svg("digraph {}", svg),
+                    Catch::Contains("Graphviz 'dot' is not installed"));
   ::setenv("PATH", saved.c_str(), 1);
 }

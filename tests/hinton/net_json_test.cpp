@@ -1,4 +1,6 @@
 // Network files: protobuf JSON mapping, exact round trips, and clear errors for bad files.
+#include "hinton/io/net_json.hpp"
+
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -8,7 +10,6 @@
 #include <limits>
 
 #include "hinton/core/validate.hpp"
-#include "hinton/io/net_json.hpp"
 #include "hinton/io/net_proto.hpp"
 #include "hinton/io/network_error.hpp"
 #include "tests/hinton/random_net.hpp"
@@ -25,7 +26,8 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 // NetSpec::operator== compares doubles with ==, which hides -0.0 vs 0.0; compare bits too.
 void require_identical(const NetSpec& a, const NetSpec& b) {
   REQUIRE(a == b);
-  for (std::size_t i = 0; i < a.neurons.size(); ++i) CHECK(same_bits(a.neurons[i].bias, b.neurons[i].bias));
+  for (std::size_t i = 0; i < a.neurons.size(); ++i)
+    CHECK(same_bits(a.neurons[i].bias, b.neurons[i].bias));
   for (std::size_t i = 0; i < a.synapses.size(); ++i) {
     CHECK(same_bits(a.synapses[i].weight, b.synapses[i].weight));
   }
@@ -41,9 +43,14 @@ NetSpec awkward_values() {
                   {2, Role::Hidden, -0.0, "h\"2", "cpg"},
                   {4294967295u, Role::Output, 1e-300, "rf1.cmd", "fore_leg"}};
   constexpr std::uint32_t kMax = 4294967295u;
-  spec.synapses = {{0, 1, 0.1},    {0, 2, -0.0},    {0, kMax, 1e-300},
-                   {1, 1, 5e-324}, {1, 2, std::numeric_limits<double>::max()},
-                   {1, kMax, 1.0 / 3.0}, {2, 2, -2.5}, {2, 1, -1e300}};
+  spec.synapses = {{0, 1, 0.1},
+                   {0, 2, -0.0},
+                   {0, kMax, 1e-300},
+                   {1, 1, 5e-324},
+                   {1, 2, std::numeric_limits<double>::max()},
+                   {1, kMax, 1.0 / 3.0},
+                   {2, 2, -2.5},
+                   {2, 1, -1e300}};
   return spec;
 }
 
@@ -74,7 +81,8 @@ TEST_CASE("JSON round trip is bit exact (0.1, 1e-300, -0.0, denormals, max)", "[
 
 TEST_CASE("JSON printing is deterministic: metadata keys sorted", "[hinton][json]") {
   NetSpec spec;
-  for (int k = 0; k < 40; ++k) spec.metadata["key" + std::to_string(1000 + (k * 37) % 40)] = std::to_string(k);
+  for (int k = 0; k < 40; ++k)
+    spec.metadata["key" + std::to_string(1000 + (k * 37) % 40)] = std::to_string(k);
   const std::string json = hinton::net_to_json(spec);
   std::size_t previous = 0;
   for (const auto& [key, value] : spec.metadata) {  // std::map: ascending keys
@@ -88,7 +96,8 @@ TEST_CASE("JSON printing is deterministic: metadata keys sorted", "[hinton][json
 
 TEST_CASE("JSON uses .proto field names, role names and prints every field", "[hinton][json]") {
   const std::string json = hinton::net_to_json(awkward_values());
-  CHECK_THAT(json, Catch::Contains("\"role\": \"INPUT\"") && Catch::Contains("\"role\": \"HIDDEN\"") &&
+  CHECK_THAT(json, Catch::Contains("\"role\": \"INPUT\"") &&
+                       Catch::Contains("\"role\": \"HIDDEN\"") &&
                        Catch::Contains("\"role\": \"OUTPUT\""));
   CHECK_THAT(json, Catch::Contains("\"id\": 0") && Catch::Contains("\"bias\": 0,"));
   CHECK_THAT(json, Catch::Contains("\"weight\": 0.1\n") && Catch::Contains("\"weight\": 1e-300"));
@@ -97,8 +106,10 @@ TEST_CASE("JSON uses .proto field names, role names and prints every field", "[h
   CHECK(json.back() == '\n');
 }
 
-TEST_CASE("random networks round-trip through files and through binary protobuf", "[hinton][json]") {
-  const auto dir = std::filesystem::temp_directory_path() / ("hinton_net_json_test_" + std::to_string(::getpid()));
+TEST_CASE("random networks round-trip through files and through binary protobuf",
+          "[hinton][json]") {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("hinton_net_json_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const NetSpec spec = hinton::testing::random_net(seed, 3, 7, 4, 40);
@@ -136,7 +147,8 @@ TEST_CASE("bad network files give errors naming the file and the element", "[hin
   CHECK_THAT(load_error("nan_weight.json"),
              Catch::Contains("nan_weight.json: synapse #0 (0 -> 0): weight is not finite (nan)"));
   CHECK_THAT(load_error("infinite_bias.json"),
-             Catch::Contains("infinite_bias.json: neuron #0 (id 0, OUTPUT 'y'): bias is not finite (-inf)"));
+             Catch::Contains(
+                 "infinite_bias.json: neuron #0 (id 0, OUTPUT 'y'): bias is not finite (-inf)"));
   CHECK_THAT(load_error("duplicate_id.json"),
              Catch::Contains("duplicate_id.json: neuron #1 (id 3, OUTPUT 'y'): duplicate id 3"));
   CHECK_THAT(load_error("into_input.json"),

@@ -2,7 +2,8 @@
 // Random recurrent networks for tests and bench_net_step: n_input buffers, n_hidden + n_output tanh
 // neurons, n_synapse distinct synapses (self-loops and cycles included) with N(0, 1) weights and
 // N(0, 0.5) biases (weight_sigma scales the weights: 1 gives chaotic dynamics for dense nets, well
-// below 1/sqrt(fan-in) contracting ones). Ids are shuffled so the dense layout differs from the spec order.
+// below 1/sqrt(fan-in) contracting ones). Ids are shuffled so the dense layout differs from the
+// spec order.
 #include <algorithm>
 #include <cstdint>
 #include <set>

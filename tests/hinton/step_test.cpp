@@ -1,15 +1,16 @@
 // hinton::step against values computed by hand from thesis eq. 2.1/2.2.
+#include "hinton/core/step.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
 
 #include "hinton/core/compiled_net.hpp"
 #include "hinton/core/net_state.hpp"
-#include "hinton/core/step.hpp"
 
+using Catch::Matchers::WithinULP;
 using hinton::NetSpec;
 using hinton::Role;
-using Catch::Matchers::WithinULP;
 
 namespace {
 
@@ -83,7 +84,10 @@ TEST_CASE("self-connection: a(t+1) = theta + w * tanh(a(t))", "[hinton][step]") 
 TEST_CASE("two-neuron loop updates synchronously", "[hinton][step]") {
   // 1 (hidden, bias 0.5) -> 2 (output) with +1, 2 -> 1 with -1: each reads the other's old output.
   const NetSpec spec{{neuron(1, Role::Hidden, 0.5), neuron(2, Role::Output)},
-                     {{1, 2, 1.0}, {2, 1, -1.0}}, "", "", {}};
+                     {{1, 2, 1.0}, {2, 1, -1.0}},
+                     "",
+                     "",
+                     {}};
   for (auto repr : both()) {
     const auto net = hinton::compile(spec, {repr});
     hinton::NetState state(net);
@@ -104,7 +108,10 @@ TEST_CASE("input -> hidden -> output: inputs act in their own step, each hidden 
   // 0 (input) -> 1 (hidden) -> 2 (output), and 0 -> 3 (output) directly.
   const NetSpec spec{{neuron(0, Role::Input), neuron(1, Role::Hidden), neuron(2, Role::Output),
                       neuron(3, Role::Output)},
-                     {{0, 1, 1.0}, {1, 2, 1.0}, {0, 3, 2.0}}, "", "", {}};
+                     {{0, 1, 1.0}, {1, 2, 1.0}, {0, 3, 2.0}},
+                     "",
+                     "",
+                     {}};
   for (auto repr : both()) {
     const auto net = hinton::compile(spec, {repr});
     hinton::NetState state(net);
@@ -129,7 +136,10 @@ TEST_CASE("input -> hidden -> output: inputs act in their own step, each hidden 
 TEST_CASE("inputs changing every step with biases", "[hinton][step]") {
   // Inputs 5 and 7; output 8 = tanh(0.1 + 0.5 x5 - 0.25 x7 + 0.5 o8(t)).
   const NetSpec spec{{neuron(7, Role::Input), neuron(8, Role::Output, 0.1), neuron(5, Role::Input)},
-                     {{5, 8, 0.5}, {7, 8, -0.25}, {8, 8, 0.5}}, "", "", {}};
+                     {{5, 8, 0.5}, {7, 8, -0.25}, {8, 8, 0.5}},
+                     "",
+                     "",
+                     {}};
   const std::vector<std::vector<double>> inputs{{1.0, 2.0}, {-1.0, 0.5}, {0.25, -3.0}};  // (x5, x7)
   for (auto repr : both()) {
     const auto net = hinton::compile(spec, {repr});
@@ -151,7 +161,10 @@ TEST_CASE("inputs changing every step with biases", "[hinton][step]") {
 TEST_CASE("dense layout: inputs, hidden, outputs, each by ascending id", "[hinton][step]") {
   const NetSpec spec{{neuron(30, Role::Output), neuron(2, Role::Hidden), neuron(10, Role::Input),
                       neuron(1, Role::Output), neuron(20, Role::Input)},
-                     {}, "", "", {}};
+                     {},
+                     "",
+                     "",
+                     {}};
   const auto net = hinton::compile(spec);
   CHECK(net.n_input() == 2);
   CHECK(net.n_hidden() == 1);
@@ -174,8 +187,8 @@ TEST_CASE("step rejects a wrong input count and a foreign state", "[hinton][step
   const auto net = hinton::compile(spec);
   hinton::NetState state(net);
   const std::vector<double> two{1.0, 2.0};
-  CHECK_THROWS_WITH(hinton::step(net, state, two), Catch::Contains("2 input values") &&
-                                                       Catch::Contains("1 INPUT neurons"));
+  CHECK_THROWS_WITH(hinton::step(net, state, two),
+                    Catch::Contains("2 input values") && Catch::Contains("1 INPUT neurons"));
   const auto other = hinton::compile(NetSpec{{neuron(0, Role::Output)}, {}, "", "", {}});
   hinton::NetState foreign(other);
   const std::vector<double> one{1.0};
@@ -183,8 +196,8 @@ TEST_CASE("step rejects a wrong input count and a foreign state", "[hinton][step
 }
 
 TEST_CASE("compile refuses an invalid spec with every message", "[hinton][step]") {
-  const NetSpec spec{{neuron(0, Role::Input), neuron(0, Role::Output)}, {{0, 0, 1.0}, {5, 0, 1.0}}, "",
-                     "", {}};
+  const NetSpec spec{
+      {neuron(0, Role::Input), neuron(0, Role::Output)}, {{0, 0, 1.0}, {5, 0, 1.0}}, "", "", {}};
   CHECK_THROWS_AS(hinton::compile(spec), std::invalid_argument);
   CHECK_THROWS_WITH(hinton::compile(spec), Catch::Contains("duplicate id 0") &&
                                                Catch::Contains("source 5 is not a neuron id"));
