@@ -1,0 +1,16 @@
+#pragma once
+// CSV of a scripted episode: one row per observation, columns
+// step,t,x,y,z,roll,pitch,yaw,<sensors...>,<motor commands...>; numbers as %.17g so that runs can
+// be compared byte for byte.
+#include <cstdio>
+#include <span>
+
+#include "yars/core/episode_spec.hpp"
+#include "yars/core/robot_description.hpp"
+
+namespace yars {
+
+void write_csv_header(std::FILE* out, const RobotDescription& d);
+void write_csv_row(std::FILE* out, const Observation& obs, std::span<const double> commands);
+
+}  // namespace yars

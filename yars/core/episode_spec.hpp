@@ -1,0 +1,61 @@
+#pragma once
+// What one episode is: environment, per-episode randomisation, limits and overrides of the robot
+// file's defaults; and what one control tick returns.
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace yars {
+
+enum class Terrain { Flat, Barriers };
+
+// Low barriers across the path (thesis Fig. 3.7): boxes spanning y in [-1, 1] m, the first one's
+// near face at first_x_m, then every spacing_m along +x.
+struct BarrierSpec {
+  double height_m = 0.01;
+  double depth_m = 0.02;   // extent along x
+  double spacing_m = 0.25; // near face to near face
+  int count = 8;
+  double first_x_m = 0.3;
+};
+
+struct EnvironmentSpec {
+  Terrain terrain = Terrain::Flat;
+  BarrierSpec barriers;
+};
+
+// Per-episode, seeded (isee::Stream::Randomize); all 0 = off. Scales are uniform in [1-r, 1+r].
+struct Randomization {
+  double body_mass = 0;         // each body's mass and inertia, independently
+  double motor_strength = 0;    // max torque of every motor (one factor per motor)
+  double ground_friction = 0;   // friction coefficient (one factor per episode)
+  double start_position_m = 0;  // start x and y offsets, uniform in [-r, r]
+  double start_yaw_rad = 0;     // start yaw, uniform in [-r, r]
+  double start_joint_rad = 0;   // start angle of every joint, uniform in [-r, r], clipped to its range
+};
+
+struct EpisodeSpec {
+  std::uint64_t seed = 0;
+  EnvironmentSpec environment;
+  Randomization randomization;
+  std::uint32_t max_steps = 0;          // 0 = no limit
+  std::optional<double> sensor_noise;   // sigma in normalised units; default from the robot file
+  std::optional<bool> contact_sensors;  // default from the robot file; off: channels stay, read 0
+  std::optional<int> substeps;          // physics steps per control tick; default from the robot file
+};
+
+enum class EpisodeStatus { Running, StepLimit, Fell, Diverged };
+
+std::string_view to_string(EpisodeStatus status);
+
+struct Observation {
+  std::uint64_t step = 0;
+  double t = 0;                     // step * control period, s
+  std::vector<double> sensors;      // in describe() order
+  std::vector<double> observables;  // in describe() order
+  bool done = false;
+  EpisodeStatus status = EpisodeStatus::Running;
+};
+
+}  // namespace yars

@@ -1,0 +1,106 @@
+// What the robot and an observer see after a control tick: noisy normalised joint angles, paw
+// switches, the root body's pose and velocity, joint states and torques, paw forces; and whether
+// the episode is over.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "yars/core/episode_state.hpp"
+#include "yars/core/joint_mapping.hpp"
+
+namespace yars {
+namespace {
+
+Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+// Torque the joint applies to its child about the DOF's axis. ODE's feedback is the constraint
+// force and torque acting at the child's centre of mass, so the force's moment about the anchor is
+// added (M. Hancher's lever-arm correction).
+double joint_torque(const EpisodeState& s, int dof) {
+  const Dof& d = s.model->dofs[dof];
+  const Joint& j = s.model->joints[d.joint];
+  dJointID joint = s.joints[d.joint];
+  const dJointFeedback& fb = s.joint_feedback[d.joint];
+  dVector3 anchor, axis;
+  if (j.type == JointType::Hinge) {
+    dJointGetHingeAnchor(joint, anchor);
+    dJointGetHingeAxis(joint, axis);
+  } else {
+    dJointGetUniversalAnchor(joint, anchor);
+    if (d.axis == 0) dJointGetUniversalAxis1(joint, axis);
+    else dJointGetUniversalAxis2(joint, axis);
+  }
+  const Eigen::Vector3d com = vec(dBodyGetPosition(s.bodies[j.child_body]));
+  const Eigen::Vector3d moment = vec(fb.t2) + (com - vec(anchor)).cross(vec(fb.f2));
+  return -moment.dot(vec(axis));  // ODE axes are the model's negated (build_world.cpp)
+}
+
+bool finite_state(const EpisodeState& s) {
+  constexpr double kMaxSpeed = 100.0;      // m/s; anything faster is a numerical blow-up
+  constexpr double kMaxSpin = 1000.0;      // rad/s
+  constexpr double kMaxDistance = 1.0e4;   // m
+  for (dBodyID b : s.bodies) {
+    const auto p = vec(dBodyGetPosition(b)), v = vec(dBodyGetLinearVel(b)), w = vec(dBodyGetAngularVel(b));
+    if (!p.allFinite() || !v.allFinite() || !w.allFinite()) return false;
+    if (p.norm() > kMaxDistance || v.norm() > kMaxSpeed || w.norm() > kMaxSpin) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void accumulate_feedback(EpisodeState& s) {
+  const double w = 1.0 / s.substeps;
+  for (const ContactFeedback& c : s.contact_feedback)
+    s.paw_force[c.sensor] += w * (c.feedback.f1[0] * c.normal[0] + c.feedback.f1[1] * c.normal[1] +
+                                  c.feedback.f1[2] * c.normal[2]);
+  for (int i = 0; i < s.model->n_dof(); ++i) s.joint_torque[i] += w * joint_torque(s, i);
+}
+
+void sense(EpisodeState& s) {
+  const RobotModel& m = *s.model;
+  Observation& o = s.obs;
+  o.t = static_cast<double>(o.step) * m.control_period_s;
+  o.sensors.clear();
+  o.observables.clear();
+
+  std::vector<double> q(m.dofs.size()), qd(m.dofs.size());
+  for (int i = 0; i < m.n_dof(); ++i) {
+    q[i] = dof_angle(s, i);
+    qd[i] = dof_rate(s, i);
+  }
+  for (int i = 0; i < m.n_dof(); ++i) {
+    double v = to_normalised(m.dofs[i], q[i]);
+    // The noise stream advances the same way whatever sigma is, so sigma changes nothing else.
+    v += s.sensor_noise * s.noise_rng.normal();
+    o.sensors.push_back(std::clamp(v, -1.0, 1.0));
+  }
+  for (std::size_t c = 0; c < m.contact_sensors.size(); ++c)
+    o.sensors.push_back(s.contact_sensors && s.paw_force[c] > m.contact.threshold_n ? 1.0 : 0.0);
+
+  dBodyID root = s.bodies[0];
+  const dReal* p = dBodyGetPosition(root);
+  const dReal* r = dBodyGetRotation(root);  // row-major 3x4
+  const dReal* v = dBodyGetLinearVel(root);
+  // Z-Y-X Euler angles of the root body (yaw about z, then pitch about y, then roll about x).
+  const double roll = std::atan2(r[9], r[10]);
+  const double pitch = std::asin(std::clamp(-static_cast<double>(r[8]), -1.0, 1.0));
+  const double yaw = std::atan2(r[4], r[0]);
+  o.observables.insert(o.observables.end(), {p[0], p[1], p[2], roll, pitch, yaw, v[0], v[1], v[2]});
+  for (int i = 0; i < m.n_dof(); ++i) o.observables.insert(o.observables.end(), {q[i], qd[i], s.joint_torque[i]});
+  for (double f : s.paw_force) o.observables.push_back(std::max(0.0, f));
+  o.observables.push_back(o.t);
+
+  const bool diverged = !finite_state(s);
+  const double tilt = std::acos(std::clamp(static_cast<double>(r[10]), -1.0, 1.0));  // body z vs world z
+  const bool fell = !diverged && (p[2] < m.fall.min_height_m || tilt > m.fall.max_tilt_rad);
+  o.observables.push_back(fell ? 1.0 : 0.0);
+
+  if (diverged) o.status = EpisodeStatus::Diverged;
+  else if (fell) o.status = EpisodeStatus::Fell;
+  else if (s.spec.max_steps != 0 && o.step >= s.spec.max_steps) o.status = EpisodeStatus::StepLimit;
+  else o.status = EpisodeStatus::Running;
+  o.done = o.status != EpisodeStatus::Running;
+}
+
+}  // namespace yars
