@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "hinton/io/json_keys.hpp"
 #include "hinton/io/net_proto.hpp"
 #include "hinton/io/network_error.hpp"
 
@@ -89,6 +90,9 @@ NetSpec net_from_json(std::string_view json, const std::string& source) {
       google::protobuf::StringPiece(json.data(), json.size()), &message, options);
   if (!status.ok()) {
     throw NetworkError(source, {"not a valid network JSON file: " + std::string(status.message())});
+  }
+  if (auto duplicates = duplicate_key_errors(json); !duplicates.empty()) {
+    throw NetworkError(source, std::move(duplicates));
   }
   return to_spec(message, source);
 }

@@ -15,8 +15,9 @@ namespace hinton {
 std::string net_to_json(const NetSpec& spec);
 
 // Parses and validates network JSON. Throws NetworkError (an isee::InputError) naming `source`
-// and every problem: malformed JSON (with protobuf's message), unknown keys, wrong types, a role
-// that is missing or unknown, non-finite numbers ("NaN", "Infinity"), every validation_errors().
+// and every problem: malformed JSON (with protobuf's message), unknown or repeated keys, wrong
+// types, a role that is missing or unknown, non-finite numbers ("NaN", "Infinity"), every
+// validation_errors().
 NetSpec net_from_json(std::string_view json, const std::string& source);
 
 // File versions of the above; errors name the file. Missing or unreadable files throw

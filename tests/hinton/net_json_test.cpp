@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "hinton/core/validate.hpp"
+#include "hinton/io/json_keys.hpp"
 #include "hinton/io/net_proto.hpp"
 #include "hinton/io/network_error.hpp"
 #include "tests/hinton/random_net.hpp"
@@ -157,6 +158,8 @@ TEST_CASE("bad network files give errors naming the file and the element", "[hin
              Catch::Contains("unknown_id.json: synapse #1 (7 -> 1): source 7 is not a neuron id"));
   CHECK_THAT(load_error("no_role.json"),
              Catch::Contains("no_role.json: neuron #0 (id 0): role unspecified"));
+  CHECK_THAT(load_error("duplicate_key.json"),
+             Catch::Contains("duplicate_key.json: synapses[0]: duplicate key 'weight'"));
   CHECK_THAT(load_error("does_not_exist.json"),
              Catch::Contains("does_not_exist.json: network file not found"));
 }
@@ -190,4 +193,17 @@ TEST_CASE("other JSON mistakes are caught by the parser", "[hinton][json]") {
   CHECK_THAT(error(R"({"neurons": [{"role": "OUTPUT", "name": "y", "bias": 1e999}]})"),
              Catch::Contains("exceeds the range of double"));
   CHECK(error("{}") == "accepted");  // the empty network is valid
+}
+
+TEST_CASE("repeated JSON keys are found at any depth", "[hinton][json]") {
+  CHECK(hinton::duplicate_key_errors(R"({"a": {"b": [1, {"c": 1}]}, "d": "a"})").empty());
+  CHECK(hinton::duplicate_key_errors(R"({"a": 1, "a": 2})") ==
+        std::vector<std::string>{"top level: duplicate key 'a'"});
+  CHECK(hinton::duplicate_key_errors(R"({"n": [{}, {"id": 1, "x\"y": 2, "id": 3}]})") ==
+        std::vector<std::string>{"n[1]: duplicate key 'id'"});
+  // Keys inside string values and equal keys in sibling objects are not duplicates.
+  CHECK(hinton::duplicate_key_errors(R"({"s": "{\"k\": 1, \"k\": 2}", "m": [{"k": 1}, {"k": 2}]})")
+            .empty());
+  CHECK(hinton::duplicate_key_errors(R"({"metadata": {"seed": "1", "seed": "2"}})") ==
+        std::vector<std::string>{"metadata: duplicate key 'seed'"});
 }
