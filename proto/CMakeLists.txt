@@ -1,5 +1,5 @@
 # isee_proto: C++ code generated from the protocol schemas (the only schemas of the project).
-set(ISEE_PROTO_FILES network.proto sim.proto farm.proto)
+set(ISEE_PROTO_FILES network.proto sim.proto farm.proto run.proto)
 set(generated_srcs)
 set(generated_hdrs)
 foreach(proto ${ISEE_PROTO_FILES})

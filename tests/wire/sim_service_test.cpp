@@ -48,7 +48,7 @@ TEST_CASE("hello is answered with the robot description and versions", "[wire][s
   CHECK(w.max_commands() > 0);
 }
 
-TEST_CASE("another major version or protocol is refused, naming both; a corrected hello works", "[wire][sim]") {
+TEST_CASE("another major version or protocol is refused, naming both - a corrected hello works", "[wire][sim]") {
   SimService s(aibo(), 1);
   Conn c{s, "a"};
   auto bad = c.call(hello_request(2));
@@ -160,7 +160,8 @@ TEST_CASE("a batched step of many episodes equals the episodes run one by one, o
         for (int e = 0; e < n; ++e) {
           pb::Request r;
           add_step(r, static_cast<std::uint64_t>(e), k, pattern(n_motors, k, e));
-          const auto& o = c.call(r).results(0).observation();
+          const auto rep = c.call(r);
+          const auto& o = rep.results(0).observation();
           last[static_cast<std::size_t>(e)].assign(o.observables().begin(), o.observables().end());
         }
       }
@@ -231,7 +232,7 @@ TEST_CASE("a retransmitted step is answered again without stepping", "[wire][sim
   CHECK(s.stats().steps == 1);
 }
 
-TEST_CASE("an episode ends at max_steps with STEP_LIMIT; further steps are EPISODE_DONE", "[wire][sim]") {
+TEST_CASE("an episode ends at max_steps with STEP_LIMIT - further steps are EPISODE_DONE", "[wire][sim]") {
   SimService s(aibo(), 1);
   auto c = greeted(s);
   const auto z = zeros(s);
@@ -250,7 +251,7 @@ TEST_CASE("an episode ends at max_steps with STEP_LIMIT; further steps are EPISO
   CHECK(c.call(more).results(0).error().code() == pb::EPISODE_DONE);
 }
 
-TEST_CASE("close releases an episode; closing or stepping it again is UNKNOWN_EPISODE", "[wire][sim]") {
+TEST_CASE("close releases an episode - closing or stepping it again is UNKNOWN_EPISODE", "[wire][sim]") {
   SimService s(aibo(), 1);
   auto c = greeted(s);
   pb::Request reset;

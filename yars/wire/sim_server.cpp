@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <zmq.hpp>
+#include <zmq_addon.hpp>
 
 namespace yars::wire {
 

@@ -1,0 +1,54 @@
+#pragma once
+// InlineEvaluator: evaluates evosun tasks with hinton's closed loop on a SimPort in this process
+// (yars in process for `isee run --inline` and the tests). The farm evaluator (ZeroMQ) produces
+// the same results for the same tasks: both go through to_hinton_task and evaluation_record.
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "evosun/core/evaluator.hpp"
+#include "evosun/store/run_store.hpp"
+#include "hinton/eval/evaluate.hpp"
+
+namespace evosun {
+
+// Thrown by an evaluator whose evaluation was cancelled (a stop request): nothing is submitted.
+struct EvaluationCancelled : std::runtime_error {
+  EvaluationCancelled() : std::runtime_error("evaluation cancelled") {}
+};
+
+// The hinton task of an evosun task: its assembled network, the experiment's evaluation spec
+// with the task's trial seed.
+hinton::EvalTask to_hinton_task(const EvalTask& task, const hinton::EvalSpec& spec);
+
+// The fitness ENS3 sees (scaled by the trial count when trials are summed) and the row stored.
+EvalResult to_evosun_result(const EvalTask& task, const hinton::EvalResult& result, bool sum_trials,
+                            std::size_t trials);
+TaskRecord evaluation_record(const EvalTask& task, const hinton::EvalResult& result,
+                             const std::vector<Population>& populations, const std::string& worker);
+
+class InlineEvaluator final : public Evaluator {
+ public:
+  InlineEvaluator(hinton::SimPort& port, hinton::EvalSpec spec, bool sum_trials, std::size_t trials);
+
+  std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks) override;
+
+  // Rows for the run database of the last evaluate() call (needs the populations for names).
+  std::vector<TaskRecord> records(const std::vector<Population>& populations) const;
+
+  void set_spec(hinton::EvalSpec spec) { spec_ = std::move(spec); }
+  // Polled every tick; when it returns true, evaluate() throws EvaluationCancelled.
+  void set_cancel(std::function<bool()> cancelled) { cancelled_ = std::move(cancelled); }
+
+ private:
+  hinton::SimPort& port_;
+  hinton::EvalSpec spec_;
+  bool sum_trials_;
+  std::size_t trials_;
+  std::vector<EvalTask> last_tasks_;
+  std::vector<hinton::EvalResult> last_results_;
+  std::function<bool()> cancelled_;
+};
+
+}  // namespace evosun

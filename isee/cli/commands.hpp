@@ -1,0 +1,7 @@
+#pragma once
+#include "common/app.hpp"
+
+namespace isee::cli {
+void add_run_commands(Program& program);   // isee run, isee resume
+void add_stats_command(Program& program);  // isee stats
+}  // namespace isee::cli

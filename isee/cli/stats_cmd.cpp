@@ -1,0 +1,80 @@
+// `isee stats DIR [--json]`: per generation and population: size, best and mean fitness.
+// The "generations" key holds only deterministic values (equal for equal config and seed);
+// wall times live under "timing".
+#include <cstdio>
+
+#include "evosun/store/run_store.hpp"
+#include "isee/cli/commands.hpp"
+
+namespace isee::cli {
+namespace {
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+void add_stats_command(Program& program) {
+  auto dir = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto* cmd = program.add_command("stats", "Print the statistics of a run", [dir, json] {
+    auto store = evosun::RunStore::open(*dir);
+    const auto rows = store.generations();
+    if (*json) {
+      std::string out = "{\"run_id\": " + json_string(store.record().run_id) + ", \"seed\": " +
+                        std::to_string(store.record().seed) + ", \"generations\": [";
+      for (std::size_t g = 0; g < rows.size(); ++g) {
+        out += g ? ", " : "";
+        out += "{\"index\": " + std::to_string(rows[g].index) + ", \"populations\": [";
+        for (std::size_t p = 0; p < rows[g].populations.size(); ++p) {
+          const auto& r = rows[g].populations[p];
+          out += p ? ", " : "";
+          out += "{\"name\": " + json_string(r.name) + ", \"size\": " + std::to_string(r.size) + ", \"best\": " +
+                 num(r.best) + ", \"mean\": " + num(r.mean) + ", \"best_system\": " + num(r.best_system) +
+                 ", \"mean_system\": " + num(r.mean_system) + ", \"best_id\": " + std::to_string(r.best_id) +
+                 ", \"best_hidden\": " + std::to_string(r.best_hidden) + ", \"best_synapses\": " +
+                 std::to_string(r.best_synapses) + ", \"next_size\": " + std::to_string(r.next_size) + "}";
+        }
+        out += "]}";
+      }
+      out += "], \"timing\": [";
+      for (std::size_t g = 0; g < rows.size(); ++g) {
+        out += g ? ", " : "";
+        out += "{\"index\": " + std::to_string(rows[g].index) + ", \"wall_time_s\": " + num(rows[g].wall_time_s) +
+               ", \"evaluations\": " + std::to_string(rows[g].evaluations) + "}";
+      }
+      out += "]}\n";
+      std::fputs(out.c_str(), stdout);
+      return kExitOk;
+    }
+    std::printf("%-6s %-14s %6s %14s %14s %8s %8s\n", "gen", "population", "size", "best", "mean", "hidden", "synapses");
+    for (const auto& g : rows)
+      for (const auto& r : g.populations)
+        std::printf("%-6llu %-14s %6llu %14.6g %14.6g %8llu %8llu\n", static_cast<unsigned long long>(g.index),
+                    r.name.c_str(), static_cast<unsigned long long>(r.size), r.best, r.mean,
+                    static_cast<unsigned long long>(r.best_hidden), static_cast<unsigned long long>(r.best_synapses));
+    return kExitOk;
+  });
+  cmd->add_option("dir", *dir, "Run directory")->required();
+  cmd->add_flag("--json", *json, "Print JSON");
+}
+
+}  // namespace isee::cli

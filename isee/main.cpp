@@ -1,0 +1,11 @@
+// isee: the user's front door: run and resume experiments, read their statistics.
+// Exit codes: 0 done (budget reached or stopped cleanly), 1 bad input or failure, 2 bad command line.
+#include "common/app.hpp"
+#include "isee/cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  isee::Program program("isee", "Evolutionary robotics farm: run ENS3 experiments on the yars Aibo");
+  isee::cli::add_run_commands(program);
+  isee::cli::add_stats_command(program);
+  return program.run(argc, argv);
+}
