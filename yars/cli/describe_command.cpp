@@ -1,5 +1,6 @@
 #include "yars/cli/describe_command.hpp"
 
+#include <charconv>
 #include <cstdio>
 #include <memory>
 
@@ -30,10 +31,11 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
+// Shortest text that reads back as the same double.
 std::string number(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  return std::string(buf, end);
 }
 
 std::string fixed(double v, int width, int precision) {

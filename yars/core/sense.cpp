@@ -71,8 +71,10 @@ void sense(EpisodeState& s) {
   }
   for (int i = 0; i < m.n_dof(); ++i) {
     double v = to_normalised(m.dofs[i], q[i]);
-    // The noise stream advances the same way whatever sigma is, so sigma changes nothing else.
-    v += s.sensor_noise * s.noise_rng.normal();
+    // The stream advances the same way whatever sigma is; sigma 0 leaves the value untouched
+    // (adding 0 * noise could flip the sign of a zero and break bit-exact comparisons).
+    const double noise = s.noise_rng.normal();
+    if (s.sensor_noise > 0.0) v += s.sensor_noise * noise;
     o.sensors.push_back(std::clamp(v, -1.0, 1.0));
   }
   for (std::size_t c = 0; c < m.contact_sensors.size(); ++c)

@@ -6,7 +6,7 @@ control_period_s: 0.008          # 125 Hz, the Aibo's joint frame rate (thesis 2
 motors: [rf1, rf2, rf3, rh1, rh2, rh3, lh1, lh2, lh3, lf1, lf2, lf3]
 capsule_links: [rf_lower, rh_lower, lh_lower, lf_lower]   # Table 2.1: capped cylinders
 physics:
-  substeps: 2                    # 2 x 4 ms dWorldStep per tick (convergence: docs/robot.md)
+  substeps: 2                    # 2 x 4 ms dWorldStep per tick (convergence and speed: docs/robot.md)
   gravity: -9.81
   erp: 0.2
   cfm: 1.0e-5

@@ -1,0 +1,2 @@
+urdf: ok_minimal.urdf
+motors: [hinge, elbow]

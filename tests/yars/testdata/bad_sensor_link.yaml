@@ -1,0 +1,4 @@
+urdf: ok_minimal.urdf
+contact:
+  sensors:
+    - {name: foot, link: toe}

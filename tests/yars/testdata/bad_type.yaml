@@ -1,0 +1,3 @@
+urdf: ok_minimal.urdf
+physics:
+  substeps: many

@@ -1,0 +1,3 @@
+urdf: ok_minimal.urdf
+servo:
+  kq: 3

@@ -1,0 +1,2 @@
+robot: lost
+urdf: does_not_exist.urdf
