@@ -120,7 +120,7 @@ double run_raw_ode(const RobotModel& m, std::uint32_t ticks, int substeps) {
     dBodySetPosition(b, p[0], p[1], p[2] + lift);
   }
 
-  std::vector<double> target(m.dofs.size(), 0.0), rate(m.dofs.size(), 0.0);
+  std::vector<double> target(m.dofs.size(), 0.0), rate(m.dofs.size(), 0.0), q(m.dofs.size(), 0.0);
   const double gain = m.servo.kp / m.servo.kd;
   dContactGeom found[64];
   for (std::uint32_t tick = 0; tick < ticks; ++tick) {
@@ -131,13 +131,22 @@ double run_raw_ode(const RobotModel& m, std::uint32_t ticks, int substeps) {
       target[i] = t;
     }
     for (int s = 0; s < substeps; ++s) {
+      for (std::size_t ji = 0; ji < m.joints.size(); ++ji) {
+        const Joint& j = m.joints[ji];
+        if (j.type == JointType::Hinge) {
+          q[j.dof[0]] = dJointGetHingeAngle(r.joints[ji]);
+        } else {
+          dReal a1 = 0, a2 = 0;
+          dJointGetUniversalAngles(r.joints[ji], &a1, &a2);
+          q[j.dof[0]] = a1;
+          q[j.dof[1]] = a2;
+        }
+      }
       for (int i = 0; i < m.n_dof(); ++i) {
         const Dof& d = m.dofs[i];
         dJointID joint = r.joints[d.joint];
         const bool hinge = m.joints[d.joint].type == JointType::Hinge;
-        const double q = hinge ? dJointGetHingeAngle(joint)
-                         : d.axis == 0 ? dJointGetUniversalAngle1(joint) : dJointGetUniversalAngle2(joint);
-        const double v = std::clamp(rate[i] + gain * (target[i] - q), -d.max_speed, d.max_speed);
+        const double v = std::clamp(rate[i] + gain * (target[i] - q[i]), -d.max_speed, d.max_speed);
         if (hinge) dJointSetHingeParam(joint, dParamVel, v);
         else dJointSetUniversalParam(joint, dParamVel + (d.axis == 0 ? 0 : dParamGroup2), v);
       }

@@ -28,13 +28,29 @@ double dof_rate(const EpisodeState& s, int dof) {
   return d.axis == 0 ? dJointGetUniversalAngle1Rate(joint) : dJointGetUniversalAngle2Rate(joint);
 }
 
+void read_angles(const EpisodeState& s, std::vector<double>& q) {
+  const RobotModel& m = *s.model;
+  q.resize(m.dofs.size());
+  for (std::size_t ji = 0; ji < m.joints.size(); ++ji) {
+    const Joint& j = m.joints[ji];
+    if (j.type == JointType::Hinge) {
+      q[j.dof[0]] = dJointGetHingeAngle(s.joints[ji]);
+    } else {  // both angles from one relative-rotation computation
+      dReal a1 = 0, a2 = 0;
+      dJointGetUniversalAngles(s.joints[ji], &a1, &a2);
+      q[j.dof[0]] = a1;
+      q[j.dof[1]] = a2;
+    }
+  }
+}
+
 void actuate(EpisodeState& s) {
   const RobotModel& m = *s.model;
   const double gain = m.servo.kp / m.servo.kd;  // 1/s
+  read_angles(s, s.q);
   for (int i = 0; i < m.n_dof(); ++i) {
     const Dof& d = m.dofs[i];
-    const double v =
-        std::clamp(s.target_rate[i] + gain * (s.target[i] - dof_angle(s, i)), -d.max_speed, d.max_speed);
+    const double v = std::clamp(s.target_rate[i] + gain * (s.target[i] - s.q[i]), -d.max_speed, d.max_speed);
     const int group = d.axis == 0 ? 0 : dParamGroup2;
     dJointID joint = s.joints[d.joint];
     if (m.joints[d.joint].type == JointType::Hinge) {

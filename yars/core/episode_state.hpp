@@ -45,6 +45,7 @@ struct EpisodeState {
   std::vector<double> target_rate;   // per DOF, change of the target over the last tick / period (rad/s)
   std::vector<double> paw_force;     // per contact sensor, N, mean over the last tick's substeps
   std::vector<double> joint_torque;  // per DOF, N m, mean over the last tick's substeps
+  std::vector<double> q, qd;         // per DOF, scratch: joint angles (rad) and rates (rad/s)
   isee::Rng noise_rng;
   Observation obs;
 };
@@ -57,6 +58,7 @@ void accumulate_feedback(EpisodeState& s);           // paw forces and joint tor
 void sense(EpisodeState& s);  // fills s.obs (sensors, observables, status)
 
 double dof_angle(const EpisodeState& s, int dof);  // rad, sign of RobotModel::Joint::axis
+void read_angles(const EpisodeState& s, std::vector<double>& q);  // all DOFs at once (rad)
 double dof_rate(const EpisodeState& s, int dof);   // rad/s
 
 }  // namespace yars

@@ -64,11 +64,11 @@ void sense(EpisodeState& s) {
   o.sensors.clear();
   o.observables.clear();
 
-  std::vector<double> q(m.dofs.size()), qd(m.dofs.size());
-  for (int i = 0; i < m.n_dof(); ++i) {
-    q[i] = dof_angle(s, i);
-    qd[i] = dof_rate(s, i);
-  }
+  std::vector<double>& q = s.q;
+  std::vector<double>& qd = s.qd;
+  read_angles(s, q);
+  qd.resize(m.dofs.size());
+  for (int i = 0; i < m.n_dof(); ++i) qd[i] = dof_rate(s, i);
   for (int i = 0; i < m.n_dof(); ++i) {
     double v = to_normalised(m.dofs[i], q[i]);
     // The stream advances the same way whatever sigma is; sigma 0 leaves the value untouched
