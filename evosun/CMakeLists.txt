@@ -20,3 +20,4 @@ target_link_libraries(evosun_core PUBLIC isee_rng)
 if(TARGET hinton_core)
   target_link_libraries(evosun_core PUBLIC hinton_core)
 endif()
+

@@ -18,12 +18,8 @@ add_library(yars_cli STATIC cli/describe_command.cpp cli/episode_command.cpp cli
 target_include_directories(yars_cli PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(yars_cli PUBLIC yars_load yars_core isee_common)
 
-add_executable(yars main.cpp)
-target_link_libraries(yars PRIVATE yars_cli)
-if(TARGET yars_wire)
-  target_link_libraries(yars PRIVATE yars_wire)
-endif()
+# The isee.sim service (yars serve) and its client library.
+add_subdirectory(wire)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/wire/CMakeLists.txt)
-  add_subdirectory(wire)
-endif()
+add_executable(yars main.cpp)
+target_link_libraries(yars PRIVATE yars_cli yars_wire)

@@ -28,18 +28,34 @@ EvalResult to_evosun_result(const EvalTask& task, const hinton::EvalResult& resu
 TaskRecord evaluation_record(const EvalTask& task, const hinton::EvalResult& result,
                              const std::vector<Population>& populations, const std::string& worker);
 
-class InlineEvaluator final : public Evaluator {
+// An Evaluator a run can record: what each task produced, what happened on the way (workers
+// joining, tasks reissued), and a way to cancel an evaluation in progress.
+struct RunEvent {
+  std::string kind;  // worker_join, worker_dead, task_reissued, duplicate_result, ...
+  std::string text;
+};
+
+class RunEvaluator : public Evaluator {
+ public:
+  // Rows for the run database of the last evaluate() call (needs the populations for names).
+  virtual std::vector<TaskRecord> records(const std::vector<Population>& populations) const = 0;
+  // Events since the last call.
+  virtual std::vector<RunEvent> drain_events() { return {}; }
+  // Polled during evaluate(); when it returns true, evaluate() throws EvaluationCancelled.
+  void set_cancel(std::function<bool()> cancelled) { cancelled_ = std::move(cancelled); }
+
+ protected:
+  std::function<bool()> cancelled_;
+};
+
+class InlineEvaluator final : public RunEvaluator {
  public:
   InlineEvaluator(hinton::SimPort& port, hinton::EvalSpec spec, bool sum_trials, std::size_t trials);
 
   std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks) override;
-
-  // Rows for the run database of the last evaluate() call (needs the populations for names).
-  std::vector<TaskRecord> records(const std::vector<Population>& populations) const;
+  std::vector<TaskRecord> records(const std::vector<Population>& populations) const override;
 
   void set_spec(hinton::EvalSpec spec) { spec_ = std::move(spec); }
-  // Polled every tick; when it returns true, evaluate() throws EvaluationCancelled.
-  void set_cancel(std::function<bool()> cancelled) { cancelled_ = std::move(cancelled); }
 
  private:
   hinton::SimPort& port_;
@@ -48,7 +64,6 @@ class InlineEvaluator final : public Evaluator {
   std::size_t trials_;
   std::vector<EvalTask> last_tasks_;
   std::vector<hinton::EvalResult> last_results_;
-  std::function<bool()> cancelled_;
 };
 
 }  // namespace evosun

@@ -7,7 +7,7 @@ bool budget_reached(const Budget& b, std::uint64_t generations, std::uint64_t ev
          (b.time_s && time_s >= *b.time_s);
 }
 
-RunEnd run_generations(Evolution& evo, InlineEvaluator& evaluator, RunStore& store, const Budget& budget,
+RunEnd run_generations(Evolution& evo, RunEvaluator& evaluator, RunStore& store, const Budget& budget,
                        const RunHooks& hooks) {
   const double start = hooks.clock();
   std::uint64_t evaluations = store.evaluations_done();
@@ -20,8 +20,10 @@ RunEnd run_generations(Evolution& evo, InlineEvaluator& evaluator, RunStore& sto
     try {
       results = evaluator.evaluate(tasks);
     } catch (const EvaluationCancelled&) {
+      for (const auto& e : evaluator.drain_events()) store.add_event(evo.generation(), e.kind, e.text);
       return RunEnd::Stopped;
     }
+    for (const auto& e : evaluator.drain_events()) store.add_event(evo.generation(), e.kind, e.text);
     for (const auto& r : results) evo.submit(r);
     const auto records = evaluator.records(evo.state().populations);
     const GenerationStats stats = evo.advance();

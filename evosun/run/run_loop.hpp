@@ -31,7 +31,7 @@ struct RunHooks {
 bool budget_reached(const Budget& budget, std::uint64_t generations_done, std::uint64_t evaluations_done,
                     double session_time_s);
 
-RunEnd run_generations(Evolution& evolution, InlineEvaluator& evaluator, RunStore& store, const Budget& budget,
+RunEnd run_generations(Evolution& evolution, RunEvaluator& evaluator, RunStore& store, const Budget& budget,
                        const RunHooks& hooks);
 
 }  // namespace evosun

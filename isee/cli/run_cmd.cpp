@@ -1,16 +1,22 @@
-// `isee run CONFIG --run-dir DIR [--seed S] [--generations G] [--workers N]` and `isee resume DIR`.
+// `isee run CONFIG --run-dir DIR [--seed S] [--generations G] [--workers N] [--inline]` and
+// `isee resume DIR [--generations G] [--inline]`.
+// By default the farm runs as separate processes on this machine: evosun, and per worker a yars
+// simulator and a hinton worker, supervised until the run ends. --inline evaluates in this
+// process instead (same results, handy for debugging).
 #include <spdlog/spdlog.h>
+#include <stdlib.h>
 
 #include <atomic>
-#include <chrono>
 #include <csignal>
-#include <fstream>
+#include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "common/paths.hpp"
-#include "evosun/run/run_loop.hpp"
+#include "evosun/run/session.hpp"
 #include "hinton/sim/local_sim_port.hpp"
 #include "isee/cli/commands.hpp"
+#include "isee/launch/supervisor.hpp"
 #include "yars/load/robot_loader.hpp"
 
 namespace isee::cli {
@@ -20,132 +26,135 @@ std::atomic<int> g_interrupts{0};
 extern "C" void on_interrupt(int) { g_interrupts.fetch_add(1); }
 
 struct RunArgs {
-  std::string config;
-  std::string run_dir;
-  std::optional<std::uint64_t> seed;
-  std::optional<std::uint64_t> generations;
-  std::optional<unsigned> workers;
-  std::string command_line;
+  evosun::NewRunArgs run;
+  bool inline_eval = false;
+  unsigned capacity = 64;
 };
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-std::string progress_line(const evosun::RunProgress& p) {
-  std::ostringstream line;
-  line.precision(4);
-  line << "gen " << p.stats.generation << " | " << static_cast<long>(p.evaluations_per_s) << " eval/s | "
-       << p.evaluations_total << " evals";
-  for (const auto& pop : p.stats.populations)
-    line << " | " << pop.name << " n=" << pop.size << " best " << pop.best.fitness.value_or(0) << " mean "
-         << pop.mean_fitness;
-  return line.str();
-}
-
-// Runs (or continues) the run in `store` until its budget or Ctrl-C.
-int drive(evosun::RunStore& store, const std::string& dir, const evosun::Experiment& experiment,
-          evosun::Evolution& evolution) {
-  const auto& rec = store.record();
-  const unsigned threads = std::max(1u, rec.workers);
-  auto model = yars::load_robot(experiment.robot);
-  hinton::LocalSimPort port(model, threads);
-  if (port.layout().robot != experiment.robot && experiment.robot.find('/') == std::string::npos)
-    spdlog::warn("experiment robot '{}' loaded as '{}'", experiment.robot, port.layout().robot);
-  evosun::InlineEvaluator evaluator(port, experiment.evaluation, experiment.sum_trials, experiment.evolution.trials);
-  evaluator.set_cancel([] { return g_interrupts.load() > 0; });
-  evosun::Budget budget{rec.generations, rec.evaluations, rec.time_s};
-
+int run_inline(evosun::Session& session) {
+  const unsigned threads = std::max(1u, session.store.record().workers);
+  hinton::LocalSimPort port(yars::load_robot(session.experiment.robot), threads);
+  evosun::InlineEvaluator evaluator(port, session.experiment.evaluation, session.experiment.sum_trials,
+                                    session.experiment.evolution.trials);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
-  spdlog::info("run {}: robot {}, {} population(s), {} evaluation thread(s), generation {}{}", rec.run_id,
-               experiment.robot, evolution.state().populations.size(), threads, evolution.generation(),
-               rec.generations ? ", until generation " + std::to_string(*rec.generations) : ", until stopped");
-  store.add_event(evolution.generation(), "session_start", "threads=" + std::to_string(threads));
-  evosun::RunHooks hooks;
-  hooks.clock = now_s;
-  hooks.stop_requested = [] { return g_interrupts.load() > 0; };
-  hooks.on_generation = [](const evosun::RunProgress& p) { spdlog::info("{}", progress_line(p)); };
-  const auto end = evosun::run_generations(evolution, evaluator, store, budget, hooks);
-  store.add_event(evolution.generation(), end == evosun::RunEnd::Budget ? "budget_reached" : "stopped", "");
-  if (end == evosun::RunEnd::Stopped)
-    spdlog::info("stopped at generation {}; continue with: isee resume {}", evolution.generation(), dir);
-  else
-    spdlog::info("budget reached after generation {}", evolution.generation());
-  return kExitOk;
+  return evosun::drive_session(session, evaluator, g_interrupts, std::to_string(threads) + " thread(s) in process");
 }
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+// Starts evosun with `evosun_args`, then per worker a yars and a hinton worker; supervises them
+// until evosun exits. Returns evosun's exit code.
+int run_farm(std::vector<std::string> evosun_args, const std::string& robot, unsigned workers, unsigned capacity,
+             const std::string& run_id, const std::string& log_level) {
+  char tmpl[] = "/tmp/isee-XXXXXX";
+  if (::mkdtemp(tmpl) == nullptr) throw std::runtime_error("cannot create a socket directory in /tmp");
+  const std::filesystem::path sockets(tmpl);
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  int code = kExitFailure;
+  {
+    launch::Supervisor sup;
+    evosun_args.insert(evosun_args.begin(), sibling_executable("evosun").string());
+    for (const auto& a : {"--bind", "tcp://127.0.0.1:*", "--log-level"}) evosun_args.emplace_back(a);
+    evosun_args.push_back(log_level);
+    const auto server = sup.start({"evosun", evosun_args, true, false}, std::chrono::seconds(60)).endpoint;
+    for (unsigned i = 0; i < workers; ++i) {
+      const std::string sim = "ipc://" + (sockets / ("yars-" + std::to_string(i))).string();
+      sup.start({"yars-" + std::to_string(i),
+                 {sibling_executable("yars").string(), "serve", "--bind", sim, "--robot", robot, "--log-level", "warn"},
+                 true, true});
+      sup.start({"hinton-" + std::to_string(i),
+                 {sibling_executable("hinton").string(), "worker", "--server", server, "--sim", sim, "--id",
+                  run_id + "/w" + std::to_string(i), "--capacity", std::to_string(capacity), "--log-level",
+                  log_level == "info" ? "warn" : log_level},
+                 false, true});
+    }
+    spdlog::info("farm up: evosun at {}, {} worker(s) with their simulators", server, workers);
+    bool stopping = false;
+    for (;;) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (g_interrupts.load() > 0 && !stopping) {
+        stopping = true;
+        spdlog::info("stopping: evosun finishes at the last checkpoint");
+        sup.signal("evosun", SIGINT);
+      }
+      bool evosun_done = false;
+      for (auto& [name, status] : sup.poll())
+        if (name == "evosun") {
+          code = launch::exit_code(status);
+          evosun_done = true;
+        }
+      if (evosun_done) break;
+    }
+    sup.stop_all();
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(sockets, ec);
+  return code;
+}
+
+std::string current_log_level() {
+  const auto l = spdlog::get_level();
+  return std::string(spdlog::level::to_string_view(l).data(), spdlog::level::to_string_view(l).size());
 }
 
 }  // namespace
 
 void add_run_commands(Program& program) {
-  auto run = std::make_shared<RunArgs>();
-  auto* cmd = program.add_command("run", "Start a new evolution run of an experiment", [run] {
-    const auto path = resolve_data_file(run->config);
-    auto experiment = evosun::load_experiment(path);
-    evosun::RunRecord rec;
-    rec.experiment_path = path.string();
-    rec.experiment_yaml = read_text(path);
-    rec.seed = run->seed.value_or(experiment.seed);
-    rec.workers = run->workers.value_or(experiment.workers);
-    rec.generations = run->generations ? run->generations : experiment.budget.generations;
-    rec.evaluations = experiment.budget.evaluations;
-    rec.time_s = experiment.budget.time_s;
-    rec.run_id = std::filesystem::path(run->run_dir).filename().string() + "-seed" + std::to_string(rec.seed);
-    rec.command_line = run->command_line;
-    auto store = evosun::RunStore::create(run->run_dir, rec);
-    evosun::Evolution evolution(experiment.evolution, rec.seed);
-    store.save_initial(evolution.state());
-    store.add_config_change(0, "start: " + rec.experiment_path);
-    return drive(store, run->run_dir, experiment, evolution);
-  });
-  cmd->add_option("config", run->config, "Experiment file (YAML), e.g. experiments/demo.yaml")->required();
-  cmd->add_option("--run-dir", run->run_dir, "Directory for the run (holds run.db)")->required();
-  cmd->add_option("--seed", run->seed, "Run seed (default: the experiment's)");
-  cmd->add_option("--generations", run->generations, "Stop after this many generations (default: the experiment's budget)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--workers", run->workers, "Evaluation workers (default: the experiment's)")->check(CLI::Range(1u, 1024u));
-  cmd->parse_complete_callback([run, cmd] {
+  auto a = std::make_shared<RunArgs>();
+  auto* cmd = program.add_command("run", "Start a new evolution run of an experiment", [a] {
     std::ostringstream line;
-    line << "isee run " << run->config << " --run-dir " << run->run_dir;
-    if (run->seed) line << " --seed " << *run->seed;
-    if (run->generations) line << " --generations " << *run->generations;
-    if (run->workers) line << " --workers " << *run->workers;
-    run->command_line = line.str();
-    (void)cmd;
+    line << "isee run " << a->run.config << " --run-dir " << a->run.run_dir;
+    if (a->run.seed) line << " --seed " << *a->run.seed;
+    if (a->run.generations) line << " --generations " << *a->run.generations;
+    if (a->run.workers) line << " --workers " << *a->run.workers;
+    if (a->inline_eval) line << " --inline";
+    a->run.command_line = line.str();
+    if (a->inline_eval) {
+      auto session = evosun::start_session(a->run);
+      return run_inline(session);
+    }
+    // Validate here too, so a bad file is reported once, before any process starts.
+    const auto experiment = evosun::load_experiment(resolve_data_file(a->run.config));
+    const unsigned workers = a->run.workers.value_or(experiment.workers);
+    std::vector<std::string> args{"--config", resolve_data_file(a->run.config).string(), "--run-dir", a->run.run_dir,
+                                  "--workers", std::to_string(workers)};
+    if (a->run.seed) args.insert(args.end(), {"--seed", std::to_string(*a->run.seed)});
+    if (a->run.generations) args.insert(args.end(), {"--generations", std::to_string(*a->run.generations)});
+    const std::string run_id = std::filesystem::path(a->run.run_dir).filename().string();
+    return run_farm(args, experiment.robot, workers, a->capacity, run_id, current_log_level());
   });
+  cmd->add_option("config", a->run.config, "Experiment file (YAML), e.g. experiments/demo.yaml")->required();
+  cmd->add_option("--run-dir", a->run.run_dir, "Directory for the run (holds run.db)")->required();
+  cmd->add_option("--seed", a->run.seed, "Run seed (default: the experiment's)");
+  cmd->add_option("--generations", a->run.generations, "Generation budget (default: the experiment's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--workers", a->run.workers, "Workers (default: the experiment's)")->check(CLI::Range(1u, 1024u));
+  cmd->add_option("--capacity", a->capacity, "Tasks per worker at once")->check(CLI::Range(1u, 4096u))->capture_default_str();
+  cmd->add_flag("--inline", a->inline_eval, "Evaluate in this process (threads) instead of a farm of processes");
 
   auto dir = std::make_shared<std::string>();
-  auto extra_generations = std::make_shared<std::optional<std::uint64_t>>();
-  auto* res = program.add_command("resume", "Continue a stopped or killed run with its recorded settings", [dir, extra_generations] {
-    auto store = evosun::RunStore::open(*dir);
-    auto rec = store.record();
-    if (*extra_generations) {
-      rec.generations = **extra_generations;
-      store.update_budget(rec);
-      store.add_config_change(0, "resume --generations " + std::to_string(**extra_generations));
+  auto gens = std::make_shared<std::optional<std::uint64_t>>();
+  auto inline_resume = std::make_shared<bool>(false);
+  auto* res = program.add_command("resume", "Continue a stopped or killed run with its recorded settings",
+                                  [dir, gens, inline_resume, a] {
+    if (*inline_resume) {
+      auto session = evosun::resume_session(*dir, *gens);
+      return run_inline(session);
     }
-    auto experiment = evosun::parse_experiment(rec.experiment_yaml, rec.experiment_path + " (recorded)",
-                                               std::filesystem::path(rec.experiment_path).parent_path(), false);
-    auto state = store.load_checkpoint();
-    if (!state) throw InputError("run in '" + *dir + "' has no checkpoint");
-    evosun::Evolution evolution(std::move(*state));
-    const evosun::Budget budget{rec.generations, rec.evaluations, rec.time_s};
-    if (budget_reached(budget, evolution.generation(), store.evaluations_done(), 0.0)) {
-      spdlog::info("run in '{}' is finished (generation {})", *dir, evolution.generation());
+    auto session = evosun::resume_session(*dir, *gens);  // validates the run and reads its settings
+    if (session.finished) {
+      spdlog::info("the run in '{}' is finished (generation {})", *dir, session.evolution->generation());
       return kExitOk;
     }
-    return drive(store, *dir, experiment, evolution);
+    const unsigned workers = std::max(1u, session.store.record().workers);
+    const std::string robot = session.experiment.robot;
+    std::vector<std::string> args{"--resume", *dir};
+    const std::string run_id = std::filesystem::path(*dir).filename().string();
+    return run_farm(args, robot, workers, a->capacity, run_id, current_log_level());
   });
   res->add_option("dir", *dir, "Run directory")->required();
-  res->add_option("--generations", *extra_generations, "New generation budget (recorded in the run)")
-      ->check(CLI::PositiveNumber);
+  res->add_option("--generations", *gens, "New generation budget (recorded in the run)")->check(CLI::PositiveNumber);
+  res->add_flag("--inline", *inline_resume, "Evaluate in this process instead of a farm of processes");
 }
 
 }  // namespace isee::cli

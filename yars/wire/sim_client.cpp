@@ -7,6 +7,20 @@
 #include "yars/wire/codec.hpp"
 
 namespace yars::wire {
+namespace {
+
+// zmq::poll that treats a signal (EINTR) as "nothing yet": callers check their own stop flags.
+int poll_in(zmq::socket_t& s, std::chrono::milliseconds timeout) {
+  zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
+  try {
+    return zmq::poll(&item, 1, timeout);
+  } catch (const zmq::error_t& e) {
+    if (e.num() == EINTR) return 0;
+    throw;
+  }
+}
+
+}  // namespace
 
 struct SimClient::Socket {
   zmq::context_t context{1};
@@ -38,9 +52,10 @@ SimClient::~SimClient() = default;
 std::string SimClient::call_raw(const std::string& payload) {
   auto& s = socket_->dealer;
   s.send(zmq::buffer(payload), zmq::send_flags::none);
-  zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
-  if (zmq::poll(&item, 1, timeout_) == 0)
-    throw SimClientError(fmt::format("no reply from the simulator within {} ms", timeout_.count()));
+  const auto deadline = std::chrono::steady_clock::now() + timeout_;
+  while (poll_in(s, std::chrono::milliseconds(50)) == 0)
+    if (std::chrono::steady_clock::now() > deadline)
+      throw SimClientError(fmt::format("no reply from the simulator within {} ms", timeout_.count()));
   zmq::message_t msg;
   (void)s.recv(msg, zmq::recv_flags::none);
   return msg.to_string();
@@ -54,9 +69,9 @@ isee::sim::v1::Reply SimClient::call(isee::sim::v1::Request& request) {
   const auto deadline = std::chrono::steady_clock::now() + timeout_;
   for (;;) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
-    if (left.count() <= 0 || zmq::poll(&item, 1, left) == 0)
+    if (left.count() <= 0)
       throw SimClientError(fmt::format("no reply from the simulator within {} ms", timeout_.count()));
+    if (poll_in(s, std::min(left, std::chrono::milliseconds(50))) == 0) continue;
     zmq::message_t msg;
     (void)s.recv(msg, zmq::recv_flags::none);
     isee::sim::v1::Reply reply;

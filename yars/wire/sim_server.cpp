@@ -35,7 +35,12 @@ void SimServer::run() {
   auto last_reap = std::chrono::steady_clock::now();
   while (!stop_.load()) {
     zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
-    zmq::poll(&item, 1, std::chrono::milliseconds(100));
+    try {
+      zmq::poll(&item, 1, std::chrono::milliseconds(100));
+    } catch (const zmq::error_t& e) {
+      if (e.num() == EINTR) continue;  // a signal: the loop condition sees stop_
+      throw;
+    }
     batch.clear();
     envelopes.clear();
     // Drain everything that is waiting: requests of all clients are executed together.

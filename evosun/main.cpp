@@ -1,0 +1,61 @@
+// evosun: the evolution server. Holds the populations of a run (ENS3), hands evaluation tasks to
+// hinton workers over isee.farm, checkpoints every generation into DIR/run.db.
+//   evosun --config FILE --run-dir DIR --bind ENDPOINT [--seed S] [--generations G]
+//   evosun --resume DIR --bind ENDPOINT [--generations G]
+// The bound endpoint is printed on stdout as "endpoint <ep>" (tcp://host:* picks a free port).
+// Exit codes: 0 budget reached or stopped (SIGINT/SIGTERM), 1 bad input or failure, 2 bad usage.
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include "common/app.hpp"
+#include "evosun/run/session.hpp"
+#include "evosun/wire/farm_evaluator.hpp"
+
+namespace {
+std::atomic<int> g_interrupts{0};
+extern "C" void on_signal(int) { g_interrupts.fetch_add(1); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  isee::Program program("evosun", "evosun: ENS3 evolution server of the isee farm");
+  auto& app = program.app();
+  evosun::NewRunArgs args;
+  std::string resume;
+  evosun::FarmOptions farm;
+  unsigned heartbeat_ms = 1000;
+  double lease_s = 600;
+  app.add_option("--config", args.config, "Experiment file (YAML) of a new run");
+  app.add_option("--run-dir", args.run_dir, "Directory of the new run");
+  app.add_option("--resume", resume, "Continue the run in this directory")->excludes("--config");
+  app.add_option("--seed", args.seed, "Run seed (default: the experiment's)");
+  app.add_option("--generations", args.generations, "Generation budget")->check(CLI::PositiveNumber);
+  app.add_option("--workers", args.workers, "Worker count recorded for the run")->check(CLI::Range(1u, 1024u));
+  app.add_option("--bind", farm.bind, "Endpoint for workers: tcp://HOST:PORT, tcp://HOST:*, ipc://PATH")
+      ->capture_default_str();
+  app.add_option("--heartbeat-ms", heartbeat_ms, "Heartbeat interval")->check(CLI::Range(10u, 60000u))->capture_default_str();
+  app.add_option("--liveness", farm.liveness, "Missed heartbeats before a worker is dead")
+      ->check(CLI::Range(2u, 100u))
+      ->capture_default_str();
+  app.add_option("--lease-s", lease_s, "Seconds before a leased task is reissued")->check(CLI::Range(1.0, 1e6))->capture_default_str();
+  program.set_default_action([&] {
+    if (resume.empty() && (args.config.empty() || args.run_dir.empty()))
+      throw isee::InputError("give --config FILE --run-dir DIR for a new run, or --resume DIR");
+    args.command_line = "evosun --config " + args.config + " --run-dir " + args.run_dir;
+    auto session = resume.empty() ? evosun::start_session(args) : evosun::resume_session(resume, args.generations);
+    farm.heartbeat = std::chrono::milliseconds(heartbeat_ms);
+    farm.lease = std::chrono::milliseconds(static_cast<long long>(lease_s * 1000));
+    farm.run_id = session.store.record().run_id;
+    farm.robot = session.experiment.robot;
+    evosun::FarmEvaluator evaluator(farm, session.experiment.evaluation, session.experiment.sum_trials,
+                                    session.experiment.evolution.trials);
+    std::printf("endpoint %s\n", evaluator.endpoint().c_str());
+    std::fflush(stdout);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    return evosun::drive_session(session, evaluator, g_interrupts, "workers at " + evaluator.endpoint());
+  });
+  return program.run(argc, argv);
+}

@@ -1,0 +1,357 @@
+#include "evosun/wire/farm_evaluator.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <deque>
+#include <map>
+#include <set>
+#include <unordered_map>
+#include <zmq.hpp>
+#include <zmq_addon.hpp>
+
+#include "hinton/wire/eval_codec.hpp"
+
+namespace evosun {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fpb = isee::farm::v1;
+
+enum class Slot : std::uint8_t { Pending, Leased, Done };
+
+struct Entry {
+  Slot slot = Slot::Pending;
+  std::uint32_t attempt = 0;      // attempts issued so far
+  std::uint32_t failures = 0;     // ERROR results
+  std::string worker;             // lease holder
+  Clock::time_point deadline;
+  hinton::EvalResult result;
+  std::string result_worker;
+};
+
+struct Worker {
+  std::string routing;
+  unsigned capacity = 1;
+  std::set<std::size_t> leased;   // entry indices
+  Clock::time_point last_heard, last_sent;
+  std::uint64_t results = 0;
+};
+
+}  // namespace
+
+struct FarmEvaluator::Impl {
+  FarmOptions options;
+  hinton::EvalSpec spec;
+  bool sum_trials;
+  std::size_t trials;
+  zmq::context_t context{1};
+  zmq::socket_t router{context, zmq::socket_type::router};
+  std::string endpoint;
+  std::map<std::string, Worker> workers;                 // by worker id
+  std::unordered_map<std::string, std::string> by_routing;  // routing id -> worker id
+  std::vector<EvalTask> tasks;
+  std::vector<fpb::Task> wire_tasks;                     // encoded once per generation
+  std::vector<Entry> entries;
+  std::unordered_map<std::uint64_t, std::size_t> by_task;
+  std::deque<std::size_t> pending;
+  std::size_t done = 0;
+  std::vector<RunEvent> events;
+  FarmCounters counters;
+  std::function<bool()>* cancelled = nullptr;
+
+  void event(std::string kind, std::string text) {
+    spdlog::debug("{}: {}", kind, text);
+    events.push_back(RunEvent{std::move(kind), std::move(text)});
+  }
+
+  bool send_to(Worker& w, const fpb::ServerMessage& m) {
+    try {
+      router.send(zmq::buffer(w.routing), zmq::send_flags::sndmore);
+      router.send(zmq::buffer(m.SerializeAsString()), zmq::send_flags::dontwait);
+      w.last_sent = Clock::now();
+      return true;
+    } catch (const zmq::error_t& e) {  // EHOSTUNREACH: the connection is gone
+      return false;
+    }
+  }
+
+  void send_error(const std::string& routing, fpb::ErrorCode code, const std::string& text) {
+    fpb::ServerMessage m;
+    m.mutable_error()->set_code(code);
+    m.mutable_error()->set_text(text);
+    try {
+      router.send(zmq::buffer(routing), zmq::send_flags::sndmore);
+      router.send(zmq::buffer(m.SerializeAsString()), zmq::send_flags::dontwait);
+    } catch (const zmq::error_t&) {
+    }
+  }
+
+  void requeue(std::size_t i, const std::string& why) {
+    Entry& e = entries[i];
+    if (e.slot != Slot::Leased) return;
+    e.slot = Slot::Pending;
+    pending.push_front(i);
+    ++counters.reissued;
+    event("task_reissued", "task " + std::to_string(tasks[i].id) + " (attempt " + std::to_string(e.attempt) + ") " + why);
+  }
+
+  void drop_worker(const std::string& id, const std::string& why) {
+    auto it = workers.find(id);
+    if (it == workers.end()) return;
+    for (auto i : it->second.leased) requeue(i, "of worker " + id + " (" + why + ")");
+    by_routing.erase(it->second.routing);
+    workers.erase(it);
+    event("worker_left", id + ": " + why);
+  }
+
+  void on_hello(const std::string& routing, const fpb::Hello& h) {
+    if (h.protocol() != hinton::wire::kFarmProtocol || h.major() != hinton::wire::kFarmMajor)
+      return send_error(routing, fpb::VERSION_MISMATCH,
+                        "protocol " + h.protocol() + " " + std::to_string(h.major()) + "." + std::to_string(h.minor()) +
+                            " is not supported; this server speaks isee.farm 1.0");
+    if (h.worker_id().empty()) return send_error(routing, fpb::BAD_REQUEST, "hello.worker_id is empty");
+    if (h.capacity() == 0) return send_error(routing, fpb::BAD_REQUEST, "hello.capacity must be at least 1");
+    if (h.robot() != options.robot)
+      return send_error(routing, fpb::BAD_REQUEST,
+                        "worker drives robot '" + h.robot() + "', this run needs '" + options.robot + "'");
+    auto [it, fresh] = workers.try_emplace(h.worker_id());
+    Worker& w = it->second;
+    if (!fresh && w.routing != routing) {  // reconnected: it dropped what it had queued
+      by_routing.erase(w.routing);
+      for (auto i : w.leased) requeue(i, "of reconnected worker " + h.worker_id());
+      w.leased.clear();
+    }
+    w.routing = routing;
+    w.capacity = std::min<unsigned>(h.capacity(), 4096);
+    w.last_heard = Clock::now();
+    by_routing[routing] = h.worker_id();
+    event(fresh ? "worker_join" : "worker_rejoin", h.worker_id() + " capacity " + std::to_string(w.capacity));
+    fpb::ServerMessage m;
+    auto* wel = m.mutable_welcome();
+    wel->set_protocol(hinton::wire::kFarmProtocol);
+    wel->set_major(hinton::wire::kFarmMajor);
+    wel->set_minor(hinton::wire::kFarmMinor);
+    wel->set_run_id(options.run_id);
+    wel->set_heartbeat_ms(static_cast<std::uint32_t>(options.heartbeat.count()));
+    wel->set_liveness(options.liveness);
+    send_to(w, m);
+  }
+
+  void on_result(Worker& w, const std::string& worker_id, const fpb::Result& r) {
+    const auto it = by_task.find(r.task_id());
+    if (it == by_task.end()) {
+      ++counters.stale;
+      return;
+    }
+    const std::size_t i = it->second;
+    Entry& e = entries[i];
+    w.leased.erase(i);
+    if (e.slot == Slot::Done) {
+      ++counters.duplicates;
+      return;
+    }
+    hinton::EvalResult res;
+    try {
+      res = hinton::wire::decode(r);
+    } catch (const std::exception& ex) {
+      ++counters.malformed;
+      event("bad_result", worker_id + ": " + ex.what());
+      if (e.slot == Slot::Leased && e.worker == worker_id) requeue(i, "after a bad result");
+      return;
+    }
+    if (res.status == hinton::EvalStatus::Aborted || res.status == hinton::EvalStatus::Error) {
+      if (res.status == hinton::EvalStatus::Error && ++e.failures >= options.max_attempts)
+        throw std::runtime_error("task " + std::to_string(tasks[i].id) + " failed " + std::to_string(e.failures) +
+                                 " times, last on worker " + worker_id + ": " + res.error);
+      if (e.slot == Slot::Leased && e.worker == worker_id) requeue(i, std::string("after status ") +
+                                                                   std::string(hinton::eval_status_name(res.status)) + ": " + res.error);
+      return;
+    }
+    e.slot = Slot::Done;
+    e.result = std::move(res);
+    e.result_worker = worker_id;
+    ++done;
+    ++w.results;
+    ++counters.results;
+  }
+
+  void handle(const std::string& routing, const zmq::message_t& payload) {
+    fpb::WorkerMessage m;
+    if (!m.ParseFromArray(payload.data(), static_cast<int>(payload.size()))) {
+      ++counters.malformed;
+      return send_error(routing, fpb::MALFORMED, "message of " + std::to_string(payload.size()) +
+                                                     " bytes is not a parsable isee.farm.v1.WorkerMessage");
+    }
+    if (m.has_hello()) return on_hello(routing, m.hello());
+    const auto wid = by_routing.find(routing);
+    if (wid == by_routing.end()) return send_error(routing, fpb::NO_HELLO, "say Hello first");
+    Worker& w = workers.at(wid->second);
+    w.last_heard = Clock::now();
+    switch (m.body_case()) {
+      case fpb::WorkerMessage::kResult: on_result(w, wid->second, m.result()); break;
+      case fpb::WorkerMessage::kGoodbye: drop_worker(wid->second, "goodbye: " + m.goodbye().reason()); break;
+      default: break;  // heartbeat
+    }
+  }
+
+  void receive(std::chrono::milliseconds wait) {
+    zmq::pollitem_t item{router.handle(), 0, ZMQ_POLLIN, 0};
+    try {
+      if (zmq::poll(&item, 1, wait) == 0) return;
+    } catch (const zmq::error_t& e) {
+      if (e.num() == EINTR) return;  // a signal (Ctrl-C): the caller checks its stop flag
+      throw;
+    }
+    for (int n = 0; n < 10000; ++n) {
+      std::vector<zmq::message_t> frames;
+      if (!zmq::recv_multipart(router, std::back_inserter(frames), zmq::recv_flags::dontwait)) return;
+      if (frames.size() != 2) {
+        ++counters.malformed;
+        if (!frames.empty()) send_error(frames[0].to_string(), fpb::MALFORMED, "expected one payload frame");
+        continue;
+      }
+      handle(frames[0].to_string(), frames[1]);
+    }
+  }
+
+  // Deals pending tasks out one at a time in turn, so every worker gets its share of a
+  // generation (and its simulator batches stay full) instead of the first one taking all.
+  void dispatch() {
+    bool gave = true;
+    while (!pending.empty() && gave) {
+      gave = false;
+      for (auto& [id, w] : workers) {
+        if (pending.empty()) break;
+        if (w.leased.size() >= w.capacity) continue;
+        const std::size_t i = pending.front();
+        pending.pop_front();
+        Entry& e = entries[i];
+        if (e.slot != Slot::Pending) {
+          gave = true;
+          continue;
+        }
+        fpb::ServerMessage m;
+        *m.mutable_task() = wire_tasks[i];
+        m.mutable_task()->set_attempt(++e.attempt);
+        m.mutable_task()->set_lease_ms(static_cast<std::uint32_t>(options.lease.count()));
+        if (!send_to(w, m)) {
+          pending.push_front(i);
+          continue;
+        }
+        e.slot = Slot::Leased;
+        e.worker = id;
+        e.deadline = Clock::now() + options.lease;
+        w.leased.insert(i);
+        gave = true;
+      }
+    }
+  }
+
+  void housekeeping() {
+    const auto now = Clock::now();
+    std::vector<std::string> dead;
+    for (auto& [id, w] : workers) {
+      if (now - w.last_heard > options.heartbeat * options.liveness) dead.push_back(id);
+      else if (now - w.last_sent >= options.heartbeat) {
+        fpb::ServerMessage hb;
+        hb.mutable_heartbeat();
+        if (!send_to(w, hb)) dead.push_back(id);
+      }
+    }
+    for (const auto& id : dead) {
+      ++counters.worker_deaths;
+      drop_worker(id, "silent for " + std::to_string((options.heartbeat * options.liveness).count()) + " ms");
+    }
+    for (std::size_t i = 0; i < entries.size(); ++i)
+      if (entries[i].slot == Slot::Leased && now > entries[i].deadline) {
+        auto w = workers.find(entries[i].worker);
+        if (w != workers.end()) w->second.leased.erase(i);
+        requeue(i, "lease expired");
+      }
+  }
+};
+
+FarmEvaluator::FarmEvaluator(FarmOptions options, hinton::EvalSpec spec, bool sum_trials, std::size_t trials)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.options = std::move(options);
+  s.spec = std::move(spec);
+  s.sum_trials = sum_trials;
+  s.trials = trials;
+  s.router.set(zmq::sockopt::linger, 0);
+  s.router.set(zmq::sockopt::router_mandatory, 1);
+  s.router.set(zmq::sockopt::maxmsgsize, s.options.max_message_bytes);
+  s.router.set(zmq::sockopt::heartbeat_ivl, 1000);
+  s.router.set(zmq::sockopt::heartbeat_timeout, 3000);
+  s.router.bind(s.options.bind);
+  s.endpoint = s.router.get(zmq::sockopt::last_endpoint);
+}
+
+FarmEvaluator::~FarmEvaluator() = default;
+
+const std::string& FarmEvaluator::endpoint() const { return impl_->endpoint; }
+void FarmEvaluator::set_spec(hinton::EvalSpec spec) { impl_->spec = std::move(spec); }
+const FarmCounters& FarmEvaluator::counters() const { return impl_->counters; }
+
+std::vector<WorkerInfo> FarmEvaluator::workers() const {
+  std::vector<WorkerInfo> out;
+  const auto now = Clock::now();
+  for (const auto& [id, w] : impl_->workers)
+    out.push_back(WorkerInfo{id, w.capacity, w.leased.size(), std::chrono::duration<double>(now - w.last_heard).count(),
+                             w.results});
+  return out;
+}
+
+std::vector<RunEvent> FarmEvaluator::drain_events() { return std::exchange(impl_->events, {}); }
+
+void FarmEvaluator::serve_idle(std::chrono::milliseconds duration) {
+  const auto until = Clock::now() + duration;
+  while (Clock::now() < until) {
+    impl_->receive(std::chrono::milliseconds(20));
+    impl_->housekeeping();
+  }
+}
+
+std::vector<EvalResult> FarmEvaluator::evaluate(std::span<const EvalTask> tasks) {
+  Impl& s = *impl_;
+  s.tasks.assign(tasks.begin(), tasks.end());
+  s.entries.assign(tasks.size(), Entry{});
+  s.wire_tasks.assign(tasks.size(), fpb::Task{});
+  s.by_task.clear();
+  s.pending.clear();
+  s.done = 0;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    hinton::wire::encode(to_hinton_task(tasks[i], s.spec), s.wire_tasks[i]);
+    s.wire_tasks[i].set_generation(tasks[i].generation);
+    s.by_task[tasks[i].id] = i;
+    s.pending.push_back(i);
+  }
+  auto last_house = Clock::now();
+  while (s.done < tasks.size()) {
+    if (cancelled_ && cancelled_()) {
+      for (auto& [id, w] : s.workers) w.leased.clear();
+      throw EvaluationCancelled();
+    }
+    s.dispatch();
+    s.receive(std::chrono::milliseconds(10));
+    if (Clock::now() - last_house > std::chrono::milliseconds(100)) {
+      s.housekeeping();
+      last_house = Clock::now();
+    }
+  }
+  for (auto& [id, w] : s.workers) w.leased.clear();
+  std::vector<EvalResult> out;
+  out.reserve(tasks.size());
+  for (std::size_t i = 0; i < tasks.size(); ++i)
+    out.push_back(to_evosun_result(tasks[i], s.entries[i].result, s.sum_trials, s.trials));
+  return out;
+}
+
+std::vector<TaskRecord> FarmEvaluator::records(const std::vector<Population>& populations) const {
+  std::vector<TaskRecord> out;
+  for (std::size_t i = 0; i < impl_->tasks.size(); ++i)
+    out.push_back(evaluation_record(impl_->tasks[i], impl_->entries[i].result, populations, impl_->entries[i].result_worker));
+  return out;
+}
+
+}  // namespace evosun

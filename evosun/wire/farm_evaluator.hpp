@@ -1,0 +1,61 @@
+#pragma once
+// FarmEvaluator: the server side of isee.farm. Binds a ROUTER; workers connect, say Hello with an
+// id of their own and their capacity, and lease tasks. A task ledger (pending -> leased -> done)
+// reissues the tasks of dead or silent workers and of expired leases; the first valid result of a
+// task wins, duplicates and stale results are dropped and counted. Results depend only on the
+// tasks, so a run is the same with 1 or N workers and whatever order results arrive in.
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "evosun/run/inline_evaluator.hpp"
+
+namespace evosun {
+
+struct FarmOptions {
+  std::string bind = "tcp://127.0.0.1:*";
+  std::string run_id;
+  std::string robot = "aibo";                     // workers must drive this robot
+  std::chrono::milliseconds heartbeat{1000};
+  unsigned liveness = 3;                          // silent for heartbeat * liveness = dead
+  std::chrono::milliseconds lease{600000};        // a leased task is reissued after this
+  unsigned max_attempts = 5;                      // a task failing this often stops the run
+  std::int64_t max_message_bytes = 64 << 20;
+};
+
+struct WorkerInfo {
+  std::string id;
+  unsigned capacity = 0;
+  std::size_t leased = 0;
+  double silent_s = 0;
+  std::uint64_t results = 0;
+};
+
+struct FarmCounters {
+  std::uint64_t results = 0, duplicates = 0, stale = 0, reissued = 0, worker_deaths = 0, malformed = 0;
+};
+
+class FarmEvaluator final : public RunEvaluator {
+ public:
+  FarmEvaluator(FarmOptions options, hinton::EvalSpec spec, bool sum_trials, std::size_t trials);
+  ~FarmEvaluator() override;
+
+  const std::string& endpoint() const;
+
+  std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks) override;
+  std::vector<TaskRecord> records(const std::vector<Population>& populations) const override;
+  std::vector<RunEvent> drain_events() override;
+
+  void set_spec(hinton::EvalSpec spec);
+  // Serves workers (hello, heartbeats) for `duration` without tasks, e.g. between generations.
+  void serve_idle(std::chrono::milliseconds duration);
+
+  std::vector<WorkerInfo> workers() const;
+  const FarmCounters& counters() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace evosun

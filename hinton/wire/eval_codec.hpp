@@ -1,0 +1,26 @@
+#pragma once
+// hinton evaluation types <-> isee.farm.v1 messages (proto/farm.proto). Decoding validates what a
+// peer sent (ranges, finiteness, enum values) and throws std::invalid_argument naming the field.
+#include "hinton/eval/evaluate.hpp"
+#include "proto/farm.pb.h"
+
+namespace hinton::wire {
+
+namespace fpb = isee::farm::v1;
+
+inline constexpr const char* kFarmProtocol = "isee.farm";
+inline constexpr unsigned kFarmMajor = 1;
+inline constexpr unsigned kFarmMinor = 0;
+
+void encode(const EvalSpec& spec, fpb::EvalSpec& out);
+EvalSpec decode(const fpb::EvalSpec& spec);
+
+void encode(const EvalTask& task, fpb::Task& out);  // task_id, network, spec
+EvalTask decode(const fpb::Task& task);             // throws for a bad network or spec
+
+void encode(const EvalResult& result, fpb::Result& out);
+EvalResult decode(const fpb::Result& result);       // throws for non-finite fitness, bad status
+
+fpb::Hello make_farm_hello(const std::string& worker_id, unsigned capacity, const std::string& robot);
+
+}  // namespace hinton::wire

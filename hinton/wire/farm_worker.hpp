@@ -1,0 +1,49 @@
+#pragma once
+// The worker side of isee.farm: connect to an evolution server, say Hello, evaluate the tasks it
+// leases (all queued tasks together, so their episodes share simulator batches), heartbeat while
+// evaluating, reconnect with back-off when the server goes silent.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "hinton/eval/sim_port.hpp"
+
+namespace hinton::wire {
+
+struct WorkerOptions {
+  std::string server;                              // endpoint of evosun's ROUTER
+  std::string worker_id;                           // stable across reconnects
+  unsigned capacity = 32;                          // tasks evaluated at once
+  std::chrono::milliseconds heartbeat{1000};       // until the server's Welcome says otherwise
+  unsigned liveness = 3;
+  std::chrono::milliseconds max_backoff{32000};
+  std::size_t max_concurrent_episodes = 256;
+};
+
+struct WorkerStats {
+  std::uint64_t tasks = 0;
+  std::uint64_t reconnects = 0;
+  std::uint64_t errors = 0;
+};
+
+class FarmWorker {
+ public:
+  FarmWorker(WorkerOptions options, SimPort& port);
+  ~FarmWorker();
+
+  // Serves until `stop` returns true (polled at least every heartbeat) or the server refuses
+  // this worker for good (version mismatch, wrong robot): then throws std::runtime_error.
+  void run(const std::function<bool()>& stop);
+
+  const WorkerStats& stats() const { return stats_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  WorkerStats stats_;
+};
+
+}  // namespace hinton::wire

@@ -1,0 +1,80 @@
+// `hinton worker --server ENDPOINT [--sim ENDPOINT] [--capacity N] [--id ID] [--threads N]`
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <thread>
+
+#include "hinton/sim/local_sim_port.hpp"
+#include "hinton/sim/remote_sim_port.hpp"
+#include "hinton/wire/farm_worker.hpp"
+#include "hinton/wire/worker_cmd.hpp"
+#include "yars/load/robot_loader.hpp"
+
+namespace hinton::wire {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop(int) { g_stop.store(true); }
+
+struct WorkerArgs {
+  WorkerOptions options;
+  std::string sim;
+  std::string robot = "aibo";
+  unsigned threads = 1;
+};
+
+std::string default_worker_id() {
+  char host[256] = {0};
+  ::gethostname(host, sizeof host - 1);
+  return std::string(host) + "/" + std::to_string(::getpid());
+}
+
+}  // namespace
+
+void add_worker_command(isee::Program& program) {
+  auto args = std::make_shared<WorkerArgs>();
+  auto* cmd = program.add_command("worker", "Evaluate tasks of an evolution server (isee.farm) against a simulator", [args] {
+    std::signal(SIGINT, on_stop);
+    std::signal(SIGTERM, on_stop);
+    if (args->options.worker_id.empty()) args->options.worker_id = default_worker_id();
+    auto backoff = std::chrono::milliseconds(500);
+    while (!g_stop.load()) {
+      try {
+        std::unique_ptr<SimPort> port;
+        if (args->sim.empty()) {
+          port = std::make_unique<LocalSimPort>(yars::load_robot(args->robot), args->threads);
+          spdlog::info("worker {}: yars in process ({}), {} thread(s)", args->options.worker_id, args->robot, args->threads);
+        } else {
+          port = std::make_unique<RemoteSimPort>(args->sim, std::chrono::seconds(10), "hinton " + args->options.worker_id);
+          spdlog::info("worker {}: simulator {} ({})", args->options.worker_id, args->sim, port->layout().robot);
+        }
+        FarmWorker worker(args->options, *port);
+        worker.run([] { return g_stop.load(); });
+        spdlog::info("worker {} stopped after {} tasks", args->options.worker_id, worker.stats().tasks);
+        return isee::kExitOk;
+      } catch (const yars::wire::SimClientError& e) {
+        spdlog::warn("simulator {}: {}; retrying in {} ms", args->sim, e.what(), backoff.count());
+      } catch (const std::runtime_error& e) {
+        if (std::string(e.what()).find("refused this worker") != std::string::npos) throw;
+        spdlog::warn("{}; restarting in {} ms", e.what(), backoff.count());
+      }
+      for (int i = 0; i < backoff.count() / 50 && !g_stop.load(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      backoff = std::min(backoff * 2, std::chrono::milliseconds(8000));
+    }
+    return isee::kExitOk;
+  });
+  cmd->add_option("--server", args->options.server, "Endpoint of the evolution server (evosun)")->required();
+  cmd->add_option("--sim", args->sim, "Endpoint of a simulator speaking isee.sim (default: yars in process)");
+  cmd->add_option("--robot", args->robot, "Robot of the in-process simulator")->capture_default_str();
+  cmd->add_option("--capacity", args->options.capacity, "Tasks evaluated at once (their episodes share batches)")
+      ->check(CLI::Range(1u, 4096u))
+      ->capture_default_str();
+  cmd->add_option("--id", args->options.worker_id, "Worker id, stable across restarts (default host/pid)");
+  cmd->add_option("--threads", args->threads, "Stepping threads of the in-process simulator")
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
+}
+
+}  // namespace hinton::wire
