@@ -43,7 +43,7 @@ TEST_CASE("noise: mean 0 and sigma 0.01 (robot file default) while standing", "[
   CHECK(std::abs(lag / sq) < 0.03);
 }
 
-TEST_CASE("noise: override sigma; 0 gives the exact mapping", "[yars][sensors][noise]") {
+TEST_CASE("noise: override sigma - 0 gives the exact mapping", "[yars][sensors][noise]") {
   const auto m = test::aibo();
   EpisodeSpec spec;
   spec.sensor_noise = 0.05;
@@ -88,7 +88,7 @@ TEST_CASE("contact: all paws closed while standing, forces carry the weight", "[
   CHECK(total == Approx(m->total_mass() * 9.81).epsilon(0.02));
 }
 
-TEST_CASE("contact: a raised paw opens its switch; in the air at step 0 all are open", "[yars][sensors][contact]") {
+TEST_CASE("contact: a raised paw opens its switch - in the air at step 0 all are open", "[yars][sensors][contact]") {
   const auto m = test::aibo();
   Episode e(m, {});
   for (int c = 0; c < 4; ++c) CHECK(e.observation().sensors[12 + c] == 0.0);  // 1 mm above the ground
@@ -105,7 +105,7 @@ TEST_CASE("contact: a raised paw opens its switch; in the air at step 0 all are 
   CHECK(o.sensors[15] == 1.0);
 }
 
-TEST_CASE("contact: switched off, the channels stay and read 0; forces remain observable", "[yars][sensors][contact]") {
+TEST_CASE("contact: switched off, the channels stay and read 0 - forces remain observable", "[yars][sensors][contact]") {
   const auto m = test::aibo();
   EpisodeSpec spec;
   spec.contact_sensors = false;

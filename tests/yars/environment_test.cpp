@@ -9,7 +9,7 @@
 
 using namespace yars;
 
-TEST_CASE("barriers: a wall the robot cannot climb stops it; low barriers change the walk", "[yars][environment]") {
+TEST_CASE("barriers: a wall the robot cannot climb stops it - low barriers change the walk", "[yars][environment]") {
   const auto m = test::aibo();
   EpisodeSpec flat;
   const auto free_run = test::run(m, flat, 625, test::sine_script(*m), true);
