@@ -104,3 +104,27 @@ TEST_CASE("arm: the second robot loads and moves", "[yars][load][arm]") {
     CHECK(r.last.status == EpisodeStatus::StepLimit);
   }
 }
+
+TEST_CASE("loader: two revolute joints through a massless link fuse into a universal joint", "[yars][load]") {
+  const auto u = load_robot(data("two_axis_universal.urdf"));
+  CHECK(u->bodies.size() == 2);
+  REQUIRE(u->joints.size() == 1);
+  CHECK(u->joints[0].type == JointType::Universal);
+  CHECK(u->dofs[0].name == "j1");
+  CHECK(u->dofs[1].name == "j2");
+  const auto h = load_robot(data("two_axis_hinges.urdf"));
+  CHECK(h->bodies.size() == 3);
+  REQUIRE(h->joints.size() == 2);
+  CHECK(h->joints[0].type == JointType::Hinge);
+  CHECK(h->joints[1].type == JointType::Hinge);
+  // Both move alike: each axis follows its command.
+  EpisodeSpec spec;
+  spec.sensor_noise = 0.0;
+  for (const auto& m : {u, h}) {
+    INFO(m->name);
+    const auto r = test::run(m, spec, 250, [](const Observation&) { return std::vector<double>{0.3, -0.4}; });
+    CHECK(r.last.observables[kObservablePoseCount] == Approx(0.3).margin(0.02));
+    CHECK(r.last.observables[kObservablePoseCount + 3] == Approx(-0.4).margin(0.02));
+  }
+  CHECK_THAT(load_error(data("bad_two_axis_skew.urdf")), Contains("'mid'") && Contains("no mass"));
+}
