@@ -1,0 +1,254 @@
+// The generation loop: budgets, stop requests between generations, cancellation inside one, and
+// the determinism of resuming from the store (a new Evolution from load_checkpoint(), a new
+// store handle) against a run that never stopped.
+#include <catch2/catch.hpp>
+
+#include <limits>
+
+#include "evosun/store/sqlite.hpp"
+#include "tests/run/run_fixture.hpp"
+
+using evosun::Budget;
+using evosun::budget_reached;
+using evosun::RunEnd;
+using runtest::ScratchDir;
+
+namespace {
+
+// Runs the FakeSim experiment in `dir` from the checkpoint there (or a new run) up to `budget`.
+RunEnd run_in(const std::filesystem::path& dir, const Budget& budget, evosun::RunHooks hooks = {}) {
+  runtest::FakeRun run;
+  runtest::FakeClock clock;
+  if (!hooks.clock) hooks.clock = clock.hooks().clock;
+  if (!std::filesystem::exists(dir / "run.db")) {
+    auto store = evosun::RunStore::create(dir, runtest::record_for(run.experiment, "loop"));
+    evosun::Evolution evo(run.experiment.evolution, run.experiment.seed);
+    store.save_initial(evo.state());
+    return evosun::run_generations(evo, run.evaluator, store, budget, hooks);
+  }
+  auto store = evosun::RunStore::open(dir);
+  auto state = store.load_checkpoint();
+  REQUIRE(state);
+  evosun::Evolution evo(std::move(*state));
+  return evosun::run_generations(evo, run.evaluator, store, budget, hooks);
+}
+
+std::int64_t count(const std::filesystem::path& db, const std::string& sql) {
+  evosun::sql::Db raw(db, false);
+  evosun::sql::Statement s(raw, sql);
+  REQUIRE(s.step());
+  return s.int64(0);
+}
+
+}  // namespace
+
+TEST_CASE("budget_reached: each budget alone and together", "[run][loop]") {
+  CHECK_FALSE(budget_reached(Budget{}, 1000000, 1000000, 1e9));
+  const Budget gens{3, std::nullopt, std::nullopt};
+  CHECK_FALSE(budget_reached(gens, 2, 0, 0));
+  CHECK(budget_reached(gens, 3, 0, 0));
+  CHECK(budget_reached(gens, 4, 0, 0));
+  const Budget evals{std::nullopt, 100, std::nullopt};
+  CHECK_FALSE(budget_reached(evals, 50, 99, 0));
+  CHECK(budget_reached(evals, 0, 100, 0));
+  const Budget time{std::nullopt, std::nullopt, 1.5};
+  CHECK_FALSE(budget_reached(time, 50, 50, 1.49));
+  CHECK(budget_reached(time, 0, 0, 1.5));
+  const Budget all{10, 100, 2.0};
+  CHECK_FALSE(budget_reached(all, 9, 99, 1.9));
+  CHECK(budget_reached(all, 10, 0, 0));
+  CHECK(budget_reached(all, 0, 100, 0));
+  CHECK(budget_reached(all, 0, 0, 2.0));
+  CHECK(budget_reached(Budget{0, std::nullopt, std::nullopt}, 0, 0, 0));
+}
+
+TEST_CASE("run_generations: 4 generations at once equal 2 + resume + 2, bit for bit", "[run][loop]") {
+  ScratchDir tmp("resume");
+  CHECK(run_in(tmp / "straight", Budget{4, {}, {}}) == RunEnd::Budget);
+  CHECK(run_in(tmp / "split", Budget{2, {}, {}}) == RunEnd::Budget);
+  CHECK(evosun::RunStore::open(tmp / "split").generations().size() == 2);
+  CHECK(run_in(tmp / "split", Budget{4, {}, {}}) == RunEnd::Budget);
+  // Already at the budget: nothing more happens.
+  CHECK(run_in(tmp / "split", Budget{4, {}, {}}) == RunEnd::Budget);
+
+  auto straight = evosun::RunStore::open(tmp / "straight");
+  auto split = evosun::RunStore::open(tmp / "split");
+  const auto a = straight.generations();
+  REQUIRE(a.size() == 4);
+  runtest::check_rows_equal(a, split.generations());
+  CHECK(straight.load_checkpoint() == split.load_checkpoint());
+  CHECK(straight.evaluations_done() == split.evaluations_done());
+  // The generations differ from one another (the comparison is not vacuous).
+  CHECK((a[0].populations[0].best != a[3].populations[0].best || a[0].populations[0].mean != a[3].populations[0].mean));
+  // Same tasks, same seeds, same fitness in both runs.
+  CHECK(count(tmp / "straight/run.db", "SELECT COUNT(*) FROM tasks") ==
+        count(tmp / "split/run.db", "SELECT COUNT(*) FROM tasks"));
+  evosun::sql::Db da(tmp / "straight/run.db", false);
+  evosun::sql::Db db(tmp / "split/run.db", false);
+  const char* q = "SELECT generation, task_id, members, seed, fitness, terms FROM tasks ORDER BY generation, task_id";
+  evosun::sql::Statement sa(da, q);
+  evosun::sql::Statement sb(db, q);
+  std::size_t rows = 0;
+  while (sa.step()) {
+    REQUIRE(sb.step());
+    CHECK(sa.int64(1) == sb.int64(1));
+    CHECK(sa.text(2) == sb.text(2));
+    CHECK(sa.int64(3) == sb.int64(3));
+    CHECK(sa.real(4) == sb.real(4));
+    CHECK(sa.text(5) == sb.text(5));
+    ++rows;
+  }
+  CHECK_FALSE(sb.step());
+  CHECK(rows > 0);
+}
+
+TEST_CASE("run_generations: a stop request ends the run before the next generation", "[run][loop]") {
+  ScratchDir tmp("stop");
+  std::uint64_t generations_seen = 0;
+  evosun::RunHooks hooks;
+  hooks.on_generation = [&](const evosun::RunProgress& p) {
+    CHECK(p.stats.generation == generations_seen);
+    ++generations_seen;
+    CHECK(p.evaluations_total > 0);
+  };
+  hooks.stop_requested = [&] { return generations_seen >= 2; };
+  CHECK(run_in(tmp.path(), Budget{10, {}, {}}, hooks) == RunEnd::Stopped);
+  CHECK(generations_seen == 2);
+  auto store = evosun::RunStore::open(tmp.path());
+  CHECK(store.generations().size() == 2);
+  CHECK(store.load_checkpoint()->generation == 2);
+
+  SECTION("a stop before the first generation saves nothing") {
+    ScratchDir none("stop0");
+    evosun::RunHooks at_once;
+    at_once.stop_requested = [] { return true; };
+    CHECK(run_in(none.path(), Budget{}, at_once) == RunEnd::Stopped);
+    auto s = evosun::RunStore::open(none.path());
+    CHECK(s.generations().empty());
+    CHECK(s.load_checkpoint()->generation == 0);
+  }
+  SECTION("the budget wins over a stop request when both hold") {
+    ScratchDir both("stopbudget");
+    evosun::RunHooks at_once;
+    at_once.stop_requested = [] { return true; };
+    CHECK(run_in(both.path(), Budget{0, {}, {}}, at_once) == RunEnd::Budget);
+  }
+}
+
+TEST_CASE("run_generations: a cancelled evaluation stops with nothing saved for that generation", "[run][loop]") {
+  ScratchDir tmp("cancel");
+  runtest::FakeRun run;
+  runtest::FakeClock clock;
+  auto store = evosun::RunStore::create(tmp / "cancelled", runtest::record_for(run.experiment, "cancel"));
+  evosun::Evolution evo(run.experiment.evolution, run.experiment.seed);
+  store.save_initial(evo.state());
+  // Cancel in the middle of generation 1 (after some ticks of it).
+  std::uint64_t generations = 0;
+  int polls_in_gen1 = 0;
+  run.evaluator.set_cancel([&] { return generations == 1 && ++polls_in_gen1 > 5; });
+  auto hooks = clock.hooks();
+  hooks.on_generation = [&](const evosun::RunProgress&) { ++generations; };
+  CHECK(evosun::run_generations(evo, run.evaluator, store, Budget{3, {}, {}}, hooks) == RunEnd::Stopped);
+  CHECK(polls_in_gen1 == 6);
+  CHECK(run.sim.open() == 0);  // the aborted episodes were closed
+  CHECK(store.generations().size() == 1);
+  const auto checkpoint = store.load_checkpoint();
+  REQUIRE(checkpoint);
+  CHECK(checkpoint->generation == 1);
+  for (const auto& r : checkpoint->results) CHECK_FALSE(r.has_value());
+  CHECK(count(tmp / "cancelled/run.db", "SELECT COUNT(*) FROM tasks WHERE generation = 1") == 0);
+  CHECK(count(tmp / "cancelled/run.db", "SELECT COUNT(*) FROM evaluations WHERE generation = 1") == 0);
+  const auto done_after_gen0 = store.evaluations_done();
+  CHECK(done_after_gen0 == static_cast<std::uint64_t>(count(tmp / "cancelled/run.db", "SELECT COUNT(*) FROM tasks")));
+
+  // Continuing from the checkpoint gives the run that was never cancelled.
+  CHECK(run_in(tmp / "cancelled", Budget{3, {}, {}}) == RunEnd::Budget);
+  CHECK(run_in(tmp / "straight", Budget{3, {}, {}}) == RunEnd::Budget);
+  runtest::check_rows_equal(evosun::RunStore::open(tmp / "straight").generations(),
+                            evosun::RunStore::open(tmp / "cancelled").generations());
+}
+
+TEST_CASE("run_generations: evaluation and time budgets", "[run][loop]") {
+  ScratchDir tmp("budgets");
+  // Evaluations count over sessions (from the store): one task more than generation 0 has
+  // means a second generation, then stop.
+  REQUIRE(run_in(tmp / "evals", Budget{1, {}, {}}) == RunEnd::Budget);
+  const auto gen0_tasks = evosun::RunStore::open(tmp / "evals").evaluations_done();
+  REQUIRE(gen0_tasks > 0);
+  CHECK(run_in(tmp / "evals", Budget{{}, gen0_tasks + 1, {}}) == RunEnd::Budget);
+  CHECK(evosun::RunStore::open(tmp / "evals").generations().size() == 2);
+  CHECK(run_in(tmp / "evals", Budget{{}, gen0_tasks + 1, {}}) == RunEnd::Budget);
+  CHECK(evosun::RunStore::open(tmp / "evals").generations().size() == 2);
+
+  // Time is per session: a clock that advances 10 s per generation, budget 15 s -> 2 generations.
+  runtest::FakeClock clock;
+  auto hooks = clock.hooks();
+  hooks.on_generation = [&](const evosun::RunProgress& p) {
+    CHECK(p.generation_wall_s == 0.0);
+    clock.now += 10;
+  };
+  CHECK(run_in(tmp / "time", Budget{{}, {}, 15.0}, hooks) == RunEnd::Budget);
+  CHECK(evosun::RunStore::open(tmp / "time").generations().size() == 2);
+  CHECK(run_in(tmp / "time", Budget{{}, {}, 15.0}, hooks) == RunEnd::Budget);
+  CHECK(evosun::RunStore::open(tmp / "time").generations().size() == 4);
+}
+
+TEST_CASE("sum_trials: ENS3 sees the trial mean times the trial count", "[run][loop]") {
+  runtest::FakeRun mean_run;
+  runtest::FakeRun sum_run;
+  REQUIRE(mean_run.experiment.evolution.trials == 2);
+  evosun::InlineEvaluator summing(sum_run.sim, sum_run.experiment.evaluation, true, 2);
+  evosun::Evolution by_mean(mean_run.experiment.evolution, mean_run.experiment.seed);
+  evosun::Evolution by_sum(sum_run.experiment.evolution, sum_run.experiment.seed);
+  const auto tasks = by_mean.tasks();
+  REQUIRE(tasks == by_sum.tasks());
+  const auto mean_results = mean_run.evaluator.evaluate(tasks);
+  const auto sum_results = summing.evaluate(tasks);
+  REQUIRE(mean_results.size() == sum_results.size());
+  bool nonzero = false;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    CHECK(sum_results[i].task == mean_results[i].task);
+    CHECK(sum_results[i].fitness == 2.0 * mean_results[i].fitness);
+    nonzero = nonzero || mean_results[i].fitness != 0.0;
+  }
+  CHECK(nonzero);
+  // The stored task rows keep the evaluator's own (unscaled) fitness.
+  const auto mean_rows = mean_run.evaluator.records(by_mean.state().populations);
+  const auto sum_rows = summing.records(by_sum.state().populations);
+  for (std::size_t i = 0; i < mean_rows.size(); ++i) CHECK(sum_rows[i].fitness == mean_rows[i].fitness);
+  // Credited fitness: every individual's mean over its two trials, doubled.
+  for (const auto& r : mean_results) by_mean.submit(r);
+  for (const auto& r : sum_results) by_sum.submit(r);
+  const auto a = by_mean.advance();
+  const auto b = by_sum.advance();
+  for (std::size_t p = 0; p < a.evaluated.size(); ++p)
+    for (std::size_t k = 0; k < a.evaluated[p].members.size(); ++k)
+      CHECK(*b.evaluated[p].members[k].fitness == 2.0 * *a.evaluated[p].members[k].fitness);
+
+  // The scaling itself, for another trial count.
+  hinton::EvalResult r;
+  r.fitness = 1.25;
+  evosun::EvalTask t;
+  t.id = 9;
+  CHECK(evosun::to_evosun_result(t, r, true, 3).fitness == 3.75);
+  CHECK(evosun::to_evosun_result(t, r, false, 3).fitness == 1.25);
+  CHECK(evosun::to_evosun_result(t, r, true, 3).task == 9);
+}
+
+TEST_CASE("to_evosun_result refuses failed and non-finite evaluations", "[run][loop][errors]") {
+  evosun::EvalTask t;
+  t.id = 4;
+  t.generation = 2;
+  hinton::EvalResult r;
+  r.status = hinton::EvalStatus::Error;
+  r.error = "no channel v.cmd";
+  CHECK_THROWS_WITH(evosun::to_evosun_result(t, r, false, 1),
+                    Catch::Matchers::Contains("task 4 of generation 2") && Catch::Matchers::Contains("no channel v.cmd"));
+  r.status = hinton::EvalStatus::Ok;
+  r.fitness = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(evosun::to_evosun_result(t, r, false, 1), Catch::Matchers::Contains("non-finite"));
+  // A fall is a result like any other.
+  r.status = hinton::EvalStatus::Fell;
+  r.fitness = -2;
+  CHECK(evosun::to_evosun_result(t, r, false, 1).fitness == -2);
+}
