@@ -25,6 +25,8 @@ class Program {
   Program(std::string name, std::string description);
 
   CLI::App& app() { return app_; }
+  // The --log-level given (or "info"), e.g. to pass on to child processes.
+  const std::string& log_level() const { return log_level_; }
 
   // Registers a subcommand; `action` runs after a successful parse when it was chosen and returns
   // the exit code.

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   app.add_option("--config", args.config, "Experiment file (YAML) of a new run");
   app.add_option("--run-dir", args.run_dir, "Directory of the new run");
   app.add_option("--resume", resume, "Continue the run in this directory")->excludes("--config");
-  app.add_option("--seed", args.seed, "Run seed (default: the experiment's)");
+  app.add_option("--seed", args.seed, "Run seed (default: the experiment's)")->check(CLI::NonNegativeNumber);
   app.add_option("--generations", args.generations, "Generation budget")->check(CLI::PositiveNumber);
   app.add_option("--workers", args.workers, "Worker count recorded for the run")->check(CLI::Range(1u, 1024u));
   app.add_option("--bind", farm.bind, "Endpoint for workers: tcp://HOST:PORT, tcp://HOST:*, ipc://PATH")

@@ -1,6 +1,7 @@
 # Test executables, one per area (tests/<area>/CMakeLists.txt). Each Catch2 test case becomes its
-# own ctest entry (catch_discover_tests), labelled by area; slow integration tests carry the extra
-# label "slow" so `ctest -LE slow` skips them.
+# own ctest entry (catch_discover_tests), labelled by area; slow integration tests are labelled
+# "slow" so `ctest -LE slow` skips them.
+
 include(Catch)
 add_library(isee_catch_main OBJECT main.cpp)
 target_link_libraries(isee_catch_main PUBLIC Catch2::Catch2)
@@ -17,7 +18,14 @@ function(isee_add_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   # --warn NoTests: a ctest entry whose name matches no test case fails instead of passing vacuously
   # (test names must not contain ";", which CMake splits on).
-  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${T_LABELS}" TEST_PREFIX "${name}: "
+  # catch_discover_tests passes properties through a script that keeps only the first label of a
+  # list, so every test gets one label: "slow" for the slow executables (run them apart with
+  # `ctest -L slow`, skip them with `ctest -LE slow`), else its area.
+  list(GET T_LABELS 0 labels)
+  if("slow" IN_LIST T_LABELS)
+    set(labels slow)
+  endif()
+  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${labels}" TEST_PREFIX "${name}: "
                        DISCOVERY_TIMEOUT 30)
 endfunction()
 

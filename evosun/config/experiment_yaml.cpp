@@ -1,6 +1,7 @@
 // YAML -> Experiment. The schema is documented in docs/experiments.md; the key lists below are
 // the schema (unknown keys are errors), and defaults come from the structs' initialisers.
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "common/paths.hpp"
@@ -181,7 +182,8 @@ void read_population(const Reader& r, const YAML::Node& n, const std::string& p,
   }
 }
 
-void read_blueprint(const Reader& r, const YAML::Node& n, Blueprint& bp) {
+void read_blueprint(const Reader& r, const YAML::Node& n, const std::vector<PopulationSetup>& pops, Blueprint& bp) {
+  std::set<std::string> instances;
   if (!n.IsSequence()) r.fail(n, "blueprint", "must be a list of instances");
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string p = "blueprint[" + std::to_string(i) + "]";
@@ -190,6 +192,16 @@ void read_blueprint(const Reader& r, const YAML::Node& n, Blueprint& bp) {
     r.read(n[i], p, "population", inst.population);
     r.read(n[i], p, "instance", inst.name);
     if (inst.population.empty() || inst.name.empty()) r.fail(n[i], p, "needs 'population' and 'instance'");
+    std::string names;
+    bool known = false;
+    for (const auto& pop : pops) {
+      known = known || pop.name == inst.population;
+      names += (names.empty() ? "" : ", ") + pop.name;
+    }
+    if (!known)
+      r.fail(n[i]["population"], p + ".population", "unknown population '" + inst.population + "' (populations: " + names + ")");
+    if (!instances.insert(inst.name).second)
+      r.fail(n[i]["instance"], p + ".instance", "instance name '" + inst.name + "' is used twice");
     if (const auto subs = n[i]["substitutions"]) {
       if (!subs.IsMap()) r.fail(subs, p + ".substitutions", "must be a mapping of key: value");
       for (const auto& kv : subs)
@@ -237,7 +249,7 @@ Experiment parse_experiment(const std::string& text, const std::string& origin, 
     read_population(r, pops[i], "populations[" + std::to_string(i) + "]", base, load_networks, pop);
     e.evolution.populations.push_back(std::move(pop));
   }
-  if (const auto bp = root["blueprint"]) read_blueprint(r, bp, e.evolution.blueprint);
+  if (const auto bp = root["blueprint"]) read_blueprint(r, bp, e.evolution.populations, e.evolution.blueprint);
   if (const auto errors = load_networks ? config_errors(e.evolution) : std::vector<std::string>{}; !errors.empty()) {
     std::string msg = origin + ": the experiment is inconsistent:";
     for (const auto& m : errors) msg += "\n  " + m;

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <limits>
 #include <optional>
+#include <set>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -33,8 +34,10 @@ class Reader {
   }
   void expect_map(const YAML::Node& node, const std::string& path, const std::vector<std::string>& allowed) const {
     if (!node.IsMap()) fail(node, path, "must be a mapping");
+    std::set<std::string> seen;
     for (const auto& kv : node) {
       const auto key = kv.first.as<std::string>();
+      if (!seen.insert(key).second) fail(kv.first, join(path, key), "repeated key (YAML keys must be unique)");
       bool known = false;
       for (const auto& a : allowed) known = known || a == key;
       if (!known) {

@@ -19,6 +19,7 @@ class RemoteSimPort final : public SimPort {
   void step(std::span<const SimStep> steps, std::span<SimObservation> out) override;
   void close(std::span<const std::uint64_t> episode_ids) override;
   std::uint64_t new_episode_id() override { return next_id_++; }
+  void set_interrupt(std::function<bool()> interrupted) { client_.set_interrupt(std::move(interrupted)); }
 
  private:
   yars::wire::SimClient client_;

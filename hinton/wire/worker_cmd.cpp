@@ -47,7 +47,9 @@ void add_worker_command(isee::Program& program) {
           port = std::make_unique<LocalSimPort>(yars::load_robot(args->robot), args->threads);
           spdlog::info("worker {}: yars in process ({}), {} thread(s)", args->options.worker_id, args->robot, args->threads);
         } else {
-          port = std::make_unique<RemoteSimPort>(args->sim, std::chrono::seconds(10), "hinton " + args->options.worker_id);
+          auto remote = std::make_unique<RemoteSimPort>(args->sim, std::chrono::seconds(10), "hinton " + args->options.worker_id);
+          remote->set_interrupt([] { return g_stop.load(); });
+          port = std::move(remote);
           spdlog::info("worker {}: simulator {} ({})", args->options.worker_id, args->sim, port->layout().robot);
         }
         FarmWorker worker(args->options, *port);
@@ -55,9 +57,11 @@ void add_worker_command(isee::Program& program) {
         spdlog::info("worker {} stopped after {} tasks", args->options.worker_id, worker.stats().tasks);
         return isee::kExitOk;
       } catch (const yars::wire::SimClientError& e) {
+        if (g_stop.load()) break;
         spdlog::warn("simulator {}: {}; retrying in {} ms", args->sim, e.what(), backoff.count());
       } catch (const std::runtime_error& e) {
         if (std::string(e.what()).find("refused this worker") != std::string::npos) throw;
+        if (g_stop.load()) break;
         spdlog::warn("{}; restarting in {} ms", e.what(), backoff.count());
       }
       for (int i = 0; i < backoff.count() / 50 && !g_stop.load(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -92,16 +92,11 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
   return code;
 }
 
-std::string current_log_level() {
-  const auto l = spdlog::get_level();
-  return std::string(spdlog::level::to_string_view(l).data(), spdlog::level::to_string_view(l).size());
-}
-
 }  // namespace
 
 void add_run_commands(Program& program) {
   auto a = std::make_shared<RunArgs>();
-  auto* cmd = program.add_command("run", "Start a new evolution run of an experiment", [a] {
+  auto* cmd = program.add_command("run", "Start a new evolution run of an experiment", [a, &program] {
     std::ostringstream line;
     line << "isee run " << a->run.config << " --run-dir " << a->run.run_dir;
     if (a->run.seed) line << " --seed " << *a->run.seed;
@@ -121,11 +116,11 @@ void add_run_commands(Program& program) {
     if (a->run.seed) args.insert(args.end(), {"--seed", std::to_string(*a->run.seed)});
     if (a->run.generations) args.insert(args.end(), {"--generations", std::to_string(*a->run.generations)});
     const std::string run_id = std::filesystem::path(a->run.run_dir).filename().string();
-    return run_farm(args, experiment.robot, workers, a->capacity, run_id, current_log_level());
+    return run_farm(args, experiment.robot, workers, a->capacity, run_id, program.log_level());
   });
   cmd->add_option("config", a->run.config, "Experiment file (YAML), e.g. experiments/demo.yaml")->required();
   cmd->add_option("--run-dir", a->run.run_dir, "Directory for the run (holds run.db)")->required();
-  cmd->add_option("--seed", a->run.seed, "Run seed (default: the experiment's)");
+  cmd->add_option("--seed", a->run.seed, "Run seed (default: the experiment's)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--generations", a->run.generations, "Generation budget (default: the experiment's)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--workers", a->run.workers, "Workers (default: the experiment's)")->check(CLI::Range(1u, 1024u));
@@ -136,7 +131,7 @@ void add_run_commands(Program& program) {
   auto gens = std::make_shared<std::optional<std::uint64_t>>();
   auto inline_resume = std::make_shared<bool>(false);
   auto* res = program.add_command("resume", "Continue a stopped or killed run with its recorded settings",
-                                  [dir, gens, inline_resume, a] {
+                                  [dir, gens, inline_resume, a, &program] {
     if (*inline_resume) {
       auto session = evosun::resume_session(*dir, *gens);
       return run_inline(session);
@@ -150,7 +145,7 @@ void add_run_commands(Program& program) {
     const std::string robot = session.experiment.robot;
     std::vector<std::string> args{"--resume", *dir};
     const std::string run_id = std::filesystem::path(*dir).filename().string();
-    return run_farm(args, robot, workers, a->capacity, run_id, current_log_level());
+    return run_farm(args, robot, workers, a->capacity, run_id, program.log_level());
   });
   res->add_option("dir", *dir, "Run directory")->required();
   res->add_option("--generations", *gens, "New generation budget (recorded in the run)")->check(CLI::PositiveNumber);

@@ -53,9 +53,11 @@ std::string SimClient::call_raw(const std::string& payload) {
   auto& s = socket_->dealer;
   s.send(zmq::buffer(payload), zmq::send_flags::none);
   const auto deadline = std::chrono::steady_clock::now() + timeout_;
-  while (poll_in(s, std::chrono::milliseconds(50)) == 0)
+  while (poll_in(s, std::chrono::milliseconds(50)) == 0) {
     if (std::chrono::steady_clock::now() > deadline)
       throw SimClientError(fmt::format("no reply from the simulator within {} ms", timeout_.count()));
+    if (interrupted_ && interrupted_()) throw SimClientError("interrupted while waiting for the simulator");
+  }
   zmq::message_t msg;
   (void)s.recv(msg, zmq::recv_flags::none);
   return msg.to_string();
@@ -71,7 +73,10 @@ isee::sim::v1::Reply SimClient::call(isee::sim::v1::Request& request) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0)
       throw SimClientError(fmt::format("no reply from the simulator within {} ms", timeout_.count()));
-    if (poll_in(s, std::min(left, std::chrono::milliseconds(50))) == 0) continue;
+    if (poll_in(s, std::min(left, std::chrono::milliseconds(50))) == 0) {
+      if (interrupted_ && interrupted_()) throw SimClientError("interrupted while waiting for the simulator");
+      continue;
+    }
     zmq::message_t msg;
     (void)s.recv(msg, zmq::recv_flags::none);
     isee::sim::v1::Reply reply;

@@ -2,6 +2,7 @@
 // Client side of isee.sim over ZeroMQ: a DEALER that says Hello and then exchanges batched
 // requests in lockstep. Used by hinton, the tests and the benchmarks.
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -35,12 +36,17 @@ class SimClient {
   // Sends raw bytes and returns the raw reply (conformance tests send malformed frames).
   std::string call_raw(const std::string& payload);
 
+  // Polled while waiting for a reply; when it returns true the call throws SimClientError, so a
+  // stopping process does not wait out the timeout.
+  void set_interrupt(std::function<bool()> interrupted) { interrupted_ = std::move(interrupted); }
+
  private:
   struct Socket;
   std::unique_ptr<Socket> socket_;
   std::chrono::milliseconds timeout_;
   std::uint64_t next_request_id_ = 1;
   isee::sim::v1::Welcome welcome_;
+  std::function<bool()> interrupted_;
 };
 
 // A Hello with this library's protocol name and version.

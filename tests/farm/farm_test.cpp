@@ -1,0 +1,101 @@
+// The farm in one process: results equal the inline evaluation whatever the number of workers,
+// and a worker that dies mid-generation changes nothing but the ledger's counters.
+#include <catch2/catch.hpp>
+
+#include <zmq.hpp>
+
+#include "evosun/core/evolution.hpp"
+#include "hinton/wire/eval_codec.hpp"
+#include "tests/farm/farm_fixture.hpp"
+
+using namespace farmtest;
+
+namespace {
+
+// Runs `generations` generations with `evaluator`; returns the final state.
+evosun::EvolutionState evolve(evosun::RunEvaluator& evaluator, int generations) {
+  evosun::Evolution evo(point_config(), 77);
+  for (int g = 0; g < generations; ++g) evosun::run_generation(evo, evaluator);
+  return evo.state();
+}
+
+evosun::EvolutionState inline_reference(int generations) {
+  evaltest::FakeSim sim;
+  evosun::InlineEvaluator inline_eval(sim, point_spec(), false, 2);
+  return evolve(inline_eval, generations);
+}
+
+}  // namespace
+
+TEST_CASE("a farm of 1 or 3 workers gives the inline result bit for bit", "[farm]") {
+  const auto reference = inline_reference(4);
+  for (int n_workers : {1, 3}) {
+    evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 2);
+    std::vector<std::unique_ptr<WorkerThread>> workers;
+    for (int w = 0; w < n_workers; ++w)
+      workers.push_back(std::make_unique<WorkerThread>(farm.endpoint(), "w" + std::to_string(w), 5));
+    const auto state = evolve(farm, 4);
+    CHECK(state == reference);
+    CHECK(farm.counters().results >= 4 * 12);
+    CHECK(farm.workers().size() == static_cast<std::size_t>(n_workers));
+    // Every worker took part (the ledger deals tasks out in turn).
+    for (const auto& w : farm.workers()) CHECK(w.results > 0);
+  }
+}
+
+TEST_CASE("a worker that goes silent mid-generation has its tasks reissued", "[farm]") {
+  const auto reference = inline_reference(2);
+  evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 2);
+  // A zombie: says hello with a large capacity, takes tasks, then never answers or heartbeats.
+  zmq::context_t ctx;
+  zmq::socket_t zombie(ctx, zmq::socket_type::dealer);
+  zombie.set(zmq::sockopt::linger, 0);
+  zombie.connect(farm.endpoint());
+  isee::farm::v1::WorkerMessage hello;
+  *hello.mutable_hello() = hinton::wire::make_farm_hello("zombie", 1000, "point");
+  zombie.send(zmq::buffer(hello.SerializeAsString()), zmq::send_flags::none);
+  farm.serve_idle(std::chrono::milliseconds(100));  // the zombie joins before any real worker
+  REQUIRE(farm.workers().size() == 1);
+  WorkerThread live(farm.endpoint(), "live", 4);
+  const auto state = evolve(farm, 2);
+  CHECK(state == reference);
+  CHECK(farm.counters().worker_deaths == 1);
+  CHECK(farm.counters().reissued > 0);
+  bool saw_reissue = false;
+  for (const auto& e : farm.drain_events()) saw_reissue = saw_reissue || e.kind == "task_reissued";
+  CHECK(saw_reissue);
+}
+
+TEST_CASE("an expired lease is reissued and the first result wins", "[farm]") {
+  auto options = fast_options();
+  options.lease = std::chrono::milliseconds(300);
+  evosun::FarmEvaluator farm(options, point_spec(), false, 2);
+  // A slow worker that heartbeats (so it is alive) but never returns results.
+  zmq::context_t ctx;
+  zmq::socket_t slow(ctx, zmq::socket_type::dealer);
+  slow.set(zmq::sockopt::linger, 0);
+  slow.connect(farm.endpoint());
+  isee::farm::v1::WorkerMessage hello;
+  *hello.mutable_hello() = hinton::wire::make_farm_hello("slow", 1000, "point");
+  slow.send(zmq::buffer(hello.SerializeAsString()), zmq::send_flags::none);
+  std::atomic<bool> stop{false};
+  std::thread beat([&] {
+    isee::farm::v1::WorkerMessage hb;
+    hb.mutable_heartbeat();
+    while (!stop.load()) {
+      slow.send(zmq::buffer(hb.SerializeAsString()), zmq::send_flags::dontwait);
+      zmq::message_t m;
+      while (slow.recv(m, zmq::recv_flags::dontwait)) {
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    }
+  });
+  farm.serve_idle(std::chrono::milliseconds(100));
+  WorkerThread live(farm.endpoint(), "live", 4);
+  const auto state = evolve(farm, 1);
+  stop.store(true);
+  beat.join();
+  CHECK(state == inline_reference(1));
+  CHECK(farm.counters().worker_deaths == 0);
+  CHECK(farm.counters().reissued > 0);
+}

@@ -1,0 +1,138 @@
+// The local farm as a user runs it: `isee run` starts evosun, workers and simulators as processes.
+// Killing a worker mid-run changes nothing in the statistics; killing the launcher leaves no
+// process behind. Slow (real physics, several processes): label "slow".
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "evosun/store/run_store.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kIsee = std::string(ISEE_BIN_DIR) + "/isee";
+
+fs::path scratch(const std::string& name) {
+  auto dir = fs::temp_directory_path() / ("isee-launcher-" + std::to_string(::getpid()) + "-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A small co-evolution on the Aibo: 3 generations of about a second each.
+fs::path write_experiment(const fs::path& dir) {
+  const auto nets = fs::path(ISEE_SOURCE_DIR) / "experiments" / "networks";
+  std::ofstream f(dir / "tiny.yaml");
+  f << "robot: aibo\nseed: 3\nworkers: 2\nbudget: {generations: 3}\n"
+       "evaluation: {steps: 150, fitness: [{kind: signed_square_sum, channel: x}]}\n"
+       "populations:\n"
+       "  - {name: legs, start: "
+    << (nets / "leg-empty.json").string()
+    << ", params: {target_size: 10, min_size: 2, max_size: 30, p_weight: 0.5, sigma_weight: 0.5}}\n"
+       "  - {name: cpg, start: "
+    << (nets / "cpg-so2.json").string()
+    << ", params: {freeze: full, target_size: 1, min_size: 1, max_size: 2}}\n"
+       "blueprint:\n"
+       "  - {population: legs, instance: rf, substitutions: {leg: rf}}\n"
+       "  - {population: legs, instance: rh, substitutions: {leg: rh}}\n"
+       "  - {population: legs, instance: lh, substitutions: {leg: lh}}\n"
+       "  - {population: legs, instance: lf, substitutions: {leg: lf}}\n"
+       "  - {population: cpg, instance: cpg}\n";
+  return dir / "tiny.yaml";
+}
+
+std::string stats_of(const fs::path& run_dir) {
+  auto store = evosun::RunStore::open(run_dir);
+  std::string out;
+  char buf[128];
+  for (const auto& g : store.generations())
+    for (const auto& p : g.populations) {
+      std::snprintf(buf, sizeof buf, "%llu %s %llu %.17g %.17g\n", static_cast<unsigned long long>(g.index), p.name.c_str(),
+                    static_cast<unsigned long long>(p.size), p.best, p.mean);
+      out += buf;
+    }
+  return out;
+}
+
+pid_t spawn(const std::vector<std::string>& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Processes whose command line contains `pattern` (its first character bracketed, so that the
+// shell running pgrep does not count itself).
+int count_processes(const std::string& pattern) {
+  const std::string re = "[" + pattern.substr(0, 1) + "]" + pattern.substr(1);
+  const std::string cmd = "pgrep -f -c '" + re + "' > /tmp/isee-pgrep-" + std::to_string(::getpid());
+  std::system(cmd.c_str());
+  std::ifstream in("/tmp/isee-pgrep-" + std::to_string(::getpid()));
+  int n = 0;
+  in >> n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("killing a worker mid-run leaves the statistics identical to an inline run", "[farm][slow]") {
+  const auto dir = scratch("kill");
+  const auto exp = write_experiment(dir);
+  REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline", "--log-level",
+                           "warn"})) == 0);
+  const auto reference = stats_of(dir / "inline");
+  REQUIRE_FALSE(reference.empty());
+
+  const auto farm_dir = dir / "farm";
+  const pid_t pid = spawn({kIsee, "run", exp.string(), "--run-dir", farm_dir.string(), "--log-level", "warn"});
+  // Wait until the first generation is in the database, then kill worker 0 with SIGKILL.
+  for (int i = 0; i < 600 && !fs::exists(farm_dir / "run.db"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  std::system("pkill -9 -f '[h]inton worker.*farm/w0'");  // [h]: do not match this shell itself
+  REQUIRE(wait_exit(pid) == 0);
+  CHECK(stats_of(farm_dir) == reference);
+  auto store = evosun::RunStore::open(farm_dir);
+  const auto events = store.event_counts();
+  CHECK(events.count("worker_join") == 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("no farm process outlives a launcher killed with SIGKILL", "[farm][slow]") {
+  const auto dir = scratch("orphans");
+  const auto exp = write_experiment(dir);
+  const auto run_dir = dir / "orphan-run";
+  const pid_t pid = spawn({kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--generations", "50",
+                           "--log-level", "warn"});
+  for (int i = 0; i < 600 && count_processes("orphan-run/w1") < 1; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  REQUIRE(count_processes("orphan-run") >= 3);
+  ::kill(pid, SIGKILL);
+  wait_exit(pid);
+  int left = 1;
+  for (int i = 0; i < 100 && left > 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    left = count_processes("orphan-run");
+  }
+  CHECK(left == 0);
+  fs::remove_all(dir);
+}
