@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <zmq.hpp>
 
 #include "tests/wire/sim_fixture.hpp"
@@ -164,4 +165,93 @@ TEST_CASE("`yars serve` announces its endpoint, serves, and stops on SIGTERM", "
   std::fclose(f);
   CHECK(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
+}
+
+TEST_CASE("every per-command and request error comes back over a real socket", "[wire][sim][zmq]") {
+  yars::wire::ServerOptions options;
+  options.limits.max_episodes = 2;
+  options.limits.max_commands = 8;
+  ServerThread server(options);
+  SimClient client(server.endpoint());
+  const auto n = static_cast<std::size_t>(client.welcome().robot().motors_size());
+  const std::vector<double> zeros(n, 0.0);
+  auto code_of = [&](pb::Request r) {
+    const auto reply = client.call(r);
+    REQUIRE(reply.results_size() >= 1);
+    const auto& last = reply.results(reply.results_size() - 1);
+    return last.has_error() ? last.error().code() : pb::ERROR_CODE_UNSPECIFIED;
+  };
+  pb::Request reset;
+  add_reset(reset, 1, 1, 2);
+  client.call(reset);
+
+  pb::Request unknown;
+  add_step(unknown, 42, 0, zeros);
+  CHECK(code_of(unknown) == pb::UNKNOWN_EPISODE);
+  pb::Request count;
+  add_step(count, 1, 0, {0.0});
+  CHECK(code_of(count) == pb::BAD_MOTOR_COUNT);
+  auto nan = zeros;
+  nan[0] = std::numeric_limits<double>::infinity();
+  pb::Request nonfinite;
+  add_step(nonfinite, 1, 0, nan);
+  CHECK(code_of(nonfinite) == pb::NON_FINITE);
+  pb::Request mismatch;
+  add_step(mismatch, 1, 7, zeros);
+  CHECK(code_of(mismatch) == pb::STEP_MISMATCH);
+  pb::Request two;
+  add_step(two, 1, 0, zeros);
+  add_step(two, 1, 1, zeros);
+  add_step(two, 1, 2, zeros);  // max_steps 2: done after the second
+  CHECK(code_of(two) == pb::EPISODE_DONE);
+  pb::Request bad_param;
+  add_reset(bad_param, 2, 1);
+  bad_param.mutable_commands(0)->mutable_reset()->set_substeps(5000);
+  CHECK(code_of(bad_param) == pb::BAD_PARAMETER);
+  pb::Request many;
+  add_reset(many, 2, 1);
+  add_reset(many, 3, 1);
+  CHECK(code_of(many) == pb::TOO_MANY_EPISODES);
+  pb::Request empty;
+  empty.add_commands();
+  CHECK(code_of(empty) == pb::MALFORMED);
+
+  // Request-level errors arrive as Reply.error; the client reports them as SimClientError.
+  pb::Request too_many;
+  for (int i = 0; i < 9; ++i) add_step(too_many, 1, 0, zeros);
+  CHECK_THROWS_WITH(client.call(too_many), Catch::Contains("TOO_MANY_COMMANDS"));
+  zmq::context_t ctx;
+  zmq::socket_t fresh(ctx, zmq::socket_type::dealer);
+  fresh.set(zmq::sockopt::linger, 0);
+  fresh.connect(server.endpoint());
+  fresh.send(zmq::buffer(reset.SerializeAsString()), zmq::send_flags::none);
+  zmq::message_t msg;
+  REQUIRE(fresh.recv(msg));
+  pb::Reply reply;
+  REQUIRE(reply.ParseFromArray(msg.data(), static_cast<int>(msg.size())));
+  CHECK(reply.error().code() == pb::NO_HELLO);
+  // After all of it the server still serves the first client.
+  pb::Request ok;
+  add_reset(ok, 1, 5);
+  CHECK(client.call(ok).results(0).has_observation());
+}
+
+TEST_CASE("real-time mode paces ticks to the control period", "[wire][sim][zmq]") {
+  yars::wire::ServerOptions options;
+  options.realtime = true;
+  ServerThread server(options);
+  SimClient client(server.endpoint());
+  const auto n = static_cast<std::size_t>(client.welcome().robot().motors_size());
+  pb::Request reset;
+  add_reset(reset, 1, 1);
+  client.call(reset);
+  const auto start = std::chrono::steady_clock::now();
+  for (std::uint64_t k = 0; k < 25; ++k) {
+    pb::Request r;
+    add_step(r, 1, k, std::vector<double>(n, 0.0));
+    client.call(r);
+  }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // 25 ticks of 8 ms cannot be answered sooner than 0.2 s of wall time (no upper bound: shared machine).
+  CHECK(elapsed >= 25 * 0.008 * 0.95);
 }
