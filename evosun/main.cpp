@@ -13,10 +13,13 @@
 #include "common/app.hpp"
 #include "evosun/run/session.hpp"
 #include "evosun/wire/farm_evaluator.hpp"
+#include "evosun/wire/run_control.hpp"
 
 namespace {
 std::atomic<int> g_interrupts{0};
+std::atomic<bool> g_reload{false};
 extern "C" void on_signal(int) { g_interrupts.fetch_add(1); }
+extern "C" void on_hangup(int) { g_reload.store(true); }
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -26,6 +29,7 @@ int main(int argc, char** argv) {
   std::string resume;
   evosun::FarmOptions farm;
   unsigned heartbeat_ms = 1000;
+  std::string control = "tcp://127.0.0.1:*";
   double lease_s = 600;
   app.add_option("--config", args.config, "Experiment file (YAML) of a new run");
   app.add_option("--run-dir", args.run_dir, "Directory of the new run");
@@ -35,6 +39,7 @@ int main(int argc, char** argv) {
   app.add_option("--workers", args.workers, "Worker count recorded for the run")->check(CLI::Range(1u, 1024u));
   app.add_option("--bind", farm.bind, "Endpoint for workers: tcp://HOST:PORT, tcp://HOST:*, ipc://PATH")
       ->capture_default_str();
+  app.add_option("--control", control, "Operator endpoint for isee status / isee ctl")->capture_default_str();
   app.add_option("--heartbeat-ms", heartbeat_ms, "Heartbeat interval")->check(CLI::Range(10u, 60000u))->capture_default_str();
   app.add_option("--liveness", farm.liveness, "Missed heartbeats before a worker is dead")
       ->check(CLI::Range(2u, 100u))
@@ -51,11 +56,21 @@ int main(int argc, char** argv) {
     farm.robot = session.experiment.robot;
     evosun::FarmEvaluator evaluator(farm, session.experiment.evaluation, session.experiment.sum_trials,
                                     session.experiment.evolution.trials);
-    std::printf("endpoint %s\n", evaluator.endpoint().c_str());
+    evosun::RunControl ctl(control, session, evaluator, g_interrupts);
+    std::printf("endpoint %s\ncontrol %s\n", evaluator.endpoint().c_str(), ctl.endpoint().c_str());
     std::fflush(stdout);
+    spdlog::info("operator control at {} (isee status --server {})", ctl.endpoint(), ctl.endpoint());
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    return evosun::drive_session(session, evaluator, g_interrupts, "workers at " + evaluator.endpoint());
+    std::signal(SIGHUP, on_hangup);  // edit the experiment file, then kill -HUP: reload
+    evosun::SessionHooks hooks;
+    hooks.poll = [&] { ctl.poll(); };
+    hooks.at_boundary = [&] {
+      if (g_reload.exchange(false)) ctl.request_reload();
+      ctl.at_boundary();
+    };
+    hooks.on_generation = [&](const evosun::RunProgress& p) { ctl.on_generation(p); };
+    return evosun::drive_session(session, evaluator, g_interrupts, "workers at " + evaluator.endpoint(), hooks);
   });
   return program.run(argc, argv);
 }

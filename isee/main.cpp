@@ -7,5 +7,6 @@ int main(int argc, char** argv) {
   isee::Program program("isee", "Evolutionary robotics farm: run ENS3 experiments on the yars Aibo");
   isee::cli::add_run_commands(program);
   isee::cli::add_stats_command(program);
+  isee::cli::add_control_commands(program);
   return program.run(argc, argv);
 }

@@ -74,21 +74,31 @@ Session resume_session(const std::string& dir, std::optional<std::uint64_t> gene
   return Session{dir, std::move(store), std::move(experiment), std::move(evolution), finished};
 }
 
-int drive_session(Session& s, RunEvaluator& evaluator, const std::atomic<int>& interrupts, const std::string& who) {
+int drive_session(Session& s, RunEvaluator& evaluator, const std::atomic<int>& interrupts, const std::string& who,
+                  const SessionHooks& extra) {
   if (s.finished) {
     spdlog::info("the run in '{}' is finished (generation {})", s.dir, s.evolution->generation());
     return 0;
   }
   const auto& rec = s.store.record();
-  evaluator.set_cancel([&] { return interrupts.load() > 0; });
+  evaluator.set_cancel([&] {
+    if (extra.poll) extra.poll();
+    return interrupts.load() > 0;
+  });
   spdlog::info("run {}: robot {}, {} population(s), {}, generation {}{}", rec.run_id, s.experiment.robot,
                s.evolution->state().populations.size(), who, s.evolution->generation(),
                rec.generations ? ", until generation " + std::to_string(*rec.generations) : ", until stopped");
   s.store.add_event(s.evolution->generation(), "session_start", who);
   RunHooks hooks;
   hooks.clock = now_s;
-  hooks.stop_requested = [&] { return interrupts.load() > 0; };
-  hooks.on_generation = [](const RunProgress& p) { spdlog::info("{}", progress_line(p)); };
+  hooks.stop_requested = [&] {
+    if (extra.at_boundary && interrupts.load() == 0) extra.at_boundary();
+    return interrupts.load() > 0;
+  };
+  hooks.on_generation = [&](const RunProgress& p) {
+    spdlog::info("{}", progress_line(p));
+    if (extra.on_generation) extra.on_generation(p);
+  };
   const auto end = run_generations(*s.evolution, evaluator, s.store, budget_of(rec), hooks);
   s.store.add_event(s.evolution->generation(), end == RunEnd::Budget ? "budget_reached" : "stopped", "");
   if (end == RunEnd::Stopped)

@@ -4,6 +4,7 @@
 // (InlineEvaluator) and the evosun daemon (FarmEvaluator).
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,9 +36,16 @@ Session start_session(const NewRunArgs& args);
 // Opens DIR and continues from its checkpoint; `generations` replaces the recorded budget.
 Session resume_session(const std::string& dir, std::optional<std::uint64_t> generations);
 
+// Extra hooks of a session, e.g. an operator control endpoint.
+struct SessionHooks {
+  std::function<void()> poll;                              // often: during evaluation and between generations
+  std::function<void()> at_boundary;                       // before each generation starts
+  std::function<void(const RunProgress&)> on_generation;   // after each generation is saved
+};
+
 // Runs generations until the budget or until `interrupts` becomes non-zero, logging a progress
 // line per generation to the log (stderr). Returns the exit code (0).
 int drive_session(Session& session, RunEvaluator& evaluator, const std::atomic<int>& interrupts,
-                  const std::string& who);
+                  const std::string& who, const SessionHooks& extra = {});
 
 }  // namespace evosun

@@ -57,7 +57,7 @@ struct FarmEvaluator::Impl {
   std::size_t done = 0;
   std::vector<RunEvent> events;
   FarmCounters counters;
-  std::function<bool()>* cancelled = nullptr;
+  bool paused = false;
 
   void event(std::string kind, std::string text) {
     spdlog::debug("{}: {}", kind, text);
@@ -217,6 +217,7 @@ struct FarmEvaluator::Impl {
   // Deals pending tasks out one at a time in turn, so every worker gets its share of a
   // generation (and its simulator batches stay full) instead of the first one taking all.
   void dispatch() {
+    if (paused) return;
     bool gave = true;
     while (!pending.empty() && gave) {
       gave = false;
@@ -291,6 +292,8 @@ FarmEvaluator::~FarmEvaluator() = default;
 
 const std::string& FarmEvaluator::endpoint() const { return impl_->endpoint; }
 void FarmEvaluator::set_spec(hinton::EvalSpec spec) { impl_->spec = std::move(spec); }
+void FarmEvaluator::set_paused(bool paused) { impl_->paused = paused; }
+bool FarmEvaluator::paused() const { return impl_->paused; }
 const FarmCounters& FarmEvaluator::counters() const { return impl_->counters; }
 
 std::vector<WorkerInfo> FarmEvaluator::workers() const {

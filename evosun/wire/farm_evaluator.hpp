@@ -47,6 +47,9 @@ class FarmEvaluator final : public RunEvaluator {
   std::vector<RunEvent> drain_events() override;
 
   void set_spec(hinton::EvalSpec spec);
+  // While paused no task is handed out; tasks in flight finish and are accepted.
+  void set_paused(bool paused);
+  bool paused() const;
   // Serves workers (hello, heartbeats) for `duration` without tasks, e.g. between generations.
   void serve_idle(std::chrono::milliseconds duration);
 
