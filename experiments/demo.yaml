@@ -6,7 +6,7 @@ robot: aibo
 seed: 1
 workers: 2
 budget:
-  generations: 15
+  generations: 30
 pairing: best
 evaluation:
   steps: 500            # 4 s at 125 Hz

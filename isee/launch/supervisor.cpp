@@ -61,7 +61,9 @@ void Supervisor::launch(Child& c, std::chrono::milliseconds timeout) {
 }
 
 Child& Supervisor::start(ChildSpec spec, std::chrono::milliseconds timeout) {
-  children_.push_back(Child{std::move(spec)});
+  Child child;
+  child.spec = std::move(spec);
+  children_.push_back(std::move(child));
   Child& c = children_.back();
   launch(c, timeout);
   spdlog::debug("started {} (pid {}){}", c.spec.name, c.pid, c.endpoint.empty() ? "" : " at " + c.endpoint);
