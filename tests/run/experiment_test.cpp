@@ -47,7 +47,7 @@ TEST_CASE("experiments/demo.yaml loads as written", "[run][config]") {
   CHECK(e.robot == "aibo");
   CHECK(e.seed == 1);
   CHECK(e.workers == 2);
-  CHECK(e.budget == evosun::Budget{15, std::nullopt, std::nullopt});
+  CHECK(e.budget == evosun::Budget{30, std::nullopt, std::nullopt});
   CHECK(e.evolution.pairing == evosun::PairingPolicy::Best);
   CHECK(e.evolution.trials == 1);
   CHECK(e.evolution.seeding == evosun::TrialSeeding::Shared);
