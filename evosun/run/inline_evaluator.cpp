@@ -1,5 +1,7 @@
 #include "evosun/run/inline_evaluator.hpp"
 
+#include "common/json_text.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -41,20 +43,10 @@ TaskRecord evaluation_record(const EvalTask& task, const hinton::EvalResult& r,
   rec.seed = task.seed;
   rec.fitness = r.fitness;
   rec.status = std::string(hinton::eval_status_name(r.status));
-  std::ostringstream terms;
-  terms.precision(17);
-  terms << "{";
-  for (std::size_t i = 0; i < r.terms.size(); ++i) {
-    if (i > 0) terms << ",";
-    terms << "\"";
-    for (char c : r.terms[i].name) {
-      if (c == '"' || c == '\\') terms << '\\';
-      terms << c;
-    }
-    terms << "\":" << r.terms[i].value;
-  }
-  terms << "}";
-  rec.terms_json = terms.str();
+  rec.terms_json = "{";
+  for (std::size_t i = 0; i < r.terms.size(); ++i)
+    rec.terms_json += (i ? "," : "") + isee::json_string(r.terms[i].name) + ":" + isee::json_number(r.terms[i].value);
+  rec.terms_json += "}";
   rec.ticks = r.ticks;
   rec.worker = worker;
   return rec;

@@ -10,27 +10,13 @@
 #include <zmq.hpp>
 
 #include "common/app.hpp"
+#include "common/json_text.hpp"
 #include "proto/farm.pb.h"
 
 namespace evosun {
 namespace {
 
 namespace fpb = isee::farm::v1;
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string quoted(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) o += c;
-  }
-  return o + "\"";
-}
 
 }  // namespace
 
@@ -65,17 +51,17 @@ const std::string& RunControl::endpoint() const { return impl_->endpoint; }
 
 std::string RunControl::status_json() const {
   const Impl& s = *impl_;
-  std::string out = "{\"run_id\": " + quoted(s.session.store.record().run_id) +
+  std::string out = "{\"run_id\": " + isee::json_string(s.session.store.record().run_id) +
                     ", \"generation\": " + std::to_string(s.session.evolution->generation()) +
                     ", \"paused\": " + (s.farm.paused() ? "true" : "false") +
                     ", \"evaluations\": " + std::to_string(s.evaluations) +
-                    ", \"evaluations_per_s\": " + num(s.evals_per_s) +
-                    ", \"best_so_far\": " + (s.have_best ? num(s.best_so_far) : "null") + ", \"workers\": [";
+                    ", \"evaluations_per_s\": " + isee::json_number(s.evals_per_s) +
+                    ", \"best_so_far\": " + (s.have_best ? isee::json_number(s.best_so_far) : "null") + ", \"workers\": [";
   const auto workers = s.farm.workers();
   for (std::size_t i = 0; i < workers.size(); ++i) {
     const auto& w = workers[i];
-    out += (i ? ", " : "") + std::string("{\"id\": ") + quoted(w.id) + ", \"capacity\": " + std::to_string(w.capacity) +
-           ", \"leased\": " + std::to_string(w.leased) + ", \"silent_s\": " + num(w.silent_s) +
+    out += (i ? ", " : "") + std::string("{\"id\": ") + isee::json_string(w.id) + ", \"capacity\": " + std::to_string(w.capacity) +
+           ", \"leased\": " + std::to_string(w.leased) + ", \"silent_s\": " + isee::json_number(w.silent_s) +
            ", \"results\": " + std::to_string(w.results) + "}";
   }
   const auto& c = s.farm.counters();
@@ -93,8 +79,8 @@ void RunControl::on_generation(const RunProgress& p) {
   for (std::size_t i = 0; i < p.stats.populations.size(); ++i) {
     const auto& pop = p.stats.populations[i];
     const double best = pop.best.fitness.value_or(0);
-    j += (i ? ", " : "") + std::string("{\"name\": ") + quoted(pop.name) + ", \"size\": " + std::to_string(pop.size) +
-         ", \"best\": " + num(best) + ", \"mean\": " + num(pop.mean_fitness) + "}";
+    j += (i ? ", " : "") + std::string("{\"name\": ") + isee::json_string(pop.name) + ", \"size\": " + std::to_string(pop.size) +
+         ", \"best\": " + isee::json_number(best) + ", \"mean\": " + isee::json_number(pop.mean_fitness) + "}";
     if (!s.have_best || best > s.best_so_far) {
       s.best_so_far = best;
       s.have_best = true;

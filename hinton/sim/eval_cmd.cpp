@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/json_text.hpp"
 #include "common/paths.hpp"
 #include "hinton/eval/evaluate.hpp"
 #include "hinton/io/net_json.hpp"
@@ -59,22 +60,6 @@ std::vector<FitnessTerm> parse_terms(const std::string& text) {
   return out;
 }
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string quoted(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
-}
-
 // Writes `hinton eval --trace` rows: step,t,x,y,z,roll,pitch,yaw, sensors, motor commands,
 // observables, neuron outputs (n<id>).
 class TraceWriter {
@@ -99,12 +84,12 @@ class TraceWriter {
       header_ = true;
     }
     const auto& o = t.observation;
-    out_ << o.step << "," << num(o.t);
-    for (auto k : pose_) out_ << "," << (k < o.observables.size() ? num(o.observables[k]) : "nan");
-    for (double v : o.sensors) out_ << "," << num(v);
-    for (double v : t.motors) out_ << "," << num(v);
-    for (double v : o.observables) out_ << "," << num(v);
-    for (double v : t.neuron_outputs) out_ << "," << num(v);
+    out_ << o.step << "," << isee::json_number(o.t);
+    for (auto k : pose_) out_ << "," << (k < o.observables.size() ? isee::json_number(o.observables[k]) : "nan");
+    for (double v : o.sensors) out_ << "," << isee::json_number(v);
+    for (double v : t.motors) out_ << "," << isee::json_number(v);
+    for (double v : o.observables) out_ << "," << isee::json_number(v);
+    for (double v : t.neuron_outputs) out_ << "," << isee::json_number(v);
     out_ << "\n";
   }
 
@@ -153,13 +138,13 @@ void add_eval_command(isee::Program& program) {
     const auto r = evaluate(tasks, *port, opt).at(0);
     if (r.status == EvalStatus::Error) throw isee::InputError(r.error);
     if (a->json) {
-      std::string out = "{\"fitness\": " + num(r.fitness) + ", \"status\": " + quoted(std::string(eval_status_name(r.status))) +
-                        ", \"ticks\": " + std::to_string(r.ticks) + ", \"wall_time_s\": " + num(r.wall_time_s) +
-                        ", \"robot\": " + quoted(port->layout().robot) + ", \"terms\": {";
+      std::string out = "{\"fitness\": " + isee::json_number(r.fitness) + ", \"status\": " + isee::json_string(std::string(eval_status_name(r.status))) +
+                        ", \"ticks\": " + std::to_string(r.ticks) + ", \"wall_time_s\": " + isee::json_number(r.wall_time_s) +
+                        ", \"robot\": " + isee::json_string(port->layout().robot) + ", \"terms\": {";
       for (std::size_t i = 0; i < r.terms.size(); ++i)
-        out += (i ? ", " : "") + quoted(r.terms[i].name) + ": " + num(r.terms[i].value);
+        out += (i ? ", " : "") + isee::json_string(r.terms[i].name) + ": " + isee::json_number(r.terms[i].value);
       out += "}, \"trials\": [";
-      for (std::size_t i = 0; i < r.trial_fitness.size(); ++i) out += (i ? ", " : "") + num(r.trial_fitness[i]);
+      for (std::size_t i = 0; i < r.trial_fitness.size(); ++i) out += (i ? ", " : "") + isee::json_number(r.trial_fitness[i]);
       out += "]}\n";
       std::fputs(out.c_str(), stdout);
     } else {

@@ -1,5 +1,7 @@
 #include "hinton/sim/remote_sim_port.hpp"
 
+#include "hinton/wire/eval_codec.hpp"
+
 #include <algorithm>
 
 namespace hinton {
@@ -41,20 +43,7 @@ void encode(const SimReset& r, pb::Reset& out) {
   out.set_max_steps(r.max_steps);
   if (r.settings == nullptr) return;
   const SimSettings& s = *r.settings;
-  auto* env = out.mutable_environment();
-  env->set_terrain(s.terrain == SimSettings::Terrain::Barriers ? pb::Environment::BARRIERS : pb::Environment::FLAT);
-  if (s.barrier_height_m) env->set_barrier_height_m(*s.barrier_height_m);
-  if (s.barrier_depth_m) env->set_barrier_depth_m(*s.barrier_depth_m);
-  if (s.barrier_spacing_m) env->set_barrier_spacing_m(*s.barrier_spacing_m);
-  if (s.barrier_count) env->set_barrier_count(*s.barrier_count);
-  if (s.barrier_first_x_m) env->set_barrier_first_x_m(*s.barrier_first_x_m);
-  auto* rnd = out.mutable_randomization();
-  rnd->set_body_mass(s.rand_body_mass);
-  rnd->set_motor_strength(s.rand_motor_strength);
-  rnd->set_ground_friction(s.rand_ground_friction);
-  rnd->set_start_position_m(s.rand_start_position_m);
-  rnd->set_start_yaw_rad(s.rand_start_yaw_rad);
-  rnd->set_start_joint_rad(s.rand_start_joint_rad);
+  hinton::wire::encode(s, *out.mutable_environment(), *out.mutable_randomization());
   if (s.sensor_noise) out.set_sensor_noise(*s.sensor_noise);
   if (s.contact_sensors) out.set_contact_sensors(*s.contact_sensors);
   if (s.substeps) out.set_substeps(*s.substeps);

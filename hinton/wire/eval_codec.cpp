@@ -41,6 +41,21 @@ double finite(double v, const char* field) {
 
 }  // namespace
 
+void encode(const SimSettings& sim, spb::Environment& env, spb::Randomization& rand) {
+  env.set_terrain(sim.terrain == SimSettings::Terrain::Barriers ? spb::Environment::BARRIERS : spb::Environment::FLAT);
+  if (sim.barrier_height_m) env.set_barrier_height_m(*sim.barrier_height_m);
+  if (sim.barrier_depth_m) env.set_barrier_depth_m(*sim.barrier_depth_m);
+  if (sim.barrier_spacing_m) env.set_barrier_spacing_m(*sim.barrier_spacing_m);
+  if (sim.barrier_count) env.set_barrier_count(*sim.barrier_count);
+  if (sim.barrier_first_x_m) env.set_barrier_first_x_m(*sim.barrier_first_x_m);
+  rand.set_body_mass(sim.rand_body_mass);
+  rand.set_motor_strength(sim.rand_motor_strength);
+  rand.set_ground_friction(sim.rand_ground_friction);
+  rand.set_start_position_m(sim.rand_start_position_m);
+  rand.set_start_yaw_rad(sim.rand_start_yaw_rad);
+  rand.set_start_joint_rad(sim.rand_start_joint_rad);
+}
+
 void encode(const EvalSpec& s, fpb::EvalSpec& out) {
   out.set_steps(s.steps);
   out.set_warmup_steps(s.warmup_steps);
@@ -56,20 +71,7 @@ void encode(const EvalSpec& s, fpb::EvalSpec& out) {
     w->set_deadband(t.deadband);
   }
   const auto& sim = s.sim;
-  auto* env = out.mutable_environment();
-  env->set_terrain(sim.terrain == SimSettings::Terrain::Barriers ? spb::Environment::BARRIERS : spb::Environment::FLAT);
-  if (sim.barrier_height_m) env->set_barrier_height_m(*sim.barrier_height_m);
-  if (sim.barrier_depth_m) env->set_barrier_depth_m(*sim.barrier_depth_m);
-  if (sim.barrier_spacing_m) env->set_barrier_spacing_m(*sim.barrier_spacing_m);
-  if (sim.barrier_count) env->set_barrier_count(*sim.barrier_count);
-  if (sim.barrier_first_x_m) env->set_barrier_first_x_m(*sim.barrier_first_x_m);
-  auto* r = out.mutable_randomization();
-  r->set_body_mass(sim.rand_body_mass);
-  r->set_motor_strength(sim.rand_motor_strength);
-  r->set_ground_friction(sim.rand_ground_friction);
-  r->set_start_position_m(sim.rand_start_position_m);
-  r->set_start_yaw_rad(sim.rand_start_yaw_rad);
-  r->set_start_joint_rad(sim.rand_start_joint_rad);
+  encode(sim, *out.mutable_environment(), *out.mutable_randomization());
   if (sim.sensor_noise) out.set_sensor_noise(*sim.sensor_noise);
   if (sim.contact_sensors) out.set_contact_sensors(*sim.contact_sensors);
   if (sim.substeps) out.set_substeps(*sim.substeps);

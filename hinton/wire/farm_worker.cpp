@@ -159,6 +159,16 @@ void FarmWorker::run(const std::function<bool()>& stop) {
       return stop();
     };
     std::vector<EvalResult> evaluated;
+    // One Result per leased task, echoing its attempt (bad tasks were answered ERROR above).
+    auto send_results = [&] {
+      for (std::size_t k = 0; k < tasks.size(); ++k) results[index[k]] = evaluated[k];
+      for (std::size_t i = 0; i < batch.size(); ++i) {
+        fpb::WorkerMessage m;
+        encode(results[i], *m.mutable_result());
+        m.mutable_result()->set_attempt(batch[i].attempt());
+        w.send(m);
+      }
+    };
     try {
       evaluated = evaluate(tasks, w.port, opt);
     } catch (const std::exception& e) {  // the simulator connection failed: report, let the server reissue
@@ -170,22 +180,10 @@ void FarmWorker::run(const std::function<bool()>& stop) {
         evaluated[k].error = e.what();
       }
       ++stats_.errors;
-      for (std::size_t k = 0; k < tasks.size(); ++k) results[index[k]] = evaluated[k];
-      for (std::size_t i = 0; i < batch.size(); ++i) {
-        fpb::WorkerMessage m;
-        encode(results[i], *m.mutable_result());
-        m.mutable_result()->set_attempt(batch[i].attempt());
-        w.send(m);
-      }
+      send_results();
       throw;  // the caller (hinton worker) restarts with a fresh simulator connection
     }
-    for (std::size_t k = 0; k < tasks.size(); ++k) results[index[k]] = evaluated[k];
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      fpb::WorkerMessage m;
-      encode(results[i], *m.mutable_result());
-      m.mutable_result()->set_attempt(batch[i].attempt());
-      w.send(m);
-    }
+    send_results();
     stats_.tasks += batch.size();
     w.busy = 0;
   }

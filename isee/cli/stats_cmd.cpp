@@ -3,35 +3,11 @@
 // wall times live under "timing".
 #include <cstdio>
 
+#include "common/json_text.hpp"
 #include "evosun/store/run_store.hpp"
 #include "isee/cli/commands.hpp"
 
 namespace isee::cli {
-namespace {
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-}  // namespace
-
 void add_stats_command(Program& program) {
   auto dir = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
@@ -39,7 +15,7 @@ void add_stats_command(Program& program) {
     auto store = evosun::RunStore::open(*dir);
     const auto rows = store.generations();
     if (*json) {
-      std::string out = "{\"run_id\": " + json_string(store.record().run_id) + ", \"seed\": " +
+      std::string out = "{\"run_id\": " + isee::json_string(store.record().run_id) + ", \"seed\": " +
                         std::to_string(store.record().seed) + ", \"generations\": [";
       for (std::size_t g = 0; g < rows.size(); ++g) {
         out += g ? ", " : "";
@@ -47,9 +23,9 @@ void add_stats_command(Program& program) {
         for (std::size_t p = 0; p < rows[g].populations.size(); ++p) {
           const auto& r = rows[g].populations[p];
           out += p ? ", " : "";
-          out += "{\"name\": " + json_string(r.name) + ", \"size\": " + std::to_string(r.size) + ", \"best\": " +
-                 num(r.best) + ", \"mean\": " + num(r.mean) + ", \"best_system\": " + num(r.best_system) +
-                 ", \"mean_system\": " + num(r.mean_system) + ", \"best_id\": " + std::to_string(r.best_id) +
+          out += "{\"name\": " + isee::json_string(r.name) + ", \"size\": " + std::to_string(r.size) + ", \"best\": " +
+                 isee::json_number(r.best) + ", \"mean\": " + isee::json_number(r.mean) + ", \"best_system\": " + isee::json_number(r.best_system) +
+                 ", \"mean_system\": " + isee::json_number(r.mean_system) + ", \"best_id\": " + std::to_string(r.best_id) +
                  ", \"best_hidden\": " + std::to_string(r.best_hidden) + ", \"best_synapses\": " +
                  std::to_string(r.best_synapses) + ", \"next_size\": " + std::to_string(r.next_size) + "}";
         }
@@ -58,7 +34,7 @@ void add_stats_command(Program& program) {
       out += "], \"timing\": [";
       for (std::size_t g = 0; g < rows.size(); ++g) {
         out += g ? ", " : "";
-        out += "{\"index\": " + std::to_string(rows[g].index) + ", \"wall_time_s\": " + num(rows[g].wall_time_s) +
+        out += "{\"index\": " + std::to_string(rows[g].index) + ", \"wall_time_s\": " + isee::json_number(rows[g].wall_time_s) +
                ", \"evaluations\": " + std::to_string(rows[g].evaluations) + "}";
       }
       out += "]}\n";
