@@ -50,7 +50,7 @@ struct FarmEvaluator::Impl {
   std::map<std::string, Worker> workers;                 // by worker id
   std::unordered_map<std::string, std::string> by_routing;  // routing id -> worker id
   std::vector<EvalTask> tasks;
-  std::vector<fpb::Task> wire_tasks;                     // encoded once per generation
+  std::vector<std::string> wire_tasks;  // ServerMessage{task} serialised once per generation
   std::vector<Entry> entries;
   std::unordered_map<std::uint64_t, std::size_t> by_task;
   std::deque<std::size_t> pending;
@@ -64,10 +64,12 @@ struct FarmEvaluator::Impl {
     events.push_back(RunEvent{std::move(kind), std::move(text)});
   }
 
-  bool send_to(Worker& w, const fpb::ServerMessage& m) {
+  bool send_to(Worker& w, const fpb::ServerMessage& m) { return send_bytes(w, m.SerializeAsString()); }
+
+  bool send_bytes(Worker& w, const std::string& bytes) {
     try {
       router.send(zmq::buffer(w.routing), zmq::send_flags::sndmore);
-      router.send(zmq::buffer(m.SerializeAsString()), zmq::send_flags::dontwait);
+      router.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
       w.last_sent = Clock::now();
       return true;
     } catch (const zmq::error_t& e) {  // EHOSTUNREACH: the connection is gone
@@ -231,11 +233,12 @@ struct FarmEvaluator::Impl {
           gave = true;
           continue;
         }
-        fpb::ServerMessage m;
-        *m.mutable_task() = wire_tasks[i];
-        m.mutable_task()->set_attempt(++e.attempt);
-        m.mutable_task()->set_lease_ms(static_cast<std::uint32_t>(options.lease.count()));
-        if (!send_to(w, m)) {
+        // Protobuf merges concatenated messages, so the attempt and lease are appended to the
+        // task serialised once per generation instead of re-encoding the network every time.
+        fpb::ServerMessage lease;
+        lease.mutable_task()->set_attempt(++e.attempt);
+        lease.mutable_task()->set_lease_ms(static_cast<std::uint32_t>(options.lease.count()));
+        if (!send_bytes(w, wire_tasks[i] + lease.SerializeAsString())) {
           pending.push_front(i);
           continue;
         }
@@ -319,13 +322,15 @@ std::vector<EvalResult> FarmEvaluator::evaluate(std::span<const EvalTask> tasks)
   Impl& s = *impl_;
   s.tasks.assign(tasks.begin(), tasks.end());
   s.entries.assign(tasks.size(), Entry{});
-  s.wire_tasks.assign(tasks.size(), fpb::Task{});
+  s.wire_tasks.assign(tasks.size(), std::string{});
   s.by_task.clear();
   s.pending.clear();
   s.done = 0;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
-    hinton::wire::encode(to_hinton_task(tasks[i], s.spec), s.wire_tasks[i]);
-    s.wire_tasks[i].set_generation(tasks[i].generation);
+    fpb::ServerMessage m;
+    hinton::wire::encode(to_hinton_task(tasks[i], s.spec), *m.mutable_task());
+    m.mutable_task()->set_generation(tasks[i].generation);
+    s.wire_tasks[i] = m.SerializeAsString();
     s.by_task[tasks[i].id] = i;
     s.pending.push_back(i);
   }
