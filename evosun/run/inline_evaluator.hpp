@@ -41,6 +41,8 @@ class RunEvaluator : public Evaluator {
   virtual std::vector<TaskRecord> records(const std::vector<Population>& populations) const = 0;
   // Events since the last call.
   virtual std::vector<RunEvent> drain_events() { return {}; }
+  // A note for the progress line, e.g. "3 workers".
+  virtual std::string progress_note() const { return {}; }
   // Polled during evaluate(); when it returns true, evaluate() throws EvaluationCancelled.
   void set_cancel(std::function<bool()> cancelled) { cancelled_ = std::move(cancelled); }
 

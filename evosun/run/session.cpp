@@ -96,7 +96,8 @@ int drive_session(Session& s, RunEvaluator& evaluator, const std::atomic<int>& i
     return interrupts.load() > 0;
   };
   hooks.on_generation = [&](const RunProgress& p) {
-    spdlog::info("{}", progress_line(p));
+    const auto note = evaluator.progress_note();
+    spdlog::info("{}{}", progress_line(p), note.empty() ? "" : " | " + note);
     if (extra.on_generation) extra.on_generation(p);
   };
   const auto end = run_generations(*s.evolution, evaluator, s.store, budget_of(rec), hooks);

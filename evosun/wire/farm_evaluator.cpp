@@ -310,6 +310,11 @@ std::vector<WorkerInfo> FarmEvaluator::workers() const {
 
 std::vector<RunEvent> FarmEvaluator::drain_events() { return std::exchange(impl_->events, {}); }
 
+std::string FarmEvaluator::progress_note() const {
+  const auto n = impl_->workers.size();
+  return std::to_string(n) + (n == 1 ? " worker" : " workers");
+}
+
 void FarmEvaluator::serve_idle(std::chrono::milliseconds duration) {
   const auto until = Clock::now() + duration;
   while (Clock::now() < until) {

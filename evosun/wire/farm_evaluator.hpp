@@ -45,6 +45,7 @@ class FarmEvaluator final : public RunEvaluator {
   std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks) override;
   std::vector<TaskRecord> records(const std::vector<Population>& populations) const override;
   std::vector<RunEvent> drain_events() override;
+  std::string progress_note() const override;
 
   void set_spec(hinton::EvalSpec spec);
   // While paused no task is handed out; tasks in flight finish and are accepted.
