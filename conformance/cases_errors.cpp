@@ -3,6 +3,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "conformance/catalog.hpp"
 #include "conformance/observation_check.hpp"
@@ -62,14 +63,19 @@ std::string garbage(CaseContext& ctx) {
 
 std::string frame_layout(CaseContext& ctx) {
   auto c = ctx.greeted();
-  for (const auto& frames : {std::vector<std::string>{"a", "b", "c"}, std::vector<std::string>{"x", "y"}}) {
+  // Every frame is a valid Request, so a simulator that picks any one of them answers it instead.
+  auto r = reset_request(ctx.fresh_episode_id(), 1);
+  r.set_request_id(77);
+  const std::string valid = r.SerializeAsString();
+  for (const auto& frames : {std::vector<std::string>{valid, valid, valid}, std::vector<std::string>{valid, valid}}) {
     const auto reply = c->exchange_frames(frames);
     require(reply.has_error() && reply.error().code() == pb::MALFORMED,
-            "a message of {} non-empty frames got {}, expected a MALFORMED Reply.error", frames.size(),
-            reply.has_error() ? code_name(reply.error().code()) : std::string("no error"));
+            "a message of {} payload frames (each a valid Request) got {}, expected a MALFORMED Reply.error",
+            frames.size(), reply.has_error() ? code_name(reply.error().code()) : fmt::format("{} result(s)",
+                                                                                          reply.results_size()));
   }
-  c->greet();
-  return "messages of 3 and 2 payload frames are refused with MALFORMED";
+  expect_closed(*c, ctx, r.commands(0).reset().episode_id(), "the refused multi-frame Reset");
+  return "messages of 3 and 2 payload frames (each a valid Reset) are refused with MALFORMED, nothing executed";
 }
 
 std::string empty_command(CaseContext& ctx) {
@@ -103,15 +109,17 @@ std::string bad_motor_count(CaseContext& ctx) {
   const auto id = open_episode(*c, ctx);
   const std::size_t n = ctx.motor_count();
   require(n > 0, "the robot describes no motors");
-  for (std::size_t count : {std::size_t{0}, n - 1, n + 1}) {
-    if (count == n) continue;
+  std::vector<std::size_t> counts{0, n + 1};
+  if (n > 1) counts.insert(counts.begin() + 1, n - 1);
+  for (std::size_t count : counts) {
     auto s = step_request(id, 0, std::vector<double>(count, 0.0));
     expect_error(c->command_error(s), pb::BAD_MOTOR_COUNT, id, fmt::format("a Step with {} of {} motors", count, n), 0);
   }
   expect_unchanged(*c, ctx, id, 0, "BAD_MOTOR_COUNT");
   auto cl = close_request(id);
   c->observation(cl);
-  return fmt::format("Steps with 0, {} and {} motor values are BAD_MOTOR_COUNT; the episode is unchanged", n - 1, n + 1);
+  return fmt::format("Steps with {} motor values (of {}) are BAD_MOTOR_COUNT; the episode is unchanged",
+                     fmt::join(counts, ", "), n);
 }
 
 std::string non_finite(CaseContext& ctx) {
