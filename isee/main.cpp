@@ -9,5 +9,6 @@ int main(int argc, char** argv) {
   isee::cli::add_stats_command(program);
   isee::cli::add_control_commands(program);
   isee::cli::add_speed_command(program);
+  isee::cli::add_fft_command(program);
   return program.run(argc, argv);
 }
