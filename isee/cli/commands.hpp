@@ -5,6 +5,6 @@ namespace isee::cli {
 void add_run_commands(Program& program);   // isee run, isee resume
 void add_stats_command(Program& program);  // isee stats
 void add_control_commands(Program& program);  // isee status, isee ctl
-void add_speed_command(Program& program);     // isee speed
+void add_speed_command(Program& program);     // isee speed, isee sweep
 void add_fft_command(Program& program);       // isee fft
 }  // namespace isee::cli

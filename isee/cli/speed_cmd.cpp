@@ -1,129 +1,116 @@
-// `isee speed --net FILE [--runs 10] [--seed S] [--env flat|barriers] [--json]`: the thesis's test
-// course in simulation, run `runs` times with seeds S, S+1, ... (sensor noise and any requested
-// randomisation differ per run): flying start, then the time for 1 m along x.
-#include <cmath>
+// `isee speed --net FILE [--runs 10] [--seed S] [--env flat|barriers] [--json]` and
+// `isee sweep --net FILE --param P --values a,b,c [--runs 5]`: the thesis's test course in
+// simulation (flying start, then the time for 1 m along x), run with seeds S, S+1, ... (sensor
+// noise and any requested randomisation differ per run); a sweep measures it for each value of one
+// parameter or a group of parameters set together (thesis Tables 4.3 and 4.5).
 #include <cstdio>
-#include <map>
+#include <sstream>
 
 #include "common/json_text.hpp"
 #include "common/paths.hpp"
-#include "hinton/eval/evaluate.hpp"
 #include "hinton/io/net_json.hpp"
-#include "hinton/sim/local_sim_port.hpp"
-#include "isee/analysis/speed.hpp"
+#include "isee/analysis/net_params.hpp"
 #include "isee/cli/commands.hpp"
-#include "yars/load/robot_loader.hpp"
+#include "isee/cli/course.hpp"
 
 namespace isee::cli {
 namespace {
 
-struct SpeedArgs {
-  std::string net, robot = "aibo", env = "flat";
-  unsigned runs = 10;
-  std::uint64_t seed = 1;
-  double flying_start_s = 3.0, max_s = 30.0, distance_m = 1.0;
-  std::optional<double> noise;
-  double mass = 0, strength = 0;
-  std::optional<unsigned> substeps;
-  bool json = false;
-};
+void add_course_options(CLI::App* cmd, CourseOptions& o) {
+  cmd->add_option("--robot", o.robot, "Robot")->capture_default_str();
+  cmd->add_option("--runs", o.runs, "Runs (seeds seed, seed+1, ...)")->check(CLI::Range(1u, 1000u))->capture_default_str();
+  cmd->add_option("--seed", o.seed, "Seed of the first run")->capture_default_str();
+  cmd->add_option("--env", o.env, "Environment")->check(CLI::IsMember({"flat", "barriers"}))->capture_default_str();
+  cmd->add_option("--flying-start-s", o.flying_start_s, "Seconds walked before the clock starts")
+      ->check(CLI::Range(0.0, 600.0))
+      ->capture_default_str();
+  cmd->add_option("--max-s", o.max_s, "Give up a run after this many seconds on the course")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--distance", o.distance_m, "Course length along x (m)")->check(CLI::Range(0.01, 100.0))->capture_default_str();
+  cmd->add_option("--noise", o.noise, "Sensor noise sigma (default: the robot's, 1%)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--mass", o.mass, "Randomise body masses by +-this fraction")->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--strength", o.strength, "Randomise motor strength by +-this fraction")->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--substeps", o.substeps, "Physics steps per tick (default: the robot's)")->check(CLI::Range(1u, 1000u));
+}
 
-std::size_t index_of(const std::vector<std::string>& names, const std::string& name) {
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return i;
-  throw InputError("the simulator has no observable '" + name + "'");
+std::string summary_json(const CourseSummary& s) {
+  std::string runs;
+  for (std::size_t k = 0; k < s.runs.size(); ++k) {
+    const auto& r = s.runs[k];
+    runs += std::string(k ? ", " : "") + "{\"seed\": " + std::to_string(r.seed) + ", \"speed_cm_s\": " +
+            json_number(r.course.speed_cm_s) + ", \"time_s\": " + json_number(r.course.time_s) + ", \"reached\": " +
+            (r.course.reached ? "true" : "false") + ", \"drift_deg_per_m\": " + json_number(r.course.drift_deg_per_m) +
+            ", \"lateral_m\": " + json_number(r.course.lateral_m) + ", \"status\": " + json_string(r.status) + "}";
+  }
+  return "\"runs\": [" + runs + "], \"mean_cm_s\": " + json_number(s.mean_cm_s) + ", \"min_cm_s\": " +
+         json_number(s.min_cm_s) + ", \"max_cm_s\": " + json_number(s.max_cm_s) + ", \"drift_deg_per_m\": " +
+         json_number(s.drift_deg_per_m) + ", \"reached\": " + std::to_string(s.reached);
 }
 
 }  // namespace
 
 void add_speed_command(Program& program) {
-  auto a = std::make_shared<SpeedArgs>();
-  auto* cmd = program.add_command("speed", "Measure walking speed on the thesis test course (flying start, 1 m)", [a] {
-    const auto net = hinton::load_net_file(resolve_data_file(a->net));
-    hinton::LocalSimPort port(yars::load_robot(a->robot), 2);
-    const auto& layout = port.layout();
-    const std::size_t ix = index_of(layout.observables, "x"), iy = index_of(layout.observables, "y"),
-                      iyaw = index_of(layout.observables, "yaw");
-    const double period = layout.control_period_s;
-    std::vector<hinton::EvalTask> tasks;
-    for (unsigned k = 0; k < a->runs; ++k) {
-      hinton::EvalTask t;
-      t.task_id = k;
-      t.network = net;
-      t.spec.steps = static_cast<std::uint32_t>(std::ceil((a->flying_start_s + a->max_s) / period));
-      t.spec.trial_seeds = {a->seed + k};
-      t.spec.sim.terrain = a->env == "barriers" ? hinton::SimSettings::Terrain::Barriers : hinton::SimSettings::Terrain::Flat;
-      t.spec.sim.sensor_noise = a->noise;
-      t.spec.sim.rand_body_mass = a->mass;
-      t.spec.sim.rand_motor_strength = a->strength;
-      if (a->substeps) t.spec.sim.substeps = *a->substeps;
-      tasks.push_back(std::move(t));
+  auto o = std::make_shared<CourseOptions>();
+  auto net = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto* cmd = program.add_command("speed", "Measure walking speed on the thesis test course (flying start, 1 m)", [o, net, json] {
+    const auto s = run_course({hinton::load_net_file(resolve_data_file(*net))}, *o).at(0);
+    if (*json) {
+      std::printf("{\"net\": %s, \"robot\": %s, \"distance_m\": %s, \"flying_start_s\": %s, %s}\n", json_string(*net).c_str(),
+                  json_string(o->robot).c_str(), json_number(o->distance_m).c_str(), json_number(o->flying_start_s).c_str(),
+                  summary_json(s).c_str());
+      return kExitOk;
     }
-    std::map<std::uint64_t, std::vector<analysis::Pose>> paths;
-    hinton::EvaluateOptions opt;
-    opt.trace = [&](const hinton::TraceTick& tick) {
-      const auto& o = tick.observation.observables;
-      paths[tick.task_id].push_back({tick.observation.t, o[ix], o[iy], o[iyaw]});
-    };
-    const auto results = hinton::evaluate(tasks, port, opt);
-    analysis::CourseSpec course{a->flying_start_s, a->distance_m};
-    std::string runs_json;
-    double sum = 0, lo = 1e300, hi = -1e300, drift = 0;
-    unsigned reached = 0;
-    for (unsigned k = 0; k < a->runs; ++k) {
-      if (results[k].status == hinton::EvalStatus::Error) throw InputError(results[k].error);
-      analysis::CourseResult c;
-      try {
-        c = analysis::measure_course(paths[k], course);
-      } catch (const std::invalid_argument&) {  // fell before the flying start ended
-        c = analysis::CourseResult{};
-      }
-      sum += c.speed_cm_s;
-      lo = std::min(lo, c.speed_cm_s);
-      hi = std::max(hi, c.speed_cm_s);
-      drift += c.drift_deg_per_m;
-      reached += c.reached;
-      runs_json += std::string(k ? ", " : "") + "{\"seed\": " + std::to_string(a->seed + k) + ", \"speed_cm_s\": " +
-                   json_number(c.speed_cm_s) + ", \"time_s\": " + json_number(c.time_s) + ", \"reached\": " +
-                   (c.reached ? "true" : "false") + ", \"drift_deg_per_m\": " + json_number(c.drift_deg_per_m) +
-                   ", \"lateral_m\": " + json_number(c.lateral_m) + ", \"status\": " +
-                   json_string(hinton::eval_status_name(results[k].status)) + "}";
-      if (!a->json)
-        std::printf("run %2u seed %llu: %7.2f cm/s  %s %6.3f s  drift %.2f deg/m  lateral %+.3f m  %s\n", k,
-                    static_cast<unsigned long long>(a->seed + k), c.speed_cm_s, c.reached ? "course in" : "walked   ",
-                    c.time_s, c.drift_deg_per_m, c.lateral_m,
-                    std::string(hinton::eval_status_name(results[k].status)).c_str());
+    for (std::size_t k = 0; k < s.runs.size(); ++k) {
+      const auto& r = s.runs[k];
+      std::printf("run %2zu seed %llu: %7.2f cm/s  %s %6.3f s  drift %.2f deg/m  lateral %+.3f m  %s\n", k,
+                  static_cast<unsigned long long>(r.seed), r.course.speed_cm_s, r.course.reached ? "course in" : "walked   ",
+                  r.course.time_s, r.course.drift_deg_per_m, r.course.lateral_m, r.status.c_str());
     }
-    const double n = a->runs;
-    if (a->json) {
-      std::printf("{\"net\": %s, \"robot\": %s, \"distance_m\": %s, \"flying_start_s\": %s, \"runs\": [%s], "
-                  "\"mean_cm_s\": %s, \"min_cm_s\": %s, \"max_cm_s\": %s, \"drift_deg_per_m\": %s, \"reached\": %u}\n",
-                  json_string(a->net).c_str(), json_string(layout.robot).c_str(), json_number(a->distance_m).c_str(),
-                  json_number(a->flying_start_s).c_str(), runs_json.c_str(), json_number(sum / n).c_str(),
-                  json_number(lo).c_str(), json_number(hi).c_str(), json_number(drift / n).c_str(), reached);
-    } else {
-      std::printf("mean %.2f cm/s (min %.2f, max %.2f), drift %.2f deg/m, %u of %u runs covered %.2f m\n", sum / n, lo,
-                  hi, drift / n, reached, a->runs, a->distance_m);
-    }
+    std::printf("mean %.2f cm/s (min %.2f, max %.2f), drift %.2f deg/m, %u of %zu runs covered %.2f m\n", s.mean_cm_s,
+                s.min_cm_s, s.max_cm_s, s.drift_deg_per_m, s.reached, s.runs.size(), o->distance_m);
     return kExitOk;
   });
-  cmd->add_option("--net", a->net, "Controller network (JSON)")->required();
-  cmd->add_option("--robot", a->robot, "Robot")->capture_default_str();
-  cmd->add_option("--runs", a->runs, "Runs (seeds seed, seed+1, ...)")->check(CLI::Range(1u, 1000u))->capture_default_str();
-  cmd->add_option("--seed", a->seed, "Seed of the first run")->capture_default_str();
-  cmd->add_option("--env", a->env, "Environment")->check(CLI::IsMember({"flat", "barriers"}))->capture_default_str();
-  cmd->add_option("--flying-start-s", a->flying_start_s, "Seconds walked before the clock starts")
-      ->check(CLI::Range(0.0, 600.0))
-      ->capture_default_str();
-  cmd->add_option("--max-s", a->max_s, "Give up a run after this many seconds on the course")
-      ->check(CLI::Range(0.1, 3600.0))
-      ->capture_default_str();
-  cmd->add_option("--distance", a->distance_m, "Course length along x (m)")->check(CLI::Range(0.01, 100.0))->capture_default_str();
-  cmd->add_option("--noise", a->noise, "Sensor noise sigma (default: the robot's, 1%)")->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--mass", a->mass, "Randomise body masses by +-this fraction")->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--strength", a->strength, "Randomise motor strength by +-this fraction")->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--substeps", a->substeps, "Physics steps per tick (default: the robot's)")->check(CLI::Range(1u, 1000u));
-  cmd->add_flag("--json", a->json, "Print JSON");
+  cmd->add_option("--net", *net, "Controller network (JSON)")->required();
+  add_course_options(cmd, *o);
+  cmd->add_flag("--json", *json, "Print JSON");
+
+  auto so = std::make_shared<CourseOptions>();
+  so->runs = 5;
+  auto snet = std::make_shared<std::string>();
+  auto param = std::make_shared<std::string>();
+  auto values = std::make_shared<std::vector<double>>();
+  auto sjson = std::make_shared<bool>(false);
+  auto* sw = program.add_command("sweep", "Speed on the test course for each value of a parameter", [so, snet, param, values, sjson] {
+    const auto base = hinton::load_net_file(resolve_data_file(*snet));
+    std::vector<analysis::ParamRef> refs;
+    try {
+      refs = analysis::parse_params(*param, base);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--param ") + e.what());
+    }
+    std::vector<hinton::NetSpec> nets;
+    for (double v : *values) nets.push_back(analysis::with_value(base, refs, v));
+    const auto sums = run_course(nets, *so);
+    if (*sjson) {
+      std::string out = "{\"net\": " + json_string(*snet) + ", \"param\": " + json_string(*param) + ", \"values\": [";
+      for (std::size_t i = 0; i < sums.size(); ++i)
+        out += std::string(i ? ", " : "") + "{\"value\": " + json_number((*values)[i]) + ", " + summary_json(sums[i]) + "}";
+      std::printf("%s]}\n", out.c_str());
+      return kExitOk;
+    }
+    std::printf("%-12s %10s %10s %10s %8s\n", "value", "mean cm/s", "min", "max", "reached");
+    for (std::size_t i = 0; i < sums.size(); ++i)
+      std::printf("%-12.6g %10.2f %10.2f %10.2f %5u/%zu\n", (*values)[i], sums[i].mean_cm_s, sums[i].min_cm_s,
+                  sums[i].max_cm_s, sums[i].reached, sums[i].runs.size());
+    return kExitOk;
+  });
+  sw->add_option("--net", *snet, "Controller network (JSON)")->required();
+  sw->add_option("--param", *param, "b:ID (a bias), w:SRC:TGT (a weight), several joined by '+' set together")->required();
+  sw->add_option("--values", *values, "Values to try, comma separated")->required()->delimiter(',');
+  add_course_options(sw, *so);
+  sw->add_flag("--json", *sjson, "Print JSON");
 }
 
 }  // namespace isee::cli

@@ -1,0 +1,78 @@
+#include "isee/cli/course.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "common/app.hpp"
+#include "hinton/eval/evaluate.hpp"
+#include "hinton/sim/local_sim_port.hpp"
+#include "yars/load/robot_loader.hpp"
+
+namespace isee::cli {
+namespace {
+
+std::size_t index_of(const std::vector<std::string>& names, const std::string& name) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return i;
+  throw InputError("the simulator has no observable '" + name + "'");
+}
+
+}  // namespace
+
+std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, const CourseOptions& o) {
+  hinton::LocalSimPort port(yars::load_robot(o.robot), 2);
+  const auto& layout = port.layout();
+  const std::size_t ix = index_of(layout.observables, "x"), iy = index_of(layout.observables, "y"),
+                    iyaw = index_of(layout.observables, "yaw");
+  std::vector<hinton::EvalTask> tasks;
+  for (std::size_t n = 0; n < nets.size(); ++n)
+    for (unsigned k = 0; k < o.runs; ++k) {
+      hinton::EvalTask t;
+      t.task_id = tasks.size();
+      t.network = nets[n];
+      t.spec.steps = static_cast<std::uint32_t>(std::ceil((o.flying_start_s + o.max_s) / layout.control_period_s));
+      t.spec.trial_seeds = {o.seed + k};
+      t.spec.sim.terrain = o.env == "barriers" ? hinton::SimSettings::Terrain::Barriers : hinton::SimSettings::Terrain::Flat;
+      t.spec.sim.sensor_noise = o.noise;
+      t.spec.sim.rand_body_mass = o.mass;
+      t.spec.sim.rand_motor_strength = o.strength;
+      if (o.substeps) t.spec.sim.substeps = *o.substeps;
+      tasks.push_back(std::move(t));
+    }
+  std::map<std::uint64_t, std::vector<analysis::Pose>> paths;
+  hinton::EvaluateOptions opt;
+  opt.trace = [&](const hinton::TraceTick& tick) {
+    const auto& v = tick.observation.observables;
+    paths[tick.task_id].push_back({tick.observation.t, v[ix], v[iy], v[iyaw]});
+  };
+  const auto results = hinton::evaluate(tasks, port, opt);
+  const analysis::CourseSpec course{o.flying_start_s, o.distance_m};
+  std::vector<CourseSummary> out(nets.size());
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    if (results[i].status == hinton::EvalStatus::Error) throw InputError(results[i].error);
+    auto& s = out[i / o.runs];
+    CourseRun run;
+    run.seed = tasks[i].spec.trial_seeds[0];
+    run.status = std::string(hinton::eval_status_name(results[i].status));
+    try {
+      run.course = analysis::measure_course(paths[i], course);
+    } catch (const std::invalid_argument&) {  // fell before the flying start ended: speed 0
+    }
+    s.runs.push_back(run);
+  }
+  for (auto& s : out) {
+    s.min_cm_s = 1e300;
+    s.max_cm_s = -1e300;
+    for (const auto& r : s.runs) {
+      s.mean_cm_s += r.course.speed_cm_s / s.runs.size();
+      s.drift_deg_per_m += r.course.drift_deg_per_m / s.runs.size();
+      s.min_cm_s = std::min(s.min_cm_s, r.course.speed_cm_s);
+      s.max_cm_s = std::max(s.max_cm_s, r.course.speed_cm_s);
+      s.reached += r.course.reached;
+    }
+  }
+  return out;
+}
+
+}  // namespace isee::cli

@@ -1,0 +1,38 @@
+#pragma once
+// Runs networks over the test course (isee speed, isee sweep): every (network, run) pair is one
+// episode, all of them evaluated together so their ticks share simulator batches.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hinton/core/net_spec.hpp"
+#include "isee/analysis/speed.hpp"
+
+namespace isee::cli {
+
+struct CourseOptions {
+  std::string robot = "aibo", env = "flat";
+  unsigned runs = 10;
+  std::uint64_t seed = 1;
+  double flying_start_s = 3.0, max_s = 30.0, distance_m = 1.0;
+  std::optional<double> noise;
+  double mass = 0, strength = 0;
+  std::optional<unsigned> substeps;
+};
+
+struct CourseRun {
+  std::uint64_t seed = 0;
+  analysis::CourseResult course;
+  std::string status;  // ok, fell
+};
+
+struct CourseSummary {
+  std::vector<CourseRun> runs;
+  double mean_cm_s = 0, min_cm_s = 0, max_cm_s = 0, drift_deg_per_m = 0;
+  unsigned reached = 0;
+};
+
+// One summary per network. Throws isee::InputError for a network that cannot run on the robot.
+std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, const CourseOptions& options);
+
+}  // namespace isee::cli
