@@ -11,5 +11,6 @@ int main(int argc, char** argv) {
   isee::cli::add_speed_command(program);
   isee::cli::add_fft_command(program);
   isee::cli::add_export_command(program);
+  isee::cli::add_simplify_command(program);
   return program.run(argc, argv);
 }

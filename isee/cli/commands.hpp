@@ -8,4 +8,5 @@ void add_control_commands(Program& program);  // isee status, isee ctl
 void add_speed_command(Program& program);     // isee speed, isee sweep
 void add_fft_command(Program& program);       // isee fft
 void add_export_command(Program& program);    // isee export
+void add_simplify_command(Program& program);  // isee simplify
 }  // namespace isee::cli
