@@ -28,11 +28,11 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-// A small co-evolution on the Aibo: 3 generations of about a second each.
-fs::path write_experiment(const fs::path& dir) {
+// A small co-evolution on the Aibo, generations of about a second each.
+fs::path write_experiment(const fs::path& dir, int generations = 3) {
   const auto nets = fs::path(ISEE_SOURCE_DIR) / "experiments" / "networks";
   std::ofstream f(dir / "tiny.yaml");
-  f << "robot: aibo\nseed: 3\nworkers: 2\nbudget: {generations: 3}\n"
+  f << "robot: aibo\nseed: 3\nworkers: 2\nbudget: {generations: " << generations << "}\n"
        "evaluation: {steps: 150, fitness: [{kind: signed_square_sum, channel: x}]}\n"
        "populations:\n"
        "  - {name: legs, start: "
@@ -83,6 +83,24 @@ int wait_exit(pid_t pid) {
 
 // Processes whose command line contains `pattern` (its first character bracketed, so that the
 // shell running pgrep does not count itself).
+// Waits until the run in `run_dir` has saved at least one generation (the database is read while
+// evosun writes it: WAL).
+void wait_for_generation(const fs::path& run_dir) {
+  for (int i = 0; i < 1200; ++i) {
+    if (fs::exists(run_dir / "run.db")) {
+      try {
+        if (!evosun::RunStore::open(run_dir).generations().empty()) return;
+      } catch (const std::exception&) {
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  FAIL("no generation was saved in " << run_dir);
+}
+
+// Runs a shell command; true if it exited 0 (pkill: something was killed).
+bool sh(const std::string& cmd) { return WEXITSTATUS(std::system(cmd.c_str())) == 0; }
+
 int count_processes(const std::string& pattern) {
   const std::string re = "[" + pattern.substr(0, 1) + "]" + pattern.substr(1);
   const std::string cmd = "pgrep -f -c '" + re + "' > /tmp/isee-pgrep-" + std::to_string(::getpid());
@@ -97,7 +115,7 @@ int count_processes(const std::string& pattern) {
 
 TEST_CASE("killing a worker mid-run leaves the statistics identical to an inline run", "[farm][slow]") {
   const auto dir = scratch("kill");
-  const auto exp = write_experiment(dir);
+  const auto exp = write_experiment(dir, 8);
   REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline", "--log-level",
                            "warn"})) == 0);
   const auto reference = stats_of(dir / "inline");
@@ -105,15 +123,18 @@ TEST_CASE("killing a worker mid-run leaves the statistics identical to an inline
 
   const auto farm_dir = dir / "farm";
   const pid_t pid = spawn({kIsee, "run", exp.string(), "--run-dir", farm_dir.string(), "--log-level", "warn"});
-  // Wait until the first generation is in the database, then kill worker 0 with SIGKILL.
-  for (int i = 0; i < 600 && !fs::exists(farm_dir / "run.db"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  std::system("pkill -9 -f '[h]inton worker.*farm/w0'");  // [h]: do not match this shell itself
+  // Once the first generation is saved, kill worker 0 with SIGKILL (in the middle of the next).
+  wait_for_generation(farm_dir);
+  CHECK(sh("pkill -9 -f '[h]inton worker.*farm/w0'"));  // [h]: do not match this shell itself
   REQUIRE(wait_exit(pid) == 0);
   CHECK(stats_of(farm_dir) == reference);
   auto store = evosun::RunStore::open(farm_dir);
   const auto events = store.event_counts();
-  CHECK(events.count("worker_join") == 1);
+  // Two workers joined, and the one the launcher restarted joined again (as a rejoin if it came back
+  // before the server declared it dead).
+  const auto joined = (events.count("worker_join") ? events.at("worker_join") : 0) +
+                      (events.count("worker_rejoin") ? events.at("worker_rejoin") : 0);
+  CHECK(joined >= 3);
   fs::remove_all(dir);
 }
 
@@ -134,5 +155,37 @@ TEST_CASE("no farm process outlives a launcher killed with SIGKILL", "[farm][slo
     left = count_processes("orphan-run");
   }
   CHECK(left == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("killing a simulator under a worker leaves the statistics identical", "[farm][slow]") {
+  const auto dir = scratch("yarskill");
+  const auto exp = write_experiment(dir, 8);
+  REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline", "--log-level",
+                           "warn"})) == 0);
+  const auto run_dir = dir / "yarskill";
+  const pid_t pid = spawn({kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--log-level", "warn"});
+  wait_for_generation(run_dir);
+  // The simulator of worker 0: its endpoint is on the worker's command line.
+  const std::string kill = "pgrep -af '[h]inton worker.*yarskill/w0' | sed -n 's/.*--sim \\([^ ]*\\).*/\\1/p' | head -1 | "
+                           "xargs -I{} pkill -9 -f 'yars serve --bind {}'";
+  CHECK(sh(kill));
+  REQUIRE(wait_exit(pid) == 0);
+  CHECK(stats_of(run_dir) == stats_of(dir / "inline"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("killing evosun and resuming gives the statistics of an undisturbed run", "[farm][slow]") {
+  const auto dir = scratch("evokill");
+  const auto exp = write_experiment(dir, 8);
+  REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline", "--log-level",
+                           "warn"})) == 0);
+  const auto run_dir = dir / "evokill";
+  const pid_t pid = spawn({kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--log-level", "warn"});
+  wait_for_generation(run_dir);
+  CHECK(sh("pkill -9 -f '[e]vosun --config .*evokill'"));
+  CHECK(wait_exit(pid) != 0);  // the launcher reports evosun's death and stops the farm
+  REQUIRE(wait_exit(spawn({kIsee, "resume", run_dir.string(), "--log-level", "warn"})) == 0);
+  CHECK(stats_of(run_dir) == stats_of(dir / "inline"));
   fs::remove_all(dir);
 }
