@@ -12,5 +12,6 @@ int main(int argc, char** argv) {
   isee::cli::add_fft_command(program);
   isee::cli::add_export_command(program);
   isee::cli::add_simplify_command(program);
+  isee::cli::add_plot_command(program);
   return program.run(argc, argv);
 }

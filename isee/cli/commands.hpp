@@ -9,4 +9,5 @@ void add_speed_command(Program& program);     // isee speed, isee sweep
 void add_fft_command(Program& program);       // isee fft
 void add_export_command(Program& program);    // isee export
 void add_simplify_command(Program& program);  // isee simplify
+void add_plot_command(Program& program);      // isee plot
 }  // namespace isee::cli

@@ -10,10 +10,14 @@
 #include "common/paths.hpp"
 #include "hinton/io/net_json.hpp"
 #include "isee/analysis/net_params.hpp"
+#include "isee/analysis/svg_plot.hpp"
 #include "isee/cli/commands.hpp"
 #include "isee/cli/course.hpp"
 
 namespace isee::cli {
+
+void write_svg(const analysis::Chart& chart, const std::string& out);  // plot_cmd.cpp
+
 namespace {
 
 void add_course_options(CLI::App* cmd, CourseOptions& o) {
@@ -82,7 +86,8 @@ void add_speed_command(Program& program) {
   auto param = std::make_shared<std::string>();
   auto values = std::make_shared<std::vector<double>>();
   auto sjson = std::make_shared<bool>(false);
-  auto* sw = program.add_command("sweep", "Speed on the test course for each value of a parameter", [so, snet, param, values, sjson] {
+  auto svg = std::make_shared<std::string>();
+  auto* sw = program.add_command("sweep", "Speed on the test course for each value of a parameter", [so, snet, param, values, sjson, svg] {
     const auto base = hinton::load_net_file(resolve_data_file(*snet));
     std::vector<analysis::ParamRef> refs;
     try {
@@ -93,6 +98,15 @@ void add_speed_command(Program& program) {
     std::vector<hinton::NetSpec> nets;
     for (double v : *values) nets.push_back(analysis::with_value(base, refs, v));
     const auto sums = run_course(nets, *so);
+    if (!svg->empty()) {
+      analysis::Series mean{"mean", *values, {}}, lo{"min", *values, {}}, hi{"max", *values, {}};
+      for (const auto& s : sums) {
+        mean.y.push_back(s.mean_cm_s);
+        lo.y.push_back(s.min_cm_s);
+        hi.y.push_back(s.max_cm_s);
+      }
+      write_svg(analysis::Chart{"speed against " + *param, *param, "speed (cm/s)", {mean, lo, hi}, true}, *svg);
+    }
     if (*sjson) {
       std::string out = "{\"net\": " + json_string(*snet) + ", \"param\": " + json_string(*param) + ", \"values\": [";
       for (std::size_t i = 0; i < sums.size(); ++i)
@@ -111,6 +125,7 @@ void add_speed_command(Program& program) {
   sw->add_option("--values", *values, "Values to try, comma separated")->required()->delimiter(',');
   add_course_options(sw, *so);
   sw->add_flag("--json", *sjson, "Print JSON");
+  sw->add_option("--svg", *svg, "Also plot speed per value into this SVG file");
 }
 
 }  // namespace isee::cli
