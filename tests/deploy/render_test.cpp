@@ -50,7 +50,7 @@ TEST_CASE("docker-compose refuses a broken compose file, so the validation means
 }
 
 TEST_CASE("kubectl renders the kustomize base offline with every resource of the farm", "[deploy]") {
-  require_tool("kubectl", "it renders deploy/k8s with `kubectl kustomize` (no cluster needed)");
+  require_tool("kubectl", "scripts/install-deps installs it (Debian package kubernetes-client)");
   const auto resources = kustomize_resources();
   CHECK(kinds_and_names(resources) == std::set<std::string>{"ConfigMap/isee-experiment", "Deployment/evosun",
                                                             "Deployment/worker", "PersistentVolumeClaim/evosun-run",
