@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "isee/analysis/spectrum.hpp"
+#include "tests/cli/run_binary.hpp"
 
 using namespace isee::analysis;
 
@@ -40,15 +41,10 @@ TEST_CASE("a synthetic sine gives its frequency, amplitude and phase shifts", "[
 }
 
 TEST_CASE("isee fft reports the CPG trot's oscillator at about 4 Hz with quadrature outputs", "[analysis][fft][cli]") {
-  const std::string out = "/tmp/isee-fft-" + std::to_string(::getpid()) + ".json";
-  const std::string cmd = std::string(ISEE_BIN_DIR) + "/isee fft --net " + ISEE_SOURCE_DIR +
-                          "/examples/gaits/cpg-trot.json --neuron 0 --neuron 1 --json > " + out;
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  std::ifstream in(out);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::remove(out.c_str());
-  const std::string json = ss.str();
+  const auto o = clitest::run("isee", std::string("fft --net ") + ISEE_SOURCE_DIR +
+                                          "/examples/gaits/cpg-trot.json --neuron 0 --neuron 1 --json");
+  REQUIRE(o.code == 0);
+  const std::string& json = o.out;
   auto number_after = [&](const std::string& key, std::size_t from) {
     const auto p = json.find(key, from);
     REQUIRE(p != std::string::npos);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "isee/analysis/speed.hpp"
+#include "tests/cli/run_binary.hpp"
 
 using namespace isee::analysis;
 
@@ -55,19 +56,12 @@ TEST_CASE("a walk too slow for the course reports its speed as not reached", "[a
 }
 
 TEST_CASE("isee speed measures the shipped hand-designed trot as walking", "[analysis][speed][cli]") {
-  const std::string out = "/tmp/isee-speed-" + std::to_string(::getpid()) + ".json";
-  const std::string cmd = std::string(ISEE_BIN_DIR) + "/isee speed --net " + ISEE_SOURCE_DIR +
-                          "/examples/gaits/cpg-trot.json --runs 2 --json > " + out;
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  std::ifstream in(out);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::remove(out.c_str());
-  const std::string json = ss.str();
+  const auto o = clitest::run("isee", std::string("speed --net ") + ISEE_SOURCE_DIR + "/examples/gaits/cpg-trot.json --runs 2 --json");
+  REQUIRE(o.code == 0);
+  const std::string& json = o.out;
   CHECK_THAT(json, Catch::Contains("\"mean_cm_s\": ") && Catch::Contains("\"runs\": [") &&
                        Catch::Contains("\"drift_deg_per_m\": "));
-  const auto pos = json.find("\"mean_cm_s\": ") + 13;
-  const double mean = std::stod(json.substr(pos));
+  const double mean = std::stod(json.substr(json.find("\"mean_cm_s\": ") + 13));
   CHECK(mean > 30.0);  // measured 36.8 cm/s
   CHECK(mean < 60.0);
 }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "isee/analysis/net_params.hpp"
+#include "tests/cli/run_binary.hpp"
 
 using namespace isee::analysis;
 
@@ -35,21 +36,15 @@ TEST_CASE("sweep parameters: biases, weights and groups set together", "[analysi
 }
 
 TEST_CASE("isee sweep reports one speed per value and the nominal knee bias walks", "[analysis][sweep][cli]") {
-  const std::string out = "/tmp/isee-sweep-" + std::to_string(::getpid()) + ".json";
-  const std::string cmd = std::string(ISEE_BIN_DIR) + "/isee sweep --net " + ISEE_SOURCE_DIR +
-                          "/examples/gaits/cpg-trot.json --param b:6+b:9+b:12+b:15 --values 0.2023,0.3 --runs 1 --json > " + out;
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  std::ifstream in(out);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::remove(out.c_str());
-  const auto json = ss.str();
+  const auto o = clitest::run("isee", std::string("sweep --net ") + ISEE_SOURCE_DIR +
+                                          "/examples/gaits/cpg-trot.json --param b:6+b:9+b:12+b:15 --values 0.2023,0.3 --runs 1 --json");
+  REQUIRE(o.code == 0);
+  const auto& json = o.out;
   const auto first = json.find("\"mean_cm_s\": ");
   const auto second = json.find("\"mean_cm_s\": ", first + 1);
   REQUIRE(second != std::string::npos);
   CHECK(std::stod(json.substr(first + 13)) > 30.0);   // nominal
   CHECK(std::stod(json.substr(second + 13)) < 10.0);  // knees bent too far: no gait
-  const std::string bad = std::string(ISEE_BIN_DIR) + "/isee sweep --net " + ISEE_SOURCE_DIR +
-                          "/examples/gaits/cpg-trot.json --param w:99:1 --values 1 > /dev/null 2>&1";
-  CHECK(WEXITSTATUS(std::system(bad.c_str())) == 1);
+  CHECK(clitest::run("isee", std::string("sweep --net ") + ISEE_SOURCE_DIR +
+                                  "/examples/gaits/cpg-trot.json --param w:99:1 --values 1").code == 1);
 }
