@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -56,6 +57,21 @@ Session start_session(const NewRunArgs& args) {
   return Session{args.run_dir, std::move(store), std::move(experiment), std::move(evolution), false};
 }
 
+namespace {
+
+Experiment recorded_experiment(const RunRecord& rec) {
+  return parse_experiment(rec.experiment_yaml, rec.experiment_path + " (as recorded in the run)",
+                          std::filesystem::path(rec.experiment_path).parent_path(), false);
+}
+
+EvolutionState checkpoint_of(RunStore& store, const std::string& dir) {
+  auto state = store.load_checkpoint();
+  if (!state) throw isee::InputError("the run in '" + dir + "' has no checkpoint");
+  return std::move(*state);
+}
+
+}  // namespace
+
 Session resume_session(const std::string& dir, std::optional<std::uint64_t> generations) {
   auto store = RunStore::open(dir);
   auto rec = store.record();
@@ -63,15 +79,24 @@ Session resume_session(const std::string& dir, std::optional<std::uint64_t> gene
     rec.generations = *generations;
     store.update_budget(rec);
   }
-  auto experiment = parse_experiment(rec.experiment_yaml, rec.experiment_path + " (as recorded in the run)",
-                                     std::filesystem::path(rec.experiment_path).parent_path(), false);
-  auto state = store.load_checkpoint();
-  if (!state) throw isee::InputError("the run in '" + dir + "' has no checkpoint");
-  auto evolution = std::make_unique<Evolution>(std::move(*state));
+  auto experiment = recorded_experiment(rec);
+  auto evolution = std::make_unique<Evolution>(checkpoint_of(store, dir));
   const bool finished = budget_reached(budget_of(rec), evolution->generation(), store.evaluations_done(), 0.0);
   store.add_config_change(evolution->generation(),
                           generations ? "resume --generations " + std::to_string(*generations) : "resume");
   return Session{dir, std::move(store), std::move(experiment), std::move(evolution), finished};
+}
+
+ResumePreview preview_resume(const std::string& dir, std::optional<std::uint64_t> generations) {
+  auto store = RunStore::open(dir);
+  auto rec = store.record();
+  if (generations) rec.generations = *generations;
+  ResumePreview p;
+  p.robot = recorded_experiment(rec).robot;
+  p.workers = std::max(1u, rec.workers);
+  p.generation = checkpoint_of(store, dir).generation;
+  p.finished = budget_reached(budget_of(rec), p.generation, store.evaluations_done(), 0.0);
+  return p;
 }
 
 int drive_session(Session& s, RunEvaluator& evaluator, const std::atomic<int>& interrupts, const std::string& who,

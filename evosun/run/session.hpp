@@ -33,8 +33,19 @@ struct Session {
 // generation-0 checkpoint. Throws isee::InputError for a bad experiment or an existing run.
 Session start_session(const NewRunArgs& args);
 
-// Opens DIR and continues from its checkpoint; `generations` replaces the recorded budget.
+// Opens DIR and continues from its checkpoint; `generations` replaces the recorded budget. The
+// resume is recorded in the run's config changes.
 Session resume_session(const std::string& dir, std::optional<std::uint64_t> generations);
+
+// What resume_session would continue, read without changing the run: the launcher looks before it
+// starts `evosun --resume`, which then records the resume itself (once).
+struct ResumePreview {
+  std::string robot;
+  unsigned workers = 1;
+  std::uint64_t generation = 0;
+  bool finished = false;  // with `generations` as the budget, if given
+};
+ResumePreview preview_resume(const std::string& dir, std::optional<std::uint64_t> generations);
 
 // Extra hooks of a session, e.g. an operator control endpoint.
 struct SessionHooks {

@@ -254,6 +254,13 @@ std::map<std::string, std::uint64_t> RunStore::event_counts() {
   return out;
 }
 
+std::vector<std::pair<std::uint64_t, std::string>> RunStore::config_changes() {
+  std::vector<std::pair<std::uint64_t, std::string>> out;
+  sql::Statement s(db_, "SELECT generation, what FROM config_changes ORDER BY id");
+  while (s.step()) out.emplace_back(static_cast<std::uint64_t>(s.int64(0)), s.text(1));
+  return out;
+}
+
 std::optional<hinton::NetSpec> RunStore::network(const std::string& population, std::uint64_t id) {
   sql::Statement s(db_, "SELECT network FROM networks WHERE population = ? AND id = ?");
   s.bind(1, population).bind(2, static_cast<std::int64_t>(id));

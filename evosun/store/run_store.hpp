@@ -79,6 +79,8 @@ class RunStore {
   std::vector<GenerationRow> generations();
   std::uint64_t evaluations_done();
   std::map<std::string, std::uint64_t> event_counts();
+  // (generation, what) of every recorded config change, oldest first.
+  std::vector<std::pair<std::uint64_t, std::string>> config_changes();
 
   // Network of an individual ("population", id), as stored when it was born.
   std::optional<hinton::NetSpec> network(const std::string& population, std::uint64_t id);

@@ -63,10 +63,9 @@ Tone dominant_tone(std::span<const double> samples, double rate_hz) {
   return t;
 }
 
-std::vector<double> phase_shifts_deg(const std::vector<std::vector<double>>& signals, double rate_hz) {
+std::vector<double> phase_shifts_deg(const std::vector<std::vector<double>>& signals) {
   std::vector<double> out;
   if (signals.empty()) return out;
-  (void)rate_hz;
   const auto ref = windowed_spectrum(signals[0]);
   const std::size_t k = peak_bin(ref);
   for (const auto& sig : signals) {

@@ -19,6 +19,6 @@ Tone dominant_tone(std::span<const double> samples, double rate_hz);
 
 // Phase shift of each signal relative to signals[0], in degrees in [0, 360), measured at the
 // dominant frequency of signals[0]; element 0 is 0.
-std::vector<double> phase_shifts_deg(const std::vector<std::vector<double>>& signals, double rate_hz);
+std::vector<double> phase_shifts_deg(const std::vector<std::vector<double>>& signals);
 
 }  // namespace isee::analysis

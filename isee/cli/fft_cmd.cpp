@@ -59,7 +59,7 @@ void add_fft_command(Program& program) {
     if (series[0].size() < 8)
       throw InputError("the robot stopped (" + std::string(hinton::eval_status_name(r.status)) + ") after " +
                        std::to_string(r.ticks) + " ticks: too few samples after the " + std::to_string(a->skip_s) + " s skipped");
-    const auto shifts = analysis::phase_shifts_deg(series, 1.0 / period);
+    const auto shifts = analysis::phase_shifts_deg(series);
     std::string json = "{\"net\": " + json_string(a->net) + ", \"samples\": " + std::to_string(series[0].size()) +
                        ", \"rate_hz\": " + json_number(1.0 / period) + ", \"status\": " +
                        json_string(hinton::eval_status_name(r.status)) + ", \"neurons\": [";

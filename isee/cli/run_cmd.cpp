@@ -136,14 +136,16 @@ void add_run_commands(Program& program) {
       auto session = evosun::resume_session(*dir, *gens);
       return run_inline(session);
     }
-    auto session = evosun::resume_session(*dir, *gens);  // validates the run and reads its settings
-    if (session.finished) {
-      spdlog::info("the run in '{}' is finished (generation {})", *dir, session.evolution->generation());
+    // Validate and look, without writing: evosun --resume records the resume (and a new budget).
+    const auto preview = evosun::preview_resume(*dir, *gens);
+    if (preview.finished) {
+      spdlog::info("the run in '{}' is finished (generation {})", *dir, preview.generation);
       return kExitOk;
     }
-    const unsigned workers = std::max(1u, session.store.record().workers);
-    const std::string robot = session.experiment.robot;
+    const unsigned workers = preview.workers;
+    const std::string robot = preview.robot;
     std::vector<std::string> args{"--resume", *dir};
+    if (*gens) args.insert(args.end(), {"--generations", std::to_string(**gens)});
     const std::string run_id = std::filesystem::path(*dir).filename().string();
     return run_farm(args, robot, workers, a->capacity, run_id, program.log_level());
   });

@@ -31,7 +31,7 @@ TEST_CASE("a synthetic sine gives its frequency, amplitude and phase shifts", "[
   // Lagging by 90, 180 and 270 degrees.
   const std::vector<std::vector<double>> s{a, sine(1.9, 0.3, -M_PI / 2, 0, 5.0, rate), sine(1.9, 0.2, -M_PI, 0, 5.0, rate),
                                            sine(1.9, 0.42, -1.5 * M_PI, 0, 5.0, rate)};
-  const auto shifts = phase_shifts_deg(s, rate);
+  const auto shifts = phase_shifts_deg(s);
   REQUIRE(shifts.size() == 4);
   CHECK(shifts[0] == Approx(0.0).margin(1e-6));
   CHECK(shifts[1] == Approx(90.0).margin(1.0));

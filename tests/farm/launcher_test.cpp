@@ -187,5 +187,10 @@ TEST_CASE("killing evosun and resuming gives the statistics of an undisturbed ru
   CHECK(wait_exit(pid) != 0);  // the launcher reports evosun's death and stops the farm
   REQUIRE(wait_exit(spawn({kIsee, "resume", run_dir.string(), "--log-level", "warn"})) == 0);
   CHECK(stats_of(run_dir) == stats_of(dir / "inline"));
+  // The launcher only looks; evosun --resume records the resume, once.
+  int resumes = 0;
+  for (const auto& [generation, what] : evosun::RunStore::open(run_dir).config_changes())
+    resumes += what.rfind("resume", 0) == 0;
+  CHECK(resumes == 1);
   fs::remove_all(dir);
 }

@@ -92,19 +92,20 @@ TEST_CASE("garbage and wrong frame layouts get MALFORMED and the server keeps se
   zmq::socket_t dealer(ctx, zmq::socket_type::dealer);
   dealer.set(zmq::sockopt::linger, 0);
   dealer.connect(server.endpoint());
-  auto expect_malformed = [&] {
+  auto expect_malformed = [&](const std::string& text) {
     zmq::message_t msg;
     REQUIRE(dealer.recv(msg));
     pb::Reply reply;
     REQUIRE(reply.ParseFromArray(msg.data(), static_cast<int>(msg.size())));
     CHECK(reply.error().code() == pb::MALFORMED);
+    CHECK_THAT(reply.error().text(), Catch::Contains(text));
   };
   dealer.send(zmq::str_buffer("\xff\xfe not protobuf"), zmq::send_flags::none);
-  expect_malformed();
+  expect_malformed("not a parsable");
   dealer.send(zmq::str_buffer("a"), zmq::send_flags::sndmore);
   dealer.send(zmq::str_buffer("b"), zmq::send_flags::sndmore);
   dealer.send(zmq::str_buffer("c"), zmq::send_flags::none);
-  expect_malformed();
+  expect_malformed("got 3 frames");
   SimClient client(server.endpoint());
   CHECK(client.welcome().has_robot());
 }

@@ -1,5 +1,6 @@
 #include "yars/wire/sim_server.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <zmq.hpp>
@@ -56,7 +57,7 @@ void SimServer::run() {
       if (!ok) break;
       if (frames.size() < 2) continue;  // a ROUTER always prefixes the routing id; nothing to answer
       std::vector<zmq::message_t> envelope;
-      std::string payload;
+      std::string payload, refusal;
       const std::string session = frames[0].to_string();
       if (frames.size() == 2) {  // DEALER
         envelope.push_back(std::move(frames[0]));
@@ -67,10 +68,11 @@ void SimServer::run() {
         payload = frames[2].to_string();
       } else {
         envelope.push_back(std::move(frames[0]));
-        payload.assign("\xff\xff\xff", 3);  // not a Request: answered as MALFORMED
+        refusal = fmt::format("a request is one payload frame (after an empty delimiter for REQ), got {} frames",
+                              frames.size() - 1);
         spdlog::warn("request with {} frames refused", frames.size());
       }
-      batch.push_back({session, std::move(payload)});
+      batch.push_back({session, std::move(payload), std::move(refusal)});
       envelopes.push_back(std::move(envelope));
       if (batch.size() >= 1024) break;
     }

@@ -46,7 +46,7 @@ std::vector<std::string> SimService::handle(const std::vector<Incoming>& incomin
   sessions.reserve(incoming.size());
   for (std::size_t i = 0; i < incoming.size(); ++i) {
     sessions.push_back(incoming[i].session);
-    parsed[i] = requests[i].ParseFromString(incoming[i].payload);
+    parsed[i] = incoming[i].refusal.empty() && requests[i].ParseFromString(incoming[i].payload);
   }
   // Unparsable requests get a MALFORMED reply and take no part in the batch.
   std::vector<std::string> good_sessions;
@@ -66,8 +66,9 @@ std::vector<std::string> SimService::handle(const std::vector<Incoming>& incomin
       ++stats_.errors;
       pb::Reply r;
       set_error(*r.mutable_error(), pb::MALFORMED,
-                fmt::format("request of {} bytes is not a parsable isee.sim.v1.Request",
-                            incoming[i].payload.size()));
+                !incoming[i].refusal.empty()
+                    ? incoming[i].refusal
+                    : fmt::format("request of {} bytes is not a parsable isee.sim.v1.Request", incoming[i].payload.size()));
       out[i] = r.SerializeAsString();
     }
   }

@@ -37,6 +37,7 @@ class SimService {
   struct Incoming {
     std::string session;
     std::string payload;
+    std::string refusal;  // non-empty: answer MALFORMED with this text (e.g. a bad frame layout)
   };
 
   // Parses and executes every request; returns one serialised Reply per request, same order.
