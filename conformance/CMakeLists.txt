@@ -7,3 +7,5 @@ target_link_libraries(sim_conformance PUBLIC isee_proto isee_common cppzmq PkgCo
 
 add_executable(yars-conformance main.cpp)
 target_link_libraries(yars-conformance PRIVATE sim_conformance)
+
+add_subdirectory(farm)
