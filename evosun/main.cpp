@@ -70,7 +70,11 @@ int main(int argc, char** argv) {
       ctl.at_boundary();
     };
     hooks.on_generation = [&](const evosun::RunProgress& p) { ctl.on_generation(p); };
-    return evosun::drive_session(session, evaluator, g_interrupts, "workers at " + evaluator.endpoint(), hooks);
+    const int rc = evosun::drive_session(session, evaluator, g_interrupts, "workers at " + evaluator.endpoint(), hooks);
+    const auto& c = evaluator.counters();  // the ledger's account of the run (tests read it)
+    spdlog::info("ledger: {} results, {} duplicates, {} stale, {} reissued, {} worker deaths, {} malformed", c.results,
+                 c.duplicates, c.stale, c.reissued, c.worker_deaths, c.malformed);
+    return rc;
   });
   return program.run(argc, argv);
 }

@@ -60,6 +60,8 @@ struct FarmEvaluator::Impl {
   bool paused = false;
 
   void event(std::string kind, std::string text) {
+  // Set by handle_offline: replies are collected here instead of sent.
+  std::vector<std::pair<std::string, std::string>>* outbox = nullptr;
     spdlog::debug("{}: {}", kind, text);
     events.push_back(RunEvent{std::move(kind), std::move(text)});
   }
@@ -69,6 +71,11 @@ struct FarmEvaluator::Impl {
   bool send_bytes(Worker& w, const std::string& bytes) {
     try {
       router.send(zmq::buffer(w.routing), zmq::send_flags::sndmore);
+    if (outbox) {
+      outbox->emplace_back(w.routing, bytes);
+      w.last_sent = Clock::now();
+      return true;
+    }
       router.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
       w.last_sent = Clock::now();
       return true;
@@ -83,6 +90,7 @@ struct FarmEvaluator::Impl {
     m.mutable_error()->set_text(text);
     try {
       router.send(zmq::buffer(routing), zmq::send_flags::sndmore);
+    if (outbox) return outbox->emplace_back(routing, m.SerializeAsString()), void();
       router.send(zmq::buffer(m.SerializeAsString()), zmq::send_flags::dontwait);
     } catch (const zmq::error_t&) {
     }
@@ -139,7 +147,9 @@ struct FarmEvaluator::Impl {
     send_to(w, m);
   }
 
-  void on_result(Worker& w, const std::string& worker_id, const fpb::Result& r) {
+  // `w` is null for a result on a connection the server does not know: a worker declared dead
+  // whose connection survived (a healed partition) still has its result judged by the ledger.
+  void on_result(Worker* w, const std::string& worker_id, const fpb::Result& r) {
     const auto it = by_task.find(r.task_id());
     if (it == by_task.end()) {
       ++counters.stale;
@@ -147,7 +157,7 @@ struct FarmEvaluator::Impl {
     }
     const std::size_t i = it->second;
     Entry& e = entries[i];
-    w.leased.erase(i);
+    if (w) w->leased.erase(i);
     if (e.slot == Slot::Done) {
       ++counters.duplicates;
       return;
@@ -173,7 +183,7 @@ struct FarmEvaluator::Impl {
     e.result = std::move(res);
     e.result_worker = worker_id;
     ++done;
-    ++w.results;
+    if (w) ++w->results;
     ++counters.results;
   }
 
@@ -186,11 +196,14 @@ struct FarmEvaluator::Impl {
     }
     if (m.has_hello()) return on_hello(routing, m.hello());
     const auto wid = by_routing.find(routing);
-    if (wid == by_routing.end()) return send_error(routing, fpb::NO_HELLO, "say Hello first");
+    if (wid == by_routing.end()) {
+      if (m.has_result()) on_result(nullptr, "(unknown connection)", m.result());
+      return send_error(routing, fpb::NO_HELLO, "say Hello first");
+    }
     Worker& w = workers.at(wid->second);
     w.last_heard = Clock::now();
     switch (m.body_case()) {
-      case fpb::WorkerMessage::kResult: on_result(w, wid->second, m.result()); break;
+      case fpb::WorkerMessage::kResult: on_result(&w, wid->second, m.result()); break;
       case fpb::WorkerMessage::kGoodbye: drop_worker(wid->second, "goodbye: " + m.goodbye().reason()); break;
       default: break;  // heartbeat
     }
@@ -207,12 +220,34 @@ struct FarmEvaluator::Impl {
     for (int n = 0; n < 10000; ++n) {
       std::vector<zmq::message_t> frames;
       if (!zmq::recv_multipart(router, std::back_inserter(frames), zmq::recv_flags::dontwait)) return;
-      if (frames.size() != 2) {
-        ++counters.malformed;
-        if (!frames.empty()) send_error(frames[0].to_string(), fpb::MALFORMED, "expected one payload frame");
-        continue;
-      }
-      handle(frames[0].to_string(), frames[1]);
+      on_message(frames);
+    }
+  }
+
+  // One received message: the routing id, then exactly one payload frame.
+  void on_message(const std::vector<zmq::message_t>& frames) {
+    if (frames.size() != 2) {
+      ++counters.malformed;
+      if (!frames.empty()) send_error(frames[0].to_string(), fpb::MALFORMED, "expected one payload frame");
+      return;
+    }
+    handle(frames[0].to_string(), frames[1]);
+  }
+
+  void load(std::span<const EvalTask> generation) {
+    tasks.assign(generation.begin(), generation.end());
+    entries.assign(tasks.size(), Entry{});
+    wire_tasks.assign(tasks.size(), std::string{});
+    by_task.clear();
+    pending.clear();
+    done = 0;
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      fpb::ServerMessage m;
+      hinton::wire::encode(to_hinton_task(tasks[i], spec), *m.mutable_task());
+      m.mutable_task()->set_generation(tasks[i].generation);
+      wire_tasks[i] = m.SerializeAsString();
+      by_task[tasks[i].id] = i;
+      pending.push_back(i);
     }
   }
 
@@ -325,20 +360,7 @@ void FarmEvaluator::serve_idle(std::chrono::milliseconds duration) {
 
 std::vector<EvalResult> FarmEvaluator::evaluate(std::span<const EvalTask> tasks) {
   Impl& s = *impl_;
-  s.tasks.assign(tasks.begin(), tasks.end());
-  s.entries.assign(tasks.size(), Entry{});
-  s.wire_tasks.assign(tasks.size(), std::string{});
-  s.by_task.clear();
-  s.pending.clear();
-  s.done = 0;
-  for (std::size_t i = 0; i < tasks.size(); ++i) {
-    fpb::ServerMessage m;
-    hinton::wire::encode(to_hinton_task(tasks[i], s.spec), *m.mutable_task());
-    m.mutable_task()->set_generation(tasks[i].generation);
-    s.wire_tasks[i] = m.SerializeAsString();
-    s.by_task[tasks[i].id] = i;
-    s.pending.push_back(i);
-  }
+  s.load(tasks);
   auto last_house = Clock::now();
   while (s.done < tasks.size()) {
     if (cancelled_ && cancelled_()) {
@@ -365,6 +387,27 @@ std::vector<TaskRecord> FarmEvaluator::records(const std::vector<Population>& po
   for (std::size_t i = 0; i < impl_->tasks.size(); ++i)
     out.push_back(evaluation_record(impl_->tasks[i], impl_->entries[i].result, populations, impl_->entries[i].result_worker));
   return out;
+void FarmEvaluator::load_offline(std::span<const EvalTask> tasks) { impl_->load(tasks); }
+
+std::vector<std::pair<std::string, std::string>> FarmEvaluator::handle_offline(const std::string& routing,
+                                                                                const std::vector<std::string>& frames) {
+  Impl& s = *impl_;
+  std::vector<std::pair<std::string, std::string>> out;
+  s.outbox = &out;
+  struct Restore {
+    Impl& s;
+    ~Restore() { s.outbox = nullptr; }
+  } restore{s};
+  std::vector<zmq::message_t> message;
+  message.emplace_back(routing.data(), routing.size());
+  for (const auto& f : frames) message.emplace_back(f.data(), f.size());
+  s.on_message(message);
+  s.dispatch();
+  return out;
+}
+
+std::size_t FarmEvaluator::done_offline() const { return impl_->done; }
+
 }
 
 }  // namespace evosun

@@ -59,6 +59,15 @@ class FarmEvaluator final : public RunEvaluator {
 
  private:
   struct Impl;
+  // The socket loop's code without the socket, for fuzz targets and tests: load_offline loads a
+  // generation's tasks as evaluate() does; handle_offline handles one received message (the
+  // frames after the routing id) and deals pending tasks, returning every reply (routing id,
+  // serialised ServerMessage) instead of sending it; done_offline counts finished tasks.
+  void load_offline(std::span<const EvalTask> tasks);
+  std::vector<std::pair<std::string, std::string>> handle_offline(const std::string& routing,
+                                                                  const std::vector<std::string>& frames);
+  std::size_t done_offline() const;
+
   std::unique_ptr<Impl> impl_;
 };
 

@@ -133,48 +133,54 @@ void RunControl::poll() {
   for (int n = 0; n < 16; ++n) {
     zmq::message_t msg;
     if (!s.rep.recv(msg, zmq::recv_flags::dontwait)) return;
-    fpb::ControlRequest req;
-    fpb::ControlReply reply;
-    if (!req.ParseFromArray(msg.data(), static_cast<int>(msg.size()))) {
-      reply.set_text("not a parsable isee.control request");
-    } else if (req.protocol() != kControlProtocol || req.major() != 1) {
-      reply.set_text("protocol " + req.protocol() + " " + std::to_string(req.major()) +
-                     " is not supported; this server speaks isee.control 1.0");
-    } else {
-      reply.set_ok(true);
-      switch (req.command()) {
-        case fpb::ControlRequest::STATUS:
-          reply.set_status_json(status_json());
-          reply.set_text("status");
-          break;
-        case fpb::ControlRequest::PAUSE:
-          s.farm.set_paused(true);
-          reply.set_text("paused: no new tasks are handed out");
-          break;
-        case fpb::ControlRequest::RESUME:
-          s.farm.set_paused(false);
-          reply.set_text("resumed");
-          break;
-        case fpb::ControlRequest::RELOAD:
-          s.pending_reload = true;
-          reply.set_text("reload at the start of the next generation");
-          break;
-        case fpb::ControlRequest::STOP:
-          s.interrupts.fetch_add(1);
-          reply.set_text("stopping at the last checkpoint");
-          break;
-        default:
-          reply.set_ok(false);
-          reply.set_text("unknown command");
-      }
+    s.rep.send(zmq::buffer(answer(std::string_view(static_cast<const char*>(msg.data()), msg.size()))),
+               zmq::send_flags::none);
+  }
+}
+
+std::string RunControl::answer(std::string_view request) {
+  Impl& s = *impl_;
+  fpb::ControlRequest req;
+  fpb::ControlReply reply;
+  if (!req.ParseFromArray(request.data(), static_cast<int>(request.size()))) {
+    reply.set_text("not a parsable isee.control request");
+  } else if (req.protocol() != kControlProtocol || req.major() != 1) {
+    reply.set_text("protocol " + req.protocol() + " " + std::to_string(req.major()) +
+                   " is not supported; this server speaks isee.control 1.0");
+  } else {
+    reply.set_ok(true);
+    switch (req.command()) {
+      case fpb::ControlRequest::STATUS:
+        reply.set_status_json(status_json());
+        reply.set_text("status");
+        break;
+      case fpb::ControlRequest::PAUSE:
+        s.farm.set_paused(true);
+        reply.set_text("paused: no new tasks are handed out");
+        break;
+      case fpb::ControlRequest::RESUME:
+        s.farm.set_paused(false);
+        reply.set_text("resumed");
+        break;
+      case fpb::ControlRequest::RELOAD:
+        s.pending_reload = true;
+        reply.set_text("reload at the start of the next generation");
+        break;
+      case fpb::ControlRequest::STOP:
+        s.interrupts.fetch_add(1);
+        reply.set_text("stopping at the last checkpoint");
+        break;
+      default:
+        reply.set_ok(false);
+        reply.set_text("unknown command");
     }
-    s.rep.send(zmq::buffer(reply.SerializeAsString()), zmq::send_flags::none);
   }
 }
 
 void RunControl::at_boundary() {
   Impl& s = *impl_;
   poll();
+  return reply.SerializeAsString();
   if (reload_requested_.exchange(false)) s.pending_reload = true;
   if (s.pending_reload) {
     s.pending_reload = false;

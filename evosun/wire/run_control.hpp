@@ -7,6 +7,7 @@
 #include <atomic>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "evosun/run/session.hpp"
 #include "evosun/wire/farm_evaluator.hpp"
@@ -26,6 +27,9 @@ class RunControl {
   void at_boundary();             // applies a pending reload; holds while paused
   void on_generation(const RunProgress& progress);
   void request_reload() { reload_requested_.store(true); }
+  // One request frame -> the serialised ControlReply that poll() sends back (every input gets a
+  // reply; fuzz/control_fuzz.cpp feeds it arbitrary bytes).
+  std::string answer(std::string_view request);
 
   // The live state as JSON (also the STATUS reply).
   std::string status_json() const;

@@ -9,6 +9,7 @@
 
 #include "hinton/wire/eval_codec.hpp"
 
+#include "hinton/wire/server_frame.hpp"
 namespace hinton::wire {
 namespace {
 
@@ -27,13 +28,13 @@ struct FarmWorker::Impl {
   std::unique_ptr<zmq::socket_t> socket;
   Clock::time_point last_heard;
   Clock::time_point last_sent;
-  std::deque<fpb::Task> queue;
-  std::chrono::milliseconds heartbeat;
-  unsigned liveness;
-  bool welcomed = false;
+  ServerView view;
   std::size_t busy = 0;
 
-  Impl(WorkerOptions o, SimPort& p) : options(std::move(o)), port(p), heartbeat(options.heartbeat), liveness(options.liveness) {}
+  Impl(WorkerOptions o, SimPort& p) : options(std::move(o)), port(p) {
+    view.heartbeat = options.heartbeat;
+    view.liveness = options.liveness;
+  }
 
   void connect() {
     socket = std::make_unique<zmq::socket_t>(context, zmq::socket_type::dealer);
@@ -43,12 +44,24 @@ struct FarmWorker::Impl {
     fpb::WorkerMessage m;
     *m.mutable_hello() = make_farm_hello(options.worker_id, options.capacity, port.layout().robot);
     send(m);
-    welcomed = false;
+    view.welcomed = false;
+    view.hello_needed = false;
     last_heard = Clock::now();
   }
 
   void send(const fpb::WorkerMessage& m) {
     socket->send(zmq::buffer(m.SerializeAsString()), zmq::send_flags::dontwait);
+  // The server declared this worker dead but the connection survived (a healed partition): say
+  // Hello again on it.
+  void rejoin_if_needed() {
+    if (!view.hello_needed) return;
+    fpb::WorkerMessage m;
+    *m.mutable_hello() = make_farm_hello(options.worker_id, options.capacity, port.layout().robot);
+    send(m);
+    view.hello_needed = false;
+    spdlog::info("the server did not know this connection any more; hello again");
+  }
+
     last_sent = Clock::now();
   }
 
@@ -64,41 +77,18 @@ struct FarmWorker::Impl {
     zmq::message_t msg;
     if (!socket->recv(msg, zmq::recv_flags::dontwait)) return false;
     last_heard = Clock::now();
-    fpb::ServerMessage m;
-    if (!m.ParseFromArray(msg.data(), static_cast<int>(msg.size()))) {
-      spdlog::warn("unparsable message from the server ({} bytes) ignored", msg.size());
-      return true;
-    }
-    switch (m.body_case()) {
-      case fpb::ServerMessage::kWelcome:
-        welcomed = true;
-        if (m.welcome().heartbeat_ms() > 0) heartbeat = std::chrono::milliseconds(m.welcome().heartbeat_ms());
-        if (m.welcome().liveness() > 0) liveness = m.welcome().liveness();
-        spdlog::info("joined run {} at {} (heartbeat {} ms)", m.welcome().run_id(), options.server, heartbeat.count());
-        break;
-      case fpb::ServerMessage::kTask: queue.push_back(m.task()); break;
-      case fpb::ServerMessage::kCancel:
-        for (auto id : m.cancel().task_ids())
-          std::erase_if(queue, [&](const fpb::Task& t) { return t.task_id() == id; });
-        break;
-      case fpb::ServerMessage::kError:
-        if (m.error().code() == fpb::VERSION_MISMATCH || m.error().code() == fpb::BAD_REQUEST)
-          throw std::runtime_error("the server refused this worker: " + m.error().text());
-        spdlog::warn("server error: {}", m.error().text());
-        break;
-      default: break;  // heartbeat
-    }
+    apply_server_frame(std::string_view(static_cast<const char*>(msg.data()), msg.size()), view);
     return true;
   }
 
   void heartbeat_if_due() {
-    if (Clock::now() - last_sent < heartbeat) return;
+    if (Clock::now() - last_sent < view.heartbeat) return;
     fpb::WorkerMessage m;
     m.mutable_heartbeat()->set_busy(static_cast<std::uint32_t>(busy));
     send(m);
   }
 
-  bool server_silent() const { return Clock::now() - last_heard > heartbeat * liveness; }
+  bool server_silent() const { return Clock::now() - last_heard > view.heartbeat * view.liveness; }
 };
 
 FarmWorker::FarmWorker(WorkerOptions options, SimPort& port) : impl_(std::make_unique<Impl>(std::move(options), port)) {}
@@ -109,13 +99,13 @@ void FarmWorker::run(const std::function<bool()>& stop) {
   auto backoff = w.options.heartbeat;
   w.connect();
   while (!stop()) {
-    w.receive_one(std::min(w.heartbeat, std::chrono::milliseconds(100)));
+    w.receive_one(std::min(w.view.heartbeat, std::chrono::milliseconds(100)));
     while (w.receive_one(std::chrono::milliseconds(0))) {
     }
     if (w.server_silent()) {
       spdlog::warn("server {} silent for {} ms; reconnecting in {} ms", w.options.server,
-                   (w.heartbeat * w.liveness).count(), backoff.count());
-      w.queue.clear();  // the server reissues them
+                   (w.view.heartbeat * w.view.liveness).count(), backoff.count());
+      w.view.queue.clear();  // the server reissues them
       const auto until = Clock::now() + backoff;
       while (Clock::now() < until && !stop()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
       backoff = std::min(backoff * 2, w.options.max_backoff);
@@ -123,15 +113,16 @@ void FarmWorker::run(const std::function<bool()>& stop) {
       w.connect();
       continue;
     }
-    if (w.welcomed) backoff = w.options.heartbeat;
+    w.rejoin_if_needed();
+    if (w.view.welcomed) backoff = w.options.heartbeat;
     w.heartbeat_if_due();
-    if (w.queue.empty()) continue;
+    if (w.view.queue.empty()) continue;
 
     // Evaluate everything leased so far as one batch.
     std::vector<fpb::Task> batch;
-    while (!w.queue.empty() && batch.size() < w.options.capacity) {
-      batch.push_back(std::move(w.queue.front()));
-      w.queue.pop_front();
+    while (!w.view.queue.empty() && batch.size() < w.options.capacity) {
+      batch.push_back(std::move(w.view.queue.front()));
+      w.view.queue.pop_front();
     }
     std::vector<EvalTask> tasks;
     std::vector<std::size_t> index;  // tasks[k] is batch[index[k]]
@@ -161,6 +152,7 @@ void FarmWorker::run(const std::function<bool()>& stop) {
     std::vector<EvalResult> evaluated;
     // One Result per leased task, echoing its attempt (bad tasks were answered ERROR above).
     auto send_results = [&] {
+      w.rejoin_if_needed();
       for (std::size_t k = 0; k < tasks.size(); ++k) results[index[k]] = evaluated[k];
       for (std::size_t i = 0; i < batch.size(); ++i) {
         fpb::WorkerMessage m;
