@@ -68,6 +68,7 @@ if(TARGET evosun_core AND TARGET hinton_io AND TARGET hinton_eval)
 endif()
 add_subdirectory(tests)
 add_subdirectory(bench)
+add_subdirectory(fuzz)
 
 if(EXISTS ${CMAKE_SOURCE_DIR}/conformance/CMakeLists.txt AND TARGET yars_wire)
   add_subdirectory(conformance)
