@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1u, 100000u))
       ->capture_default_str();
   app.add_option("command", worker.command, "--worker: the worker's command line, after --");
-  app.add_option("--case", names, "Run only this case (repeatable); --list shows the names");
+  // One name per --case, so a "--" after it still starts the worker's command.
+  app.add_option("--case", names, "Run only this case (repeatable); --list shows the names")->allow_extra_args(false);
   app.add_flag("--list", list, "List the cases (of --worker if given, else of --server) and exit");
   app.add_flag("--json", json, "Print the results as JSON instead of text lines");
   app.add_option("--timeout-ms", timeout_ms, "Longest wait for one reply (default 5000 --server, 10000 --worker)")

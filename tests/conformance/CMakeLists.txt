@@ -17,3 +17,16 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/conformance/CMakeLists.txt AND TARGET yars_wire)
   target_compile_definitions(test_conformance PRIVATE CONFORMANCE_PB2_DIR="${pb2_dir}")
   add_dependencies(test_conformance conformance_python_pb2 yars-conformance yars)
 endif()
+
+# farm-conformance against broken peers (fast), and its whole suite against evosun and against
+# hinton worker + yars serve (up to ~10 s each on a loaded machine: "slow").
+if(EXISTS ${CMAKE_SOURCE_DIR}/conformance/farm/CMakeLists.txt AND TARGET evosun_wire AND TARGET yars_wire)
+  isee_add_test(test_farm_conformance LABELS "conformance"
+    SOURCES farm_test.cpp
+    LIBS farm_conformance Threads::Threads)
+  add_dependencies(test_farm_conformance farm-conformance)
+  isee_add_test(test_farm_conformance_slow LABELS "conformance;slow"
+    SOURCES farm_suites_test.cpp
+    LIBS farm_conformance)
+  add_dependencies(test_farm_conformance_slow farm-conformance evosun hinton yars)
+endif()

@@ -48,6 +48,15 @@ class ServerProcess {
   }
   const std::string& endpoint() const { return endpoint_; }
 
+  // The rest of the next stdout line, which must start with `prefix` (e.g. evosun's "control ").
+  std::string next_line(const std::string& prefix) {
+    char line[512] = {0};
+    if (std::fgets(line, sizeof line, stdout_) == nullptr) throw std::runtime_error("no line '" + prefix + "...'");
+    std::string text(line);
+    if (text.rfind(prefix, 0) != 0) throw std::runtime_error("unexpected line: " + text);
+    return text.substr(prefix.size(), text.find_last_not_of('\n') + 1 - prefix.size());
+  }
+
   // SIGTERM, then the wait status of the child.
   int stop() {
     ::kill(pid_, SIGTERM);
