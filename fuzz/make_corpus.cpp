@@ -8,6 +8,9 @@
 #include <fstream>
 #include <limits>
 
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
+
 #include "evosun/core/evolution.hpp"
 #include "evosun/run/inline_evaluator.hpp"
 #include "fuzz/fuzz_support.hpp"
@@ -31,9 +34,18 @@ void put(const std::string& target, const std::string& name, const std::string& 
   std::ofstream(dir / name, std::ios::binary) << bytes;
 }
 
+// Deterministic serialisation: protobuf writes map entries (network metadata) in hash order
+// otherwise, and the corpus must regenerate byte for byte.
 template <class M>
 std::string ser(const M& m) {
-  return m.SerializeAsString();
+  std::string out;
+  {
+    google::protobuf::io::StringOutputStream stream(&out);
+    google::protobuf::io::CodedOutputStream coded(&stream);
+    coded.SetSerializationDeterministic(true);
+    m.SerializeToCodedStream(&coded);
+  }
+  return out;
 }
 
 // ---- isee.sim ------------------------------------------------------------------------------
