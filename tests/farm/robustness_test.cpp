@@ -1,0 +1,248 @@
+// Live daemons keep serving after malformed, oversized and wrong-version input (protocol_test.cpp
+// covers garbage and refused hellos at the server; this file the rest), and a worker the server
+// declared dead while its connection survived (a healed partition) is judged and rejoins.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <thread>
+#include <zmq.hpp>
+
+#include "evosun/core/evolution.hpp"
+#include "evosun/wire/run_control.hpp"
+#include "hinton/wire/eval_codec.hpp"
+#include "hinton/wire/server_frame.hpp"
+#include "tests/farm/farm_fixture.hpp"
+
+using namespace farmtest;
+namespace fpb = isee::farm::v1;
+namespace fs = std::filesystem;
+
+namespace {
+
+fpb::WorkerMessage hello(const std::string& id, unsigned capacity = 4) {
+  fpb::WorkerMessage m;
+  *m.mutable_hello() = hinton::wire::make_farm_hello(id, capacity, "point");
+  return m;
+}
+
+fpb::ServerMessage parse(const std::string& bytes) {
+  fpb::ServerMessage m;
+  REQUIRE(m.ParseFromString(bytes));
+  return m;
+}
+
+// A fake evolution server: a ROUTER the test drives by hand.
+struct FakeServer {
+  zmq::context_t ctx;
+  zmq::socket_t router{ctx, zmq::socket_type::router};
+  std::string endpoint;
+  std::string peer;  // routing id of the last sender
+  FakeServer() {
+    router.set(zmq::sockopt::linger, 0);
+    router.bind("tcp://127.0.0.1:*");
+    endpoint = router.get(zmq::sockopt::last_endpoint);
+  }
+  // The next worker message, skipping heartbeats.
+  fpb::WorkerMessage next(std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < until) {
+      zmq::pollitem_t item{router.handle(), 0, ZMQ_POLLIN, 0};
+      if (zmq::poll(&item, 1, std::chrono::milliseconds(50)) == 0) continue;
+      zmq::message_t id, body;
+      (void)router.recv(id);
+      (void)router.recv(body);
+      peer = id.to_string();
+      fpb::WorkerMessage m;
+      REQUIRE(m.ParseFromArray(body.data(), static_cast<int>(body.size())));
+      if (!m.has_heartbeat()) return m;
+    }
+    FAIL("no message from the worker");
+    return {};
+  }
+  void send(const std::string& bytes) {
+    router.send(zmq::buffer(peer), zmq::send_flags::sndmore);
+    router.send(zmq::buffer(bytes), zmq::send_flags::none);
+  }
+  void send(const fpb::ServerMessage& m) { send(m.SerializeAsString()); }
+};
+
+fpb::ServerMessage welcome() {
+  fpb::ServerMessage m;
+  m.mutable_welcome()->set_protocol("isee.farm");
+  m.mutable_welcome()->set_major(1);
+  m.mutable_welcome()->set_heartbeat_ms(100);
+  m.mutable_welcome()->set_liveness(3);
+  return m;
+}
+
+fpb::ServerMessage task_message(const evosun::EvalTask& t) {
+  fpb::ServerMessage m;
+  hinton::wire::encode(evosun::to_hinton_task(t, point_spec()), *m.mutable_task());
+  m.mutable_task()->set_attempt(1);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("a result on a connection the server no longer knows is judged once and answered NO_HELLO",
+          "[farm][robustness]") {
+  evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 2);
+  evosun::Evolution evo(point_config(), 77);
+  const auto tasks = evo.tasks();
+  farm.load_offline(tasks);
+  REQUIRE(farm.handle_offline("old", {hello("w").SerializeAsString()}).size() >= 2);  // welcome + tasks
+  // The worker reconnected (a new routing id) while its old connection survived: results on the
+  // old one come from a connection the server no longer knows.
+  farm.handle_offline("new", {hello("w").SerializeAsString()});
+  fpb::WorkerMessage r;
+  r.mutable_result()->set_task_id(tasks[0].id);
+  r.mutable_result()->set_status(fpb::OK);
+  r.mutable_result()->set_fitness(1.5);
+  for (int twice = 0; twice < 2; ++twice) {
+    const auto replies = farm.handle_offline("old", {r.SerializeAsString()});
+    REQUIRE(replies.size() == 1);
+    CHECK(replies[0].first == "old");
+    CHECK(parse(replies[0].second).error().code() == fpb::NO_HELLO);
+  }
+  CHECK(farm.done_offline() == 1);  // accepted once: the first valid result of a task wins
+  CHECK(farm.counters().results == 1);
+  CHECK(farm.counters().duplicates == 1);
+  r.mutable_result()->set_task_id(999999);
+  farm.handle_offline("old", {r.SerializeAsString()});
+  CHECK(farm.counters().stale == 1);
+}
+
+TEST_CASE("a worker answered NO_HELLO says Hello again on the same connection", "[farm][robustness]") {
+  FakeServer server;
+  WorkerThread worker(server.endpoint, "rejoiner");
+  REQUIRE(server.next().has_hello());
+  const std::string first = server.peer;
+  server.send(welcome());
+  fpb::ServerMessage no_hello;
+  no_hello.mutable_error()->set_code(fpb::NO_HELLO);
+  no_hello.mutable_error()->set_text("say Hello first");
+  server.send(no_hello);
+  const auto again = server.next();
+  REQUIRE(again.has_hello());
+  CHECK(again.hello().worker_id() == "rejoiner");
+  CHECK(server.peer == first);  // no reconnect: the connection was fine
+}
+
+TEST_CASE("a worker ignores garbage, oversized and foreign messages from the server and keeps working",
+          "[farm][robustness]") {
+  FakeServer server;
+  WorkerThread worker(server.endpoint, "sturdy");
+  REQUIRE(server.next().has_hello());
+  server.send(welcome());
+  server.send(std::string("\xff\xff\xff\xff", 4));                      // unparsable
+  server.send(std::string(1 << 20, '\x0a'));                             // 1 MiB of nonsense
+  fpb::ServerMessage malformed;
+  malformed.mutable_error()->set_code(fpb::MALFORMED);
+  server.send(malformed);                                                // an error it can live with
+  fpb::ServerMessage bad_task;
+  bad_task.mutable_task()->set_task_id(41);                              // no network, no spec
+  server.send(bad_task);
+  auto r = server.next();
+  REQUIRE(r.has_result());
+  CHECK(r.result().task_id() == 41);
+  CHECK(r.result().status() == fpb::ERROR);
+  evosun::Evolution evo(point_config(), 77);
+  const auto t = evo.tasks().at(0);
+  server.send(task_message(t));
+  r = server.next();
+  REQUIRE(r.has_result());
+  CHECK(r.result().task_id() == t.id);
+  CHECK(r.result().status() == fpb::OK);
+}
+
+TEST_CASE("the farm server drops an oversized message's connection and keeps serving", "[farm][robustness]") {
+  auto options = fast_options();
+  options.max_message_bytes = 4096;
+  evosun::FarmEvaluator farm(options, point_spec(), false, 1);
+  zmq::context_t ctx;
+  zmq::socket_t big(ctx, zmq::socket_type::dealer), good(ctx, zmq::socket_type::dealer);
+  big.set(zmq::sockopt::linger, 0);
+  good.set(zmq::sockopt::linger, 0);
+  big.connect(farm.endpoint());
+  good.connect(farm.endpoint());
+  big.send(zmq::buffer(hello(std::string(10000, 'x')).SerializeAsString()), zmq::send_flags::none);
+  farm.serve_idle(std::chrono::milliseconds(200));
+  good.send(zmq::buffer(hello("good").SerializeAsString()), zmq::send_flags::none);
+  fpb::ServerMessage reply;
+  for (int i = 0; i < 50 && !reply.has_welcome(); ++i) {
+    farm.serve_idle(std::chrono::milliseconds(20));
+    zmq::message_t m;
+    if (good.recv(m, zmq::recv_flags::dontwait)) REQUIRE(reply.ParseFromArray(m.data(), static_cast<int>(m.size())));
+  }
+  CHECK(reply.has_welcome());
+  REQUIRE(farm.workers().size() == 1);
+  CHECK(farm.workers()[0].id == "good");
+}
+
+TEST_CASE("the control endpoint answers garbage, wrong versions and unknown commands, then serves", "[farm][robustness]") {
+  const auto dir = fs::temp_directory_path() / ("isee-robust-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "exp.yaml") << "robot: point\nseed: 4\nevaluation: {steps: 30, trials: 1}\n"
+                                     "populations:\n  - name: point\n    empty: {inputs: [x.sense], outputs: [v.cmd]}\n";
+  evosun::NewRunArgs args;
+  args.config = (dir / "exp.yaml").string();
+  args.run_dir = (dir / "run").string();
+  auto session = evosun::start_session(args);
+  evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 1);
+  std::atomic<int> interrupts{0};
+  evosun::RunControl ctl("tcp://127.0.0.1:*", session, farm, interrupts);
+  zmq::context_t ctx;
+  auto ask = [&](const std::string& bytes) {
+    zmq::socket_t req(ctx, zmq::socket_type::req);
+    req.set(zmq::sockopt::linger, 0);
+    req.connect(ctl.endpoint());
+    req.send(zmq::buffer(bytes), zmq::send_flags::none);
+    zmq::message_t m;
+    for (int i = 0; i < 200; ++i) {
+      ctl.poll();
+      if (req.recv(m, zmq::recv_flags::dontwait)) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    fpb::ControlReply r;
+    REQUIRE(m.size() > 0);
+    REQUIRE(r.ParseFromArray(m.data(), static_cast<int>(m.size())));
+    return r;
+  };
+  auto request = [](unsigned major, int command) {
+    fpb::ControlRequest r;
+    r.set_protocol("isee.control");
+    r.set_major(major);
+    r.set_command(static_cast<fpb::ControlRequest::Command>(command));
+    return r.SerializeAsString();
+  };
+  auto r = ask(std::string("\xff\xff\xff", 3));
+  CHECK_FALSE(r.ok());
+  CHECK_THAT(r.text(), Catch::Contains("not a parsable"));
+  r = ask(request(2, fpb::ControlRequest::STATUS));
+  CHECK_FALSE(r.ok());
+  CHECK_THAT(r.text(), Catch::Contains("isee.control 1.0"));
+  r = ask(request(1, 42));
+  CHECK_FALSE(r.ok());
+  CHECK_THAT(r.text(), Catch::Contains("unknown command"));
+  r = ask(request(1, fpb::ControlRequest::STATUS));
+  CHECK(r.ok());
+  CHECK_THAT(r.status_json(), Catch::Contains("\"run_id\": "));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a Welcome's heartbeat and liveness are clamped so that their product cannot overflow", "[farm][robustness]") {
+  hinton::wire::ServerView view;
+  view.heartbeat = std::chrono::milliseconds(1000);
+  view.liveness = 3;
+  auto w = welcome();
+  w.mutable_welcome()->set_heartbeat_ms(4000000000u);
+  w.mutable_welcome()->set_liveness(4000000000u);
+  hinton::wire::apply_server_frame(w.SerializeAsString(), view);
+  CHECK(view.welcomed);
+  CHECK(view.heartbeat.count() == hinton::wire::kMaxHeartbeatMs);
+  CHECK(view.liveness == hinton::wire::kMaxLiveness);
+}
