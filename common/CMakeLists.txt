@@ -8,3 +8,8 @@ target_link_libraries(isee_common PUBLIC spdlog::spdlog CLI11::CLI11)
 # isee_rng: header-only deterministic random streams, safe for the no-I/O cores.
 add_library(isee_rng INTERFACE)
 target_include_directories(isee_rng INTERFACE ${CMAKE_SOURCE_DIR})
+
+# isee_security: CURVE key files, allowlists and the ZAP handler every secured socket shares.
+add_library(isee_security STATIC curve_keys.cpp curve_guard.cpp)
+target_include_directories(isee_security PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(isee_security PUBLIC isee_common cppzmq PkgConfig::ZMQ spdlog::spdlog Threads::Threads)

@@ -2,6 +2,7 @@
 // hinton workers over isee.farm, checkpoints every generation into DIR/run.db.
 //   evosun --config FILE --run-dir DIR --bind ENDPOINT [--seed S] [--generations G]
 //   evosun --resume DIR --bind ENDPOINT [--generations G]
+//   security: --curve-secret KEY --curve-allow WORKERS [--control-allow OPERATORS] (docs/protocols/farm.md)
 // The bound endpoint is printed on stdout as "endpoint <ep>" (tcp://host:* picks a free port).
 // Exit codes: 0 budget reached or stopped (SIGINT/SIGTERM), 1 bad input or failure, 2 bad usage.
 #include <spdlog/spdlog.h>
@@ -11,6 +12,7 @@
 #include <cstdio>
 
 #include "common/app.hpp"
+#include "common/curve_keys.hpp"
 #include "evosun/run/session.hpp"
 #include "evosun/wire/farm_evaluator.hpp"
 #include "evosun/wire/run_control.hpp"
@@ -31,6 +33,7 @@ int main(int argc, char** argv) {
   unsigned heartbeat_ms = 1000;
   std::string control = "tcp://127.0.0.1:*";
   double lease_s = 600;
+  std::string curve_secret, curve_allow, control_allow;
   app.add_option("--config", args.config, "Experiment file (YAML) of a new run");
   app.add_option("--run-dir", args.run_dir, "Directory of the new run");
   app.add_option("--resume", resume, "Continue the run in this directory")->excludes("--config");
@@ -45,10 +48,25 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(2u, 100u))
       ->capture_default_str();
   app.add_option("--lease-s", lease_s, "Seconds before a leased task is reissued")->check(CLI::Range(1.0, 1e6))->capture_default_str();
+  app.add_option("--max-message-bytes", farm.max_message_bytes,
+                 "Largest message a worker may send; a larger one makes ZeroMQ drop that worker")
+      ->check(CLI::Range(std::int64_t{256}, std::int64_t{1} << 30))
+      ->capture_default_str();
+  app.add_option("--curve-secret", curve_secret, "CURVE secret key file of this server (isee keygen): encrypts the farm endpoint");
+  app.add_option("--curve-allow", curve_allow, "Worker public keys admitted: a file (one key per line) or a directory of .pub files");
+  app.add_option("--control-allow", control_allow,
+                 "Operator public keys admitted to the control endpoint (needs --curve-secret; else it stays plaintext)");
   program.set_default_action([&] {
     if (resume.empty() && (args.config.empty() || args.run_dir.empty()))
       throw isee::InputError("give --config FILE --run-dir DIR for a new run, or --resume DIR");
     args.command_line = "evosun --config " + args.config + " --run-dir " + args.run_dir;
+    // Keys first: a bad key file must not leave a half-created run behind.
+    farm.security = isee::curve::load_server_security(curve_secret, curve_allow);
+    isee::curve::check_message_limit(farm.max_message_bytes, farm.security.enabled(), "--max-message-bytes");
+    if (!control_allow.empty() && curve_secret.empty()) throw isee::InputError("--control-allow needs --curve-secret");
+    const auto control_security =
+        isee::curve::load_server_security(control_allow.empty() ? "" : curve_secret, control_allow, "--curve-secret",
+                                          "--control-allow");
     auto session = resume.empty() ? evosun::start_session(args) : evosun::resume_session(resume, args.generations);
     farm.heartbeat = std::chrono::milliseconds(heartbeat_ms);
     farm.lease = std::chrono::milliseconds(static_cast<long long>(lease_s * 1000));
@@ -56,7 +74,10 @@ int main(int argc, char** argv) {
     farm.robot = session.experiment.robot;
     evosun::FarmEvaluator evaluator(farm, session.experiment.evaluation, session.experiment.sum_trials,
                                     session.experiment.evolution.trials);
-    evosun::RunControl ctl(control, session, evaluator, g_interrupts);
+    evosun::RunControl ctl(control, session, evaluator, g_interrupts, control_security);
+    if (farm.security.enabled())
+      spdlog::info("CURVE on {}: {} worker key(s) admitted; control endpoint {}", evaluator.endpoint(),
+                   farm.security.allowed.size(), control_security.enabled() ? "CURVE too" : "plaintext");
     std::printf("endpoint %s\ncontrol %s\n", evaluator.endpoint().c_str(), ctl.endpoint().c_str());
     std::fflush(stdout);
     spdlog::info("operator control at {} (isee status --server {})", ctl.endpoint(), ctl.endpoint());

@@ -9,6 +9,7 @@
 #include <zmq.hpp>
 #include <zmq_addon.hpp>
 
+#include "common/curve_guard.hpp"
 #include "hinton/wire/eval_codec.hpp"
 
 namespace evosun {
@@ -45,6 +46,7 @@ struct FarmEvaluator::Impl {
   bool sum_trials;
   std::size_t trials;
   zmq::context_t context{1};
+  std::unique_ptr<isee::curve::CurveGuard> guard;  // outlives the router (see curve_guard.hpp)
   zmq::socket_t router{context, zmq::socket_type::router};
   std::string endpoint;
   std::map<std::string, Worker> workers;                 // by worker id
@@ -322,6 +324,9 @@ FarmEvaluator::FarmEvaluator(FarmOptions options, hinton::EvalSpec spec, bool su
   s.router.set(zmq::sockopt::maxmsgsize, s.options.max_message_bytes);
   s.router.set(zmq::sockopt::heartbeat_ivl, 1000);
   s.router.set(zmq::sockopt::heartbeat_timeout, 3000);
+  isee::curve::check_message_limit(s.options.max_message_bytes, s.options.security.enabled(), "the farm's message limit");
+  if (s.options.security.enabled())
+    s.guard = std::make_unique<isee::curve::CurveGuard>(s.context, s.router, s.options.security, "farm");
   s.router.bind(s.options.bind);
   s.endpoint = s.router.get(zmq::sockopt::last_endpoint);
 }

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "common/curve_keys.hpp"
 #include "evosun/run/inline_evaluator.hpp"
 
 namespace evosun {
@@ -20,7 +21,8 @@ struct FarmOptions {
   unsigned liveness = 3;                          // silent for heartbeat * liveness = dead
   std::chrono::milliseconds lease{600000};        // a leased task is reissued after this
   unsigned max_attempts = 5;                      // a task failing this often stops the run
-  std::int64_t max_message_bytes = 64 << 20;
+  std::int64_t max_message_bytes = 64 << 20;      // larger messages make ZeroMQ drop the worker
+  isee::curve::ServerSecurity security;           // CURVE + allowlist when enabled, else plaintext
 };
 
 struct WorkerInfo {

@@ -10,6 +10,7 @@
 #include <zmq.hpp>
 
 #include "common/app.hpp"
+#include "common/curve_guard.hpp"
 #include "common/json_text.hpp"
 #include "proto/farm.pb.h"
 
@@ -25,6 +26,7 @@ struct RunControl::Impl {
   FarmEvaluator& farm;
   std::atomic<int>& interrupts;
   zmq::context_t context{1};
+  std::unique_ptr<isee::curve::CurveGuard> guard;  // outlives the socket (see curve_guard.hpp)
   zmq::socket_t rep{context, zmq::socket_type::rep};
   std::string endpoint;
   bool pending_reload = false;
@@ -37,10 +39,13 @@ struct RunControl::Impl {
   Impl(Session& s, FarmEvaluator& f, std::atomic<int>& i) : session(s), farm(f), interrupts(i) {}
 };
 
-RunControl::RunControl(const std::string& bind, Session& session, FarmEvaluator& farm, std::atomic<int>& interrupts)
+RunControl::RunControl(const std::string& bind, Session& session, FarmEvaluator& farm, std::atomic<int>& interrupts,
+                       const isee::curve::ServerSecurity& security)
     : impl_(std::make_unique<Impl>(session, farm, interrupts)) {
   impl_->rep.set(zmq::sockopt::linger, 0);
   impl_->rep.set(zmq::sockopt::maxmsgsize, std::int64_t{1} << 16);
+  if (security.enabled())
+    impl_->guard = std::make_unique<isee::curve::CurveGuard>(impl_->context, impl_->rep, security, "control");
   impl_->rep.bind(bind);
   impl_->endpoint = impl_->rep.get(zmq::sockopt::last_endpoint);
 }

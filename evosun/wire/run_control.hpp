@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "common/curve_keys.hpp"
 #include "evosun/run/session.hpp"
 #include "evosun/wire/farm_evaluator.hpp"
 
@@ -18,7 +19,9 @@ inline constexpr const char* kControlProtocol = "isee.control";
 
 class RunControl {
  public:
-  RunControl(const std::string& bind, Session& session, FarmEvaluator& farm, std::atomic<int>& interrupts);
+  // With `security` enabled the endpoint takes only CURVE clients in its allowlist (operators).
+  RunControl(const std::string& bind, Session& session, FarmEvaluator& farm, std::atomic<int>& interrupts,
+             const isee::curve::ServerSecurity& security = {});
   ~RunControl();
 
   const std::string& endpoint() const;

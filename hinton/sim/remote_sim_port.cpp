@@ -51,8 +51,9 @@ void encode(const SimReset& r, pb::Reset& out) {
 
 }  // namespace
 
-RemoteSimPort::RemoteSimPort(const std::string& endpoint, std::chrono::milliseconds timeout, const std::string& peer)
-    : client_(endpoint, timeout, peer) {
+RemoteSimPort::RemoteSimPort(const std::string& endpoint, std::chrono::milliseconds timeout, const std::string& peer,
+                             const isee::curve::ClientSecurity& security)
+    : client_(endpoint, timeout, peer, security) {
   const auto& robot = client_.welcome().robot();
   layout_.robot = robot.robot();
   layout_.control_period_s = robot.control_period_s();

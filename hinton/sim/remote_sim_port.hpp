@@ -12,7 +12,7 @@ namespace hinton {
 class RemoteSimPort final : public SimPort {
  public:
   explicit RemoteSimPort(const std::string& endpoint, std::chrono::milliseconds timeout = std::chrono::seconds(30),
-                         const std::string& peer = "hinton");
+                         const std::string& peer = "hinton", const isee::curve::ClientSecurity& security = {});
 
   const SimLayout& layout() const override { return layout_; }
   void reset(std::span<const SimReset> resets, std::span<SimObservation> out) override;

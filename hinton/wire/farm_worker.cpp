@@ -7,6 +7,7 @@
 #include <thread>
 #include <zmq.hpp>
 
+#include "common/curve_guard.hpp"
 #include "hinton/wire/eval_codec.hpp"
 
 #include "hinton/wire/server_frame.hpp"
@@ -39,7 +40,8 @@ struct FarmWorker::Impl {
   void connect() {
     socket = std::make_unique<zmq::socket_t>(context, zmq::socket_type::dealer);
     socket->set(zmq::sockopt::linger, 0);
-    socket->set(zmq::sockopt::maxmsgsize, std::int64_t{256} << 20);
+    socket->set(zmq::sockopt::maxmsgsize, options.max_message_bytes);
+    isee::curve::make_curve_client(*socket, options.security);
     socket->connect(options.server);
     fpb::WorkerMessage m;
     *m.mutable_hello() = make_farm_hello(options.worker_id, options.capacity, port.layout().robot);
@@ -91,7 +93,10 @@ struct FarmWorker::Impl {
   bool server_silent() const { return Clock::now() - last_heard > view.heartbeat * view.liveness; }
 };
 
-FarmWorker::FarmWorker(WorkerOptions options, SimPort& port) : impl_(std::make_unique<Impl>(std::move(options), port)) {}
+FarmWorker::FarmWorker(WorkerOptions options, SimPort& port) : impl_(std::make_unique<Impl>(std::move(options), port)) {
+  isee::curve::check_message_limit(impl_->options.max_message_bytes, impl_->options.security.enabled(),
+                                   "the worker's message limit");
+}
 FarmWorker::~FarmWorker() = default;
 
 void FarmWorker::run(const std::function<bool()>& stop) {

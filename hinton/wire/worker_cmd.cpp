@@ -1,4 +1,5 @@
 // `hinton worker --server ENDPOINT [--sim ENDPOINT] [--capacity N] [--id ID] [--threads N]`
+//   with CURVE: --curve-secret KEY (this worker's pair) --server-key EVOSUN.pub [--sim-key YARS.pub]
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -23,6 +24,8 @@ struct WorkerArgs {
   std::string sim;
   std::string robot = "aibo";
   unsigned threads = 1;
+  std::string curve_secret, server_key, sim_key;
+  isee::curve::ClientSecurity sim_security;
 };
 
 std::string default_worker_id() {
@@ -39,6 +42,11 @@ void add_worker_command(isee::Program& program) {
     std::signal(SIGINT, on_stop);
     std::signal(SIGTERM, on_stop);
     if (args->options.worker_id.empty()) args->options.worker_id = default_worker_id();
+    if (!args->curve_secret.empty() && args->server_key.empty() && args->sim_key.empty())
+      throw isee::InputError("--curve-secret is used with --server-key (evosun's public key) or --sim-key (yars's)");
+    args->options.security = isee::curve::load_client_security(args->server_key, args->curve_secret);
+    args->sim_security = isee::curve::load_client_security(args->sim_key, args->curve_secret, "--sim-key");
+    if (!args->sim_key.empty() && args->sim.empty()) throw isee::InputError("--sim-key needs --sim (a remote simulator)");
     auto backoff = std::chrono::milliseconds(500);
     while (!g_stop.load()) {
       try {
@@ -47,7 +55,8 @@ void add_worker_command(isee::Program& program) {
           port = std::make_unique<LocalSimPort>(yars::load_robot(args->robot), args->threads);
           spdlog::info("worker {}: yars in process ({}), {} thread(s)", args->options.worker_id, args->robot, args->threads);
         } else {
-          auto remote = std::make_unique<RemoteSimPort>(args->sim, std::chrono::seconds(10), "hinton " + args->options.worker_id);
+          auto remote = std::make_unique<RemoteSimPort>(args->sim, std::chrono::seconds(10), "hinton " + args->options.worker_id,
+                                                        args->sim_security);
           remote->set_interrupt([] { return g_stop.load(); });
           port = std::move(remote);
           spdlog::info("worker {}: simulator {} ({})", args->options.worker_id, args->sim, port->layout().robot);
@@ -76,6 +85,10 @@ void add_worker_command(isee::Program& program) {
       ->check(CLI::Range(1u, 4096u))
       ->capture_default_str();
   cmd->add_option("--id", args->options.worker_id, "Worker id, stable across restarts (default host/pid)");
+  cmd->add_option("--curve-secret", args->curve_secret,
+                  "This worker's CURVE secret key file (isee keygen); its public key must be in the servers' allowlists");
+  cmd->add_option("--server-key", args->server_key, "evosun's CURVE public key file: connect to --server with CURVE");
+  cmd->add_option("--sim-key", args->sim_key, "The simulator's CURVE public key file: connect to --sim with CURVE");
   cmd->add_option("--threads", args->threads, "Stepping threads of the in-process simulator")
       ->check(CLI::Range(1u, 256u))
       ->capture_default_str();

@@ -2,5 +2,5 @@
 add_library(yars_wire STATIC codec.cpp sim_service.cpp sim_server.cpp sim_client.cpp thread_pool.cpp
                              serve_cmd.cpp)
 target_include_directories(yars_wire PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(yars_wire PUBLIC yars_core yars_load isee_proto isee_common cppzmq PkgConfig::ZMQ
+target_link_libraries(yars_wire PUBLIC yars_core yars_load isee_proto isee_common isee_security cppzmq PkgConfig::ZMQ
                       Threads::Threads)

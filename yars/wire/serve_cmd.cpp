@@ -1,4 +1,4 @@
-// `yars serve --bind ENDPOINT [--robot NAME] [--threads N] [--realtime]`
+// `yars serve --bind ENDPOINT [--robot NAME] [--threads N] [--realtime] [--curve-secret KEY --curve-allow CLIENTS]`
 #include <csignal>
 #include <cstdio>
 
@@ -19,6 +19,7 @@ extern "C" void on_signal(int) {
 struct ServeArgs {
   ServerOptions options;
   std::string robot = "aibo";
+  std::string curve_secret, curve_allow;
 };
 
 }  // namespace
@@ -26,13 +27,17 @@ struct ServeArgs {
 void add_serve_command(isee::Program& program) {
   auto args = std::make_shared<ServeArgs>();
   auto* cmd = program.add_command("serve", "Serve the isee.sim protocol over ZeroMQ", [args] {
+    args->options.security = isee::curve::load_server_security(args->curve_secret, args->curve_allow);
+    isee::curve::check_message_limit(args->options.max_message_bytes, args->options.security.enabled(),
+                                     "--max-message-bytes");
     auto model = load_robot(args->robot);
     SimServer server(model, args->options);
     // The bound endpoint on stdout (one line) lets launchers use tcp://host:* (a free port).
     std::printf("endpoint %s\n", server.endpoint().c_str());
     std::fflush(stdout);
-    spdlog::info("serving robot '{}' on {} with {} stepping thread(s){}", args->robot, server.endpoint(),
-                 args->options.threads, args->options.realtime ? ", real time" : "");
+    spdlog::info("serving robot '{}' on {} with {} stepping thread(s){}{}", args->robot, server.endpoint(),
+                 args->options.threads, args->options.realtime ? ", real time" : "",
+                 args->options.security.enabled() ? ", CURVE" : "");
     g_server = &server;
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
@@ -50,8 +55,11 @@ void add_serve_command(isee::Program& program) {
   cmd->add_flag("--realtime", args->options.realtime, "Pace ticks to the wall clock (control period)");
   cmd->add_option("--max-message-bytes", args->options.max_message_bytes,
                   "Largest accepted request; a larger one makes ZeroMQ drop the connection")
-      ->check(CLI::Range(std::int64_t{1024}, std::int64_t{1} << 30))
+      ->check(CLI::Range(std::int64_t{256}, std::int64_t{1} << 30))
       ->capture_default_str();
+  cmd->add_option("--curve-secret", args->curve_secret, "CURVE secret key file of this simulator (isee keygen)");
+  cmd->add_option("--curve-allow", args->curve_allow,
+                  "Client public keys admitted: a file (one key per line) or a directory of .pub files");
   cmd->add_option("--max-episodes", args->options.limits.max_episodes, "Open episodes per connection")
       ->check(CLI::Range(1u, 1u << 20))
       ->capture_default_str();

@@ -4,6 +4,7 @@
 
 #include <zmq.hpp>
 
+#include "common/curve_guard.hpp"
 #include "yars/wire/codec.hpp"
 
 namespace yars::wire {
@@ -36,13 +37,23 @@ isee::sim::v1::Hello make_hello(const std::string& peer) {
   return h;
 }
 
-SimClient::SimClient(const std::string& endpoint, std::chrono::milliseconds timeout, const std::string& peer)
+SimClient::SimClient(const std::string& endpoint, std::chrono::milliseconds timeout, const std::string& peer,
+                     const isee::curve::ClientSecurity& security)
     : socket_(std::make_unique<Socket>()), timeout_(timeout) {
   socket_->dealer.set(zmq::sockopt::linger, 0);
+  socket_->dealer.set(zmq::sockopt::maxmsgsize, kMaxReplyBytes);
+  isee::curve::make_curve_client(socket_->dealer, security);
   socket_->dealer.connect(endpoint);
   isee::sim::v1::Request req;
   *req.mutable_hello() = make_hello(peer);
-  auto reply = call(req);
+  isee::sim::v1::Reply reply;
+  try {
+    reply = call(req);
+  } catch (const SimClientError& e) {
+    if (!security.enabled()) throw;
+    // A CURVE server answers a refused client with silence: say what to check.
+    throw SimClientError(std::string(e.what()) + " (CURVE: is this the simulator's key, and ours in its allowlist?)");
+  }
   if (!reply.has_welcome()) throw SimClientError("simulator at " + endpoint + " answered Hello without a Welcome");
   welcome_ = reply.welcome();
 }

@@ -7,9 +7,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/curve_keys.hpp"
 #include "proto/sim.pb.h"
 
 namespace yars::wire {
+
+// The largest reply a client accepts; a larger one makes ZeroMQ drop the connection (and the
+// call time out). Replies hold at most max_commands observations, far below this.
+inline constexpr std::int64_t kMaxReplyBytes = std::int64_t{256} << 20;
 
 // The simulator did not answer in time, answered garbage or refused the whole request.
 class SimClientError : public std::runtime_error {
@@ -20,8 +25,10 @@ class SimClientError : public std::runtime_error {
 class SimClient {
  public:
   // Connects and performs the Hello; throws SimClientError with the simulator's reason on refusal.
+  // With `security` enabled it connects as a CURVE client (a refused key looks like a timeout:
+  // a CURVE server does not answer clients it refuses).
   explicit SimClient(const std::string& endpoint, std::chrono::milliseconds timeout = std::chrono::seconds(30),
-                     const std::string& peer = "yars-client");
+                     const std::string& peer = "yars-client", const isee::curve::ClientSecurity& security = {});
   ~SimClient();
   SimClient(const SimClient&) = delete;
   SimClient& operator=(const SimClient&) = delete;

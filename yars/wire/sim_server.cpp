@@ -6,10 +6,13 @@
 #include <zmq.hpp>
 #include <zmq_addon.hpp>
 
+#include "common/curve_guard.hpp"
+
 namespace yars::wire {
 
 struct SimServer::Sockets {
   zmq::context_t context{1};
+  std::unique_ptr<isee::curve::CurveGuard> guard;  // outlives the router (see curve_guard.hpp)
   zmq::socket_t router{context, zmq::socket_type::router};
 };
 
@@ -23,6 +26,9 @@ SimServer::SimServer(std::shared_ptr<const RobotModel> model, const ServerOption
   s.set(zmq::sockopt::heartbeat_ivl, 1000);
   s.set(zmq::sockopt::heartbeat_timeout, 3000);
   s.set(zmq::sockopt::router_mandatory, 1);
+  isee::curve::check_message_limit(options.max_message_bytes, options.security.enabled(), "the simulator's message limit");
+  if (options.security.enabled())
+    sockets_->guard = std::make_unique<isee::curve::CurveGuard>(sockets_->context, s, options.security, "sim");
   s.bind(options.bind);
   endpoint_ = s.get(zmq::sockopt::last_endpoint);
 }
