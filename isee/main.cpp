@@ -13,5 +13,6 @@ int main(int argc, char** argv) {
   isee::cli::add_export_command(program);
   isee::cli::add_simplify_command(program);
   isee::cli::add_plot_command(program);
+  isee::cli::add_keygen_command(program);
   return program.run(argc, argv);
 }

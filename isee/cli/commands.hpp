@@ -10,4 +10,5 @@ void add_fft_command(Program& program);       // isee fft
 void add_export_command(Program& program);    // isee export
 void add_simplify_command(Program& program);  // isee simplify
 void add_plot_command(Program& program);      // isee plot
+void add_keygen_command(Program& program);    // isee keygen
 }  // namespace isee::cli

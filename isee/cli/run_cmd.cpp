@@ -2,7 +2,9 @@
 // `isee resume DIR [--generations G] [--inline]`.
 // By default the farm runs as separate processes on this machine: evosun, and per worker a yars
 // simulator and a hinton worker, supervised until the run ends. --inline evaluates in this
-// process instead (same results, handy for debugging).
+// process instead (same results, handy for debugging). --keys DIR secures the farm with CURVE:
+// key pairs evosun, yars, hinton and operator are made in DIR unless there, and every daemon gets
+// its flags (docs/protocols/farm.md, "Security").
 #include <spdlog/spdlog.h>
 #include <stdlib.h>
 
@@ -12,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/curve_keys.hpp"
 #include "common/paths.hpp"
 #include "evosun/run/session.hpp"
 #include "hinton/sim/local_sim_port.hpp"
@@ -29,7 +32,36 @@ struct RunArgs {
   evosun::NewRunArgs run;
   bool inline_eval = false;
   unsigned capacity = 64;
+  std::string keys;  // CURVE key directory, empty = plaintext
 };
+
+// The key pairs of a local secure farm in `dir`: made when missing, used when present.
+void ensure_farm_keys(const std::filesystem::path& dir) {
+  for (const char* name : {"evosun", "yars", "hinton", "operator"}) {
+    const bool secret = std::filesystem::exists(dir / (std::string(name) + ".key"));
+    const bool pub = std::filesystem::exists(dir / (std::string(name) + ".pub"));
+    if (secret != pub)
+      throw InputError("key directory '" + dir.string() + "' has " + name + (secret ? ".key without .pub" : ".pub without .key") +
+                       "; remove it or make the pair with isee keygen --force");
+    if (secret) {
+      (void)curve::load_secret_key(dir / (std::string(name) + ".key"));  // a bad file is reported now, by name
+      continue;
+    }
+    curve::write_key_pair(dir, name, curve::generate_key_pair(), false);
+    spdlog::info("made the CURVE key pair {}/{}.key, .pub", dir.string(), name);
+  }
+  std::filesystem::permissions(dir, std::filesystem::perms::owner_all, std::filesystem::perm_options::replace);
+}
+
+// The flags of one daemon of a local secure farm keyed in `dir` (nothing without keys).
+std::vector<std::string> key_flags(const std::string& dir, const std::string& daemon) {
+  if (dir.empty()) return {};
+  const auto f = [&](const std::string& file) { return (std::filesystem::path(dir) / file).string(); };
+  if (daemon == "evosun")
+    return {"--curve-secret", f("evosun.key"), "--curve-allow", f("hinton.pub"), "--control-allow", f("operator.pub")};
+  if (daemon == "yars") return {"--curve-secret", f("yars.key"), "--curve-allow", f("hinton.pub")};
+  return {"--curve-secret", f("hinton.key"), "--server-key", f("evosun.pub"), "--sim-key", f("yars.pub")};
+}
 
 int run_inline(evosun::Session& session) {
   const unsigned threads = std::max(1u, session.store.record().workers);
@@ -44,7 +76,8 @@ int run_inline(evosun::Session& session) {
 // Starts evosun with `evosun_args`, then per worker a yars and a hinton worker; supervises them
 // until evosun exits. Returns evosun's exit code.
 int run_farm(std::vector<std::string> evosun_args, const std::string& robot, unsigned workers, unsigned capacity,
-             const std::string& run_id, const std::string& log_level) {
+             const std::string& run_id, const std::string& log_level, const std::string& keys) {
+  if (!keys.empty()) ensure_farm_keys(keys);
   char tmpl[] = "/tmp/isee-XXXXXX";
   if (::mkdtemp(tmpl) == nullptr) throw std::runtime_error("cannot create a socket directory in /tmp");
   const std::filesystem::path sockets(tmpl);
@@ -56,19 +89,23 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
     evosun_args.insert(evosun_args.begin(), sibling_executable("evosun").string());
     for (const auto& a : {"--bind", "tcp://127.0.0.1:*", "--log-level"}) evosun_args.emplace_back(a);
     evosun_args.push_back(log_level);
+    for (auto& f : key_flags(keys, "evosun")) evosun_args.push_back(std::move(f));
     const auto server = sup.start({"evosun", evosun_args, true, false}, std::chrono::seconds(60)).endpoint;
     for (unsigned i = 0; i < workers; ++i) {
       const std::string sim = "ipc://" + (sockets / ("yars-" + std::to_string(i))).string();
-      sup.start({"yars-" + std::to_string(i),
-                 {sibling_executable("yars").string(), "serve", "--bind", sim, "--robot", robot, "--log-level", "warn"},
-                 true, true});
-      sup.start({"hinton-" + std::to_string(i),
-                 {sibling_executable("hinton").string(), "worker", "--server", server, "--sim", sim, "--id",
-                  run_id + "/w" + std::to_string(i), "--capacity", std::to_string(capacity), "--log-level",
-                  log_level == "info" ? "warn" : log_level},
-                 false, true});
+      std::vector<std::string> yars{sibling_executable("yars").string(), "serve", "--bind", sim, "--robot", robot,
+                                    "--log-level", "warn"};
+      for (auto& f : key_flags(keys, "yars")) yars.push_back(std::move(f));
+      sup.start({"yars-" + std::to_string(i), yars, true, true});
+      std::vector<std::string> hinton{sibling_executable("hinton").string(), "worker", "--server", server, "--sim", sim,
+                                      "--id", run_id + "/w" + std::to_string(i), "--capacity", std::to_string(capacity),
+                                      "--log-level", log_level == "info" ? "warn" : log_level};
+      for (auto& f : key_flags(keys, "hinton")) hinton.push_back(std::move(f));
+      sup.start({"hinton-" + std::to_string(i), hinton, false, true});
     }
-    spdlog::info("farm up: evosun at {}, {} worker(s) with their simulators", server, workers);
+    spdlog::info("farm up: evosun at {}, {} worker(s) with their simulators{}", server, workers,
+                 keys.empty() ? "" : ", CURVE with the keys in " + keys + " (isee status: --server-key " + keys +
+                                         "/evosun.pub --curve-secret " + keys + "/operator.key)");
     bool stopping = false;
     for (;;) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -116,7 +153,7 @@ void add_run_commands(Program& program) {
     if (a->run.seed) args.insert(args.end(), {"--seed", std::to_string(*a->run.seed)});
     if (a->run.generations) args.insert(args.end(), {"--generations", std::to_string(*a->run.generations)});
     const std::string run_id = std::filesystem::path(a->run.run_dir).filename().string();
-    return run_farm(args, experiment.robot, workers, a->capacity, run_id, program.log_level());
+    return run_farm(args, experiment.robot, workers, a->capacity, run_id, program.log_level(), a->keys);
   });
   cmd->add_option("config", a->run.config, "Experiment file (YAML), e.g. experiments/demo.yaml")->required();
   cmd->add_option("--run-dir", a->run.run_dir, "Directory for the run (holds run.db)")->required();
@@ -126,12 +163,15 @@ void add_run_commands(Program& program) {
   cmd->add_option("--workers", a->run.workers, "Workers (default: the experiment's)")->check(CLI::Range(1u, 1024u));
   cmd->add_option("--capacity", a->capacity, "Tasks per worker at once")->check(CLI::Range(1u, 4096u))->capture_default_str();
   cmd->add_flag("--inline", a->inline_eval, "Evaluate in this process (threads) instead of a farm of processes");
+  cmd->add_option("--keys", a->keys, "Secure the farm with CURVE: key directory (key pairs made there when missing)")
+      ->excludes("--inline");
 
   auto dir = std::make_shared<std::string>();
   auto gens = std::make_shared<std::optional<std::uint64_t>>();
   auto inline_resume = std::make_shared<bool>(false);
+  auto keys = std::make_shared<std::string>();
   auto* res = program.add_command("resume", "Continue a stopped or killed run with its recorded settings",
-                                  [dir, gens, inline_resume, a, &program] {
+                                  [dir, gens, inline_resume, keys, a, &program] {
     if (*inline_resume) {
       auto session = evosun::resume_session(*dir, *gens);
       return run_inline(session);
@@ -147,11 +187,12 @@ void add_run_commands(Program& program) {
     std::vector<std::string> args{"--resume", *dir};
     if (*gens) args.insert(args.end(), {"--generations", std::to_string(**gens)});
     const std::string run_id = std::filesystem::path(*dir).filename().string();
-    return run_farm(args, robot, workers, a->capacity, run_id, program.log_level());
+    return run_farm(args, robot, workers, a->capacity, run_id, program.log_level(), *keys);
   });
   res->add_option("dir", *dir, "Run directory")->required();
   res->add_option("--generations", *gens, "New generation budget (recorded in the run)")->check(CLI::PositiveNumber);
   res->add_flag("--inline", *inline_resume, "Evaluate in this process instead of a farm of processes");
+  res->add_option("--keys", *keys, "Secure the farm with CURVE: key directory (as for isee run)")->excludes("--inline");
 }
 
 }  // namespace isee::cli
