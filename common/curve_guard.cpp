@@ -191,6 +191,12 @@ struct CurveGuard::State {
         spdlog::error("{}: ZAP handler: {}", domain, e.what());
       }
     }
+    // Closing frees the endpoint only later (libzmq's reaper); unbinding frees it now, so a new
+    // guard may take over in the same context.
+    try {
+      zap.unbind(kZapEndpoint);
+    } catch (const zmq::error_t&) {
+    }
   }
 };
 
