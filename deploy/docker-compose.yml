@@ -2,7 +2,10 @@
 # on its own. Build the image first (from the repository root), then:
 #   docker build -f deploy/Dockerfile -t isee:latest .
 #   docker-compose -f deploy/docker-compose.yml up -d --scale worker=4 --scale yars=2
-#   isee status --server tcp://127.0.0.1:5601
+#   isee status --server tcp://127.0.0.1:5601 --server-key deploy/keys/evosun.pub --curve-secret deploy/keys/operator.key
+# Every endpoint takes only CURVE peers with the keys in deploy/keys (docs/protocols/farm.md §8):
+#   isee keygen --out deploy/keys --name evosun --name yars --name worker --name operator
+#   sudo chown 10001:10001 deploy/keys/*.key     # the containers run as uid 10001
 # Workers reach the server by its service name; each hinton connects to one yars replica (Docker's
 # DNS spreads them), and a yars serves many workers at once.
 version: "3.8"
@@ -24,14 +27,21 @@ services:
       - tcp://0.0.0.0:5600
       - --control
       - tcp://0.0.0.0:5601
+      - --curve-secret
+      - /etc/isee-keys/evosun.key
+      - --curve-allow
+      - /etc/isee-keys/worker.pub
+      - --control-allow
+      - /etc/isee-keys/operator.pub
     expose:
       - "5600"
     ports:
-      # The operator endpoint is unauthenticated (CURVE comes later): published on loopback only.
+      # The operator endpoint (CURVE, operator.pub admitted): published on loopback only.
       - "127.0.0.1:5601:5601"
     volumes:
       - run:/var/lib/isee
       - ./config:/etc/isee:ro
+      - ./keys:/etc/isee-keys:ro
     # evosun exits 0 when the budget is reached: restart only after a failure.
     restart: on-failure
     # SIGTERM stops at once; the last checkpoint is the previous generation.
@@ -39,7 +49,10 @@ services:
 
   yars:
     image: isee:latest
-    command: [yars, serve, --bind, "tcp://0.0.0.0:5555", --robot, aibo, --threads, "1"]
+    command: [yars, serve, --bind, "tcp://0.0.0.0:5555", --robot, aibo, --threads, "1",
+              --curve-secret, /etc/isee-keys/yars.key, --curve-allow, /etc/isee-keys/worker.pub]
+    volumes:
+      - ./keys:/etc/isee-keys:ro
     expose:
       - "5555"
     restart: unless-stopped
@@ -49,7 +62,11 @@ services:
   worker:
     image: isee:latest
     # hinton reconnects and retries on its own, so the start order does not matter.
-    command: [hinton, worker, --server, "tcp://evosun:5600", --sim, "tcp://yars:5555", --capacity, "32"]
+    command: [hinton, worker, --server, "tcp://evosun:5600", --sim, "tcp://yars:5555", --capacity, "32",
+              --curve-secret, /etc/isee-keys/worker.key, --server-key, /etc/isee-keys/evosun.pub,
+              --sim-key, /etc/isee-keys/yars.pub]
+    volumes:
+      - ./keys:/etc/isee-keys:ro
     depends_on:
       - evosun
       - yars

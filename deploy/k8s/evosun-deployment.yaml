@@ -35,7 +35,9 @@ spec:
           image: isee:latest
           imagePullPolicy: IfNotPresent
           # Control on loopback only: `kubectl port-forward deploy/evosun 5601` or
-          # `kubectl exec deploy/evosun -- isee status --server tcp://127.0.0.1:5601`.
+          # `kubectl exec deploy/evosun -- isee status --server tcp://127.0.0.1:5601`; it stays
+          # plaintext, as whoever reaches the pod's loopback can exec in it anyway. The farm
+          # endpoint takes only CURVE workers holding worker.key (keys-secret.yaml).
           command: [isee-evosun]
           args:
             - --run-dir
@@ -46,6 +48,10 @@ spec:
             - tcp://0.0.0.0:5600
             - --control
             - tcp://127.0.0.1:5601
+            - --curve-secret
+            - /etc/isee-keys/evosun.key
+            - --curve-allow
+            - /etc/isee-keys/worker.pub
           ports:
             - name: farm
               containerPort: 5600
@@ -89,5 +95,10 @@ spec:
         - name: keys
           secret:
             secretName: isee-keys
+            defaultMode: 288  # 0440: group-readable for fsGroup, never by others (evosun refuses that)
+            # Only what the server needs: its own pair and the workers' public key.
+            items:
+              - {key: evosun.key, path: evosun.key}
+              - {key: worker.pub, path: worker.pub}
         - name: tmp
           emptyDir: {}

@@ -1,9 +1,11 @@
-# Placeholder for the farm's CURVE keys (mounted read-only at /etc/isee-keys in every pod). It has
-# no data on purpose: nothing reads it yet, and an apply never needs key files. Real keys will come
-# from `isee keygen`; replace this Secret with them (it has no data, so a later `kubectl apply -k`
-# leaves keys created that way alone):
+# The farm's CURVE keys (docs/protocols/farm.md §8), mounted read-only at /etc/isee-keys: evosun
+# gets evosun.key and worker.pub (its allowlist), every worker pod worker.key and evosun.pub. This
+# base has no data on purpose, so an apply never needs key files and never overwrites real keys;
+# pods wait (ContainerCreating) until the keys are installed:
+#   isee keygen --out keys --name evosun --name worker
 #   kubectl delete secret isee-keys
-#   kubectl create secret generic isee-keys --from-file=KEYFILE...
+#   kubectl create secret generic isee-keys --from-file=keys/evosun.key --from-file=keys/evosun.pub \
+#     --from-file=keys/worker.key --from-file=keys/worker.pub
 apiVersion: v1
 kind: Secret
 metadata:

@@ -2,6 +2,8 @@
 # over the pod's loopback (yars is reachable from nowhere else). Scale with
 #   kubectl scale deployment/worker --replicas=N
 # hinton reconnects and retries on its own, so pods may start before evosun is ready.
+# hinton reaches evosun with CURVE (worker.key; evosun.pub from the isee-keys Secret, README). yars
+# listens on the pod's loopback only, so that hop stays plaintext.
 apiVersion: apps/v1
 kind: Deployment
 metadata:
@@ -25,6 +27,7 @@ spec:
         runAsNonRoot: true
         runAsUser: 10001
         runAsGroup: 10001
+        fsGroup: 10001  # the key files of the Secret are group-readable for it (mode 0440)
       containers:
         - name: yars
           image: isee:latest
@@ -51,7 +54,8 @@ spec:
           imagePullPolicy: IfNotPresent
           # --id defaults to host/pid, i.e. the pod's name: stable while the pod lives.
           command: [hinton, worker]
-          args: [--server, "tcp://evosun:5600", --sim, "tcp://localhost:5555", --capacity, "32"]
+          args: [--server, "tcp://evosun:5600", --sim, "tcp://localhost:5555", --capacity, "32",
+                 --curve-secret, /etc/isee-keys/worker.key, --server-key, /etc/isee-keys/evosun.pub]
           resources:
             requests:
               cpu: 250m
@@ -71,3 +75,8 @@ spec:
         - name: keys
           secret:
             secretName: isee-keys
+            defaultMode: 288  # 0440: never readable by others (hinton refuses that)
+            # Only what a worker needs: its own pair and the server's public key.
+            items:
+              - {key: worker.key, path: worker.key}
+              - {key: evosun.pub, path: evosun.pub}
