@@ -1,0 +1,241 @@
+#!/usr/bin/env python3
+"""Network partition between two hosts on one machine (Linux network namespaces and a veth pair).
+
+Host A (a private namespace made with `unshare --net`) runs evosun and the worker "near"; host B (a
+second namespace) runs the worker "far", each worker with its simulator in process. Mid-generation
+the link is cut (ip link set down) and healed after a while. Checked:
+  - far is declared dead within its heartbeat liveness (heartbeat_ms x liveness) of the cut;
+  - its leased tasks are reissued (to near);
+  - after healing, far's late results are dropped and counted (duplicate or stale), never counted
+    twice: the ledger accepts exactly one result per task of the run;
+  - far rejoins (a Hello after healing, on its surviving connection or a new one);
+  - the run's statistics equal those of an undisturbed (inline) run of the same experiment and seed.
+Without root, `ip` or `unshare --net` it prints why and exits 77 (ctest: skipped). Everything it
+starts lives in namespaces that disappear with its processes; a finally block kills them all.
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import signal
+import sqlite3
+import subprocess
+import sys
+import tempfile
+import time
+from datetime import datetime
+
+SKIP = 77
+HEARTBEAT_MS = 200
+LIVENESS = 3
+ADDR_A, ADDR_B, PORT = "10.231.0.1", "10.231.0.2", 5600
+
+
+def skip(why):
+    print(f"SKIPPED: the partition test cannot run here: {why}", flush=True)
+    sys.exit(SKIP)
+
+
+def preflight():
+    if os.geteuid() != 0:
+        skip("it needs root (CAP_NET_ADMIN) to create network namespaces and veth pairs")
+    for tool in ("ip", "unshare", "nsenter"):
+        if shutil.which(tool) is None:
+            skip(f"'{tool}' is not installed (iproute2 / util-linux)")
+    probe = subprocess.run(["unshare", "--net", "--", "ip", "link", "add", "p0", "type", "veth", "peer", "name", "p1"],
+                           capture_output=True, text=True)
+    if probe.returncode != 0:
+        skip(f"cannot create a namespace with a veth pair: {probe.stderr.strip()}")
+
+
+def write_experiment(path, src, generations):
+    nets = os.path.join(src, "experiments", "networks")
+    with open(path, "w") as f:
+        f.write(f"""robot: aibo
+seed: 5
+workers: 2
+budget: {{generations: {generations}}}
+evaluation: {{steps: 300, fitness: [{{kind: signed_square_sum, channel: x}}]}}
+populations:
+  - {{name: legs, start: {nets}/leg-empty.json, params: {{target_size: 12, min_size: 2, max_size: 30, p_weight: 0.5, sigma_weight: 0.5}}}}
+  - {{name: cpg, start: {nets}/cpg-so2.json, params: {{freeze: full, target_size: 1, min_size: 1, max_size: 2}}}}
+blueprint:
+  - {{population: legs, instance: rf, substitutions: {{leg: rf}}}}
+  - {{population: legs, instance: rh, substitutions: {{leg: rh}}}}
+  - {{population: legs, instance: lh, substitutions: {{leg: lh}}}}
+  - {{population: legs, instance: lf, substitutions: {{leg: lf}}}}
+  - {{population: cpg, instance: cpg}}
+""")
+
+
+def saved_generations(run_dir):
+    db = os.path.join(run_dir, "run.db")
+    if not os.path.exists(db):
+        return 0
+    try:
+        with sqlite3.connect(f"file:{db}?mode=ro", uri=True, timeout=1) as c:
+            return c.execute("SELECT count(*) FROM generations").fetchone()[0]
+    except sqlite3.Error:
+        return 0
+
+
+def stats(isee, run_dir):
+    out = subprocess.run([isee, "stats", run_dir, "--json"], check=True, capture_output=True, text=True).stdout
+    return json.loads(out)["generations"]
+
+
+def log_time(line):
+    # spdlog pattern of common/app.cpp: 2026-12-13T17:51:21.123 debug [evosun] ...
+    return datetime.strptime(line.split(" ", 1)[0], "%Y-%m-%dT%H:%M:%S.%f").timestamp()
+
+
+class Failure(Exception):
+    pass
+
+
+def check(cond, what):
+    if not cond:
+        raise Failure(what)
+    print(f"ok: {what}", flush=True)
+
+
+def inner(args):
+    """Runs inside `unshare --net --fork`: this namespace is host A."""
+    bins, src = args.bin_dir, args.source_dir
+    evosun, hinton, isee = (os.path.join(bins, b) for b in ("evosun", "hinton", "isee"))
+    work = tempfile.mkdtemp(prefix="isee-partition-")
+    procs = []
+
+    def spawn(cmd, log):
+        p = subprocess.Popen(cmd, stdout=subprocess.PIPE if log is None else open(log, "w"),
+                             stderr=subprocess.STDOUT if log is None else subprocess.STDOUT, start_new_session=True)
+        procs.append(p)
+        return p
+
+    def ip(*a, netns_pid=None):
+        cmd = (["nsenter", "-t", str(netns_pid), "-n"] if netns_pid else []) + ["ip", *a]
+        subprocess.run(cmd, check=True)
+
+    try:
+        exp = os.path.join(work, "exp.yaml")
+        write_experiment(exp, src, args.generations)
+
+        # The undisturbed reference: the same experiment and seed evaluated in process.
+        ref = os.path.join(work, "ref")
+        subprocess.run([isee, "run", exp, "--run-dir", ref, "--inline", "--workers", "2", "--log-level", "warn"],
+                       check=True)
+
+        # Host B and the link A <-> B.
+        host_b = spawn(["unshare", "--net", "--", "sleep", "600"], os.devnull)
+        for _ in range(100):
+            if os.readlink(f"/proc/{host_b.pid}/ns/net") != os.readlink("/proc/self/ns/net"):
+                break
+            time.sleep(0.02)
+        ip("link", "set", "lo", "up")
+        ip("link", "add", "vA", "type", "veth", "peer", "name", "vB", "netns", str(host_b.pid))
+        ip("addr", "add", f"{ADDR_A}/24", "dev", "vA")
+        ip("link", "set", "vA", "up")
+        ip("link", "set", "lo", "up", netns_pid=host_b.pid)
+        ip("addr", "add", f"{ADDR_B}/24", "dev", "vB", netns_pid=host_b.pid)
+        ip("link", "set", "vB", "up", netns_pid=host_b.pid)
+        subprocess.run(["nsenter", "-t", str(host_b.pid), "-n", "ping", "-c", "1", "-W", "2", ADDR_A],
+                       check=False, capture_output=True)
+
+        run_dir = os.path.join(work, "run")
+        server_log = os.path.join(work, "evosun.log")
+        server = spawn([evosun, "--config", exp, "--run-dir", run_dir, "--bind", f"tcp://{ADDR_A}:{PORT}",
+                        "--heartbeat-ms", str(HEARTBEAT_MS), "--liveness", str(LIVENESS), "--log-level", "debug"],
+                       server_log)
+        endpoint = f"tcp://{ADDR_A}:{PORT}"
+        spawn([hinton, "worker", "--server", endpoint, "--id", "near", "--capacity", "8", "--threads", "1"],
+              os.path.join(work, "near.log"))
+        spawn(["nsenter", "-t", str(host_b.pid), "-n", hinton, "worker", "--server", endpoint, "--id", "far",
+               "--capacity", "8", "--threads", "1"], os.path.join(work, "far.log"))
+
+        # Cut mid-generation: once the first generation is saved, shortly into the second.
+        deadline = time.time() + 120
+        while saved_generations(run_dir) < 1:
+            if server.poll() is not None or time.time() > deadline:
+                raise Failure("evosun saved no generation (see " + server_log + ")")
+            time.sleep(0.05)
+        time.sleep(0.3)
+        ip("link", "set", "vA", "down")
+        cut = time.time()
+        print(f"link cut at generation {saved_generations(run_dir) + 1}", flush=True)
+        time.sleep(args.cut_s)
+        ip("link", "set", "vA", "up")
+        healed = time.time()
+        print(f"link healed after {healed - cut:.2f} s", flush=True)
+
+        if server.wait(timeout=180) != 0:
+            raise Failure("evosun failed (see " + server_log + ")")
+        log = open(server_log).read().splitlines()
+
+        for l in log:  # the membership timeline, for whoever reads a failure
+            if re.search(r"worker_(left|join|rejoin)", l):
+                print(f"  {log_time(l) - cut:+.3f} s  {l.split('] ', 1)[-1]}", flush=True)
+        liveness_s = HEARTBEAT_MS * LIVENESS / 1000
+        dead = [l for l in log if "worker_left: far: silent for" in l]
+        check(len(dead) >= 1, "far is declared dead")
+        dead_after = log_time(dead[0]) - cut
+        print(f"far declared dead {dead_after:.3f} s after the cut (liveness {liveness_s:.1f} s)", flush=True)
+        # Its last heartbeat came up to one interval before the cut; the server looks every 100 ms.
+        check(liveness_s - HEARTBEAT_MS / 1000 - 0.05 <= dead_after <= liveness_s + 0.35,
+              "far is declared dead within its heartbeat liveness")
+        reissued = [l for l in log if "task_reissued" in l and "of worker far" in l]
+        check(len(reissued) >= 1, f"far's tasks are reissued ({len(reissued)})")
+        # Declared dead, far was forgotten: its Hello after healing is a join again.
+        rejoin = [l for l in log if re.search(r"worker_(re)?join: far", l) and log_time(l) > healed - 0.05]
+        check(len(rejoin) >= 1, "far rejoins after healing")
+        ledger = [l for l in log if "ledger:" in l]
+        check(len(ledger) == 1, "evosun reports its ledger")
+        n = {k: int(v) for v, k in re.findall(r"(\d+) (results|duplicates|stale|reissued|worker deaths)", ledger[0])}
+        with sqlite3.connect(os.path.join(run_dir, "run.db")) as c:
+            tasks = c.execute("SELECT sum(evaluations) FROM generations").fetchone()[0]
+        print(f"{ledger[0].split('ledger: ', 1)[1]}; the run had {tasks} tasks", flush=True)
+        check(n["results"] == tasks, "every task's result is counted exactly once")
+        check(n["duplicates"] + n["stale"] >= 1, "far's late results are dropped and counted")
+        check(n["worker deaths"] >= 1, "the ledger counts far's death")
+        check(stats(isee, run_dir) == stats(isee, ref), "the statistics equal the undisturbed run's")
+        return 0
+    except Failure as e:
+        print(f"FAILED: {e}; logs in {work}", flush=True)
+        work = None  # keep the logs
+        return 1
+    finally:
+        for p in procs:
+            try:
+                os.killpg(p.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            p.wait()
+        if work:
+            shutil.rmtree(work, ignore_errors=True)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--bin-dir", required=True)
+    ap.add_argument("--source-dir", required=True)
+    ap.add_argument("--generations", type=int, default=3)
+    ap.add_argument("--cut-s", type=float, default=1.2, help="how long the link stays down")
+    ap.add_argument("--inner", action="store_true", help=argparse.SUPPRESS)
+    args = ap.parse_args()
+    for b in ("evosun", "hinton", "isee"):
+        if not os.access(os.path.join(args.bin_dir, b), os.X_OK):
+            print(f"FAILED: {b} is not built in {args.bin_dir}")
+            return 1
+    if args.inner:
+        return inner(args)
+    preflight()
+    # Host A is a private namespace too: the machine's own network is never touched, and every
+    # namespace disappears with the processes in it.
+    cmd = ["unshare", "--net", "--fork", "--kill-child", "--", sys.executable, os.path.abspath(__file__), "--inner",
+           "--bin-dir", args.bin_dir, "--source-dir", args.source_dir, "--generations", str(args.generations),
+           "--cut-s", str(args.cut_s)]
+    return subprocess.run(cmd).returncode
+
+
+if __name__ == "__main__":
+    sys.exit(main())
