@@ -1,5 +1,5 @@
 # isee: the user-facing command (run, resume, stats) and the local farm launcher.
-add_executable(isee main.cpp cli/run_cmd.cpp cli/stats_cmd.cpp cli/control_cmd.cpp cli/speed_cmd.cpp cli/course.cpp cli/fft_cmd.cpp cli/export_cmd.cpp cli/simplify_cmd.cpp cli/plot_cmd.cpp cli/keygen_cmd.cpp launch/supervisor.cpp)
+add_executable(isee main.cpp cli/run_cmd.cpp cli/stats_cmd.cpp cli/control_cmd.cpp cli/speed_cmd.cpp cli/course.cpp cli/fft_cmd.cpp cli/export_cmd.cpp cli/simplify_cmd.cpp cli/plot_cmd.cpp cli/best_cmd.cpp cli/keygen_cmd.cpp launch/supervisor.cpp)
 target_include_directories(isee PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(isee PRIVATE evosun_run hinton_sim yars_load isee_common isee_security isee_proto cppzmq PkgConfig::ZMQ)
 # Analysis of walking behaviour (thesis chapter 4): pure functions over trajectories.

@@ -14,5 +14,6 @@ int main(int argc, char** argv) {
   isee::cli::add_simplify_command(program);
   isee::cli::add_plot_command(program);
   isee::cli::add_keygen_command(program);
+  isee::cli::add_best_command(program);
   return program.run(argc, argv);
 }

@@ -261,6 +261,18 @@ std::vector<std::pair<std::uint64_t, std::string>> RunStore::config_changes() {
   return out;
 }
 
+std::vector<TaskRecord> RunStore::tasks(std::uint64_t generation) {
+  std::vector<TaskRecord> out;
+  sql::Statement s(db_, "SELECT task_id, members, trial, seed, fitness, status, terms, ticks, worker FROM tasks "
+                        "WHERE generation = ? ORDER BY task_id");
+  s.bind(1, static_cast<std::int64_t>(generation));
+  while (s.step())
+    out.push_back(TaskRecord{static_cast<std::uint64_t>(s.int64(0)), s.text(1), static_cast<std::uint32_t>(s.int64(2)),
+                             static_cast<std::uint64_t>(s.int64(3)), s.real(4), s.text(5), s.text(6),
+                             static_cast<std::uint64_t>(s.int64(7)), s.text(8)});
+  return out;
+}
+
 std::optional<hinton::NetSpec> RunStore::network(const std::string& population, std::uint64_t id) {
   sql::Statement s(db_, "SELECT network FROM networks WHERE population = ? AND id = ?");
   s.bind(1, population).bind(2, static_cast<std::int64_t>(id));

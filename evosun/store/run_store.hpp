@@ -82,6 +82,8 @@ class RunStore {
   // (generation, what) of every recorded config change, oldest first.
   std::vector<std::pair<std::uint64_t, std::string>> config_changes();
 
+  // The tasks of one generation (worker and terms included), by task id.
+  std::vector<TaskRecord> tasks(std::uint64_t generation);
   // Network of an individual ("population", id), as stored when it was born.
   std::optional<hinton::NetSpec> network(const std::string& population, std::uint64_t id);
 

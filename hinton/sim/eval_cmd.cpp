@@ -11,6 +11,7 @@
 #include "common/json_text.hpp"
 #include "common/paths.hpp"
 #include "hinton/eval/evaluate.hpp"
+#include "hinton/eval/gait_settings.hpp"
 #include "hinton/io/net_json.hpp"
 #include "hinton/sim/eval_cmd.hpp"
 #include "hinton/sim/local_sim_port.hpp"
@@ -21,8 +22,9 @@ namespace hinton {
 namespace {
 
 struct EvalArgs {
-  std::string net, sim, robot = "aibo", fitness, trace, env = "flat";
-  std::uint32_t steps = 1250, warmup = 0, trials = 1, updates = 1;
+  std::string net, sim, robot, fitness, trace, env = "flat";
+  std::uint32_t steps = 1250, warmup = 0, trials = 1;
+  std::optional<std::uint32_t> updates;
   std::uint64_t seed = 0;
   std::optional<double> noise;
   std::optional<std::string> contact;
@@ -108,13 +110,19 @@ void add_eval_command(isee::Program& program) {
     EvalTask task;
     task.task_id = 1;
     task.network = load_net_file(isee::resolve_data_file(a->net));
+    GaitSettings gait;
+    try {
+      gait = read_gait_settings(task.network);
+    } catch (const std::invalid_argument& e) {
+      throw isee::InputError(a->net + ": " + e.what());
+    }
     auto& spec = task.spec;
     spec.steps = a->steps;
     spec.warmup_steps = a->warmup;
     spec.trial_seeds.clear();
     for (std::uint32_t k = 0; k < a->trials; ++k) spec.trial_seeds.push_back(a->seed + k);
     if (!a->fitness.empty()) spec.terms = parse_terms(a->fitness);
-    spec.net_updates_per_tick = a->updates;
+    spec.net_updates_per_tick = a->updates.value_or(gait.net_updates_per_tick.value_or(1));
     spec.sim.terrain = a->env == "barriers" ? SimSettings::Terrain::Barriers : SimSettings::Terrain::Flat;
     spec.sim.sensor_noise = a->noise;
     if (a->contact) spec.sim.contact_sensors = *a->contact == "on";
@@ -122,10 +130,11 @@ void add_eval_command(isee::Program& program) {
     spec.sim.rand_body_mass = a->mass;
     spec.sim.rand_motor_strength = a->strength;
     spec.sim.rand_ground_friction = a->friction;
+    apply_gait_settings(gait, spec.sim);  // what the file was evolved with, unless a flag said otherwise
     if (auto errors = validation_errors(spec); !errors.empty()) throw isee::InputError(errors.front());
 
     std::unique_ptr<SimPort> port;
-    if (a->sim.empty()) port = std::make_unique<LocalSimPort>(yars::load_robot(a->robot), 1);
+    if (a->sim.empty()) port = std::make_unique<LocalSimPort>(yars::load_robot(gait_robot(gait, a->robot)), 1);
     else port = std::make_unique<RemoteSimPort>(a->sim, std::chrono::seconds(10), "hinton eval");
     std::unique_ptr<TraceWriter> trace;
     EvaluateOptions opt;
@@ -156,17 +165,17 @@ void add_eval_command(isee::Program& program) {
   });
   cmd->add_option("--net", a->net, "Network file (JSON)")->required();
   cmd->add_option("--sim", a->sim, "Simulator endpoint speaking isee.sim (default: yars in process)");
-  cmd->add_option("--robot", a->robot, "Robot of the in-process simulator")->capture_default_str();
+  cmd->add_option("--robot", a->robot, "Robot of the in-process simulator (default: the file's metadata, else aibo)");
   cmd->add_option("--steps", a->steps, "Ticks per trial")->check(CLI::Range(1u, 100000000u))->capture_default_str();
   cmd->add_option("--warmup", a->warmup, "Ticks not counted by the fitness")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the first trial (trial k uses seed + k)")->capture_default_str();
   cmd->add_option("--trials", a->trials, "Trials, combined by their mean")->check(CLI::Range(1u, 10000u))->capture_default_str();
   cmd->add_option("--fitness", a->fitness, "Terms kind:channel[:weight[:deadband]],... (default signed_square_sum:x)");
-  cmd->add_option("--updates-per-tick", a->updates, "Network updates per tick")->check(CLI::Range(1u, 100u))->capture_default_str();
+  cmd->add_option("--updates-per-tick", a->updates, "Network updates per tick (default: the file's, else 1)")->check(CLI::Range(1u, 100u));
   cmd->add_option("--env", a->env, "Environment")->check(CLI::IsMember({"flat", "barriers"}))->capture_default_str();
-  cmd->add_option("--noise", a->noise, "Sensor noise sigma (default: the robot's)")->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--contact", a->contact, "Foot contact sensors on or off (default: the robot's)")->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--substeps", a->substeps, "Physics steps per tick (default: the robot's)")->check(CLI::Range(1u, 1000u));
+  cmd->add_option("--noise", a->noise, "Sensor noise sigma (default: the file's metadata, else the robot's)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--contact", a->contact, "Foot contact sensors on or off (default: the file's, else the robot's)")->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--substeps", a->substeps, "Physics steps per tick (default: the file's, else the robot's)")->check(CLI::Range(1u, 1000u));
   cmd->add_option("--mass", a->mass, "Randomise body masses by +-this fraction")->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--strength", a->strength, "Randomise motor strength by +-this fraction")->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--friction", a->friction, "Randomise ground friction by +-this fraction")->check(CLI::Range(0.0, 0.9));

@@ -20,8 +20,23 @@ std::size_t index_of(const std::vector<std::string>& names, const std::string& n
 
 }  // namespace
 
+hinton::GaitSettings gait_settings_of(const hinton::NetSpec& net) {
+  try {
+    return hinton::read_gait_settings(net);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("network '" + net.name + "': " + e.what());
+  }
+}
+
+void apply_gait(const hinton::GaitSettings& gait, hinton::EvalSpec& spec) {
+  if (gait.net_updates_per_tick) spec.net_updates_per_tick = *gait.net_updates_per_tick;
+  hinton::apply_gait_settings(gait, spec.sim);
+}
+
 std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, const CourseOptions& o) {
-  hinton::LocalSimPort port(yars::load_robot(o.robot), 2);
+  if (nets.empty()) return {};
+  const auto gait = gait_settings_of(nets[0]);  // a sweep's variants share their file's settings
+  hinton::LocalSimPort port(yars::load_robot(hinton::gait_robot(gait, o.robot)), 2);
   const auto& layout = port.layout();
   const std::size_t ix = index_of(layout.observables, "x"), iy = index_of(layout.observables, "y"),
                     iyaw = index_of(layout.observables, "yaw");
@@ -38,6 +53,8 @@ std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, 
       t.spec.sim.rand_body_mass = o.mass;
       t.spec.sim.rand_motor_strength = o.strength;
       if (o.substeps) t.spec.sim.substeps = *o.substeps;
+      t.spec.sim.contact_sensors = o.contact;
+      apply_gait(gait, t.spec);
       tasks.push_back(std::move(t));
     }
   std::map<std::uint64_t, std::vector<analysis::Pose>> paths;

@@ -6,18 +6,28 @@
 #include <vector>
 
 #include "hinton/core/net_spec.hpp"
+#include "hinton/eval/evaluate.hpp"
+#include "hinton/eval/gait_settings.hpp"
 #include "isee/analysis/speed.hpp"
 
 namespace isee::cli {
 
+// What a network file says it was evolved with (robot, sensor noise, contact sensors, substeps,
+// updates per tick; hinton/eval/gait_settings.hpp). Throws isee::InputError naming the problem.
+hinton::GaitSettings gait_settings_of(const hinton::NetSpec& net);
+// Fills what the caller left unset in `spec` from the file's settings.
+void apply_gait(const hinton::GaitSettings& gait, hinton::EvalSpec& spec);
+
 struct CourseOptions {
-  std::string robot = "aibo", env = "flat";
+  std::string robot;  // empty: the network file's robot, else aibo
+  std::string env = "flat";
   unsigned runs = 10;
   std::uint64_t seed = 1;
   double flying_start_s = 3.0, max_s = 30.0, distance_m = 1.0;
   std::optional<double> noise;
   double mass = 0, strength = 0;
   std::optional<unsigned> substeps;
+  std::optional<bool> contact;
 };
 
 struct CourseRun {

@@ -8,6 +8,7 @@
 #include "hinton/io/net_json.hpp"
 #include "isee/analysis/export_c.hpp"
 #include "isee/cli/commands.hpp"
+#include "isee/cli/course.hpp"
 #include "yars/core/robot_description.hpp"
 #include "yars/load/robot_loader.hpp"
 
@@ -30,24 +31,29 @@ analysis::ExportTarget export_target(const std::string& robot) {
 void add_export_command(Program& program) {
   auto net = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
-  auto robot = std::make_shared<std::string>("aibo");
+  auto robot = std::make_shared<std::string>();
   auto prefix = std::make_shared<std::string>("controller");
   auto* cmd = program.add_command("export", "Write the controller as a dependency-free C header", [=] {
     const auto spec = hinton::load_net_file(resolve_data_file(*net));
+    const auto gait = gait_settings_of(spec);
+    if (gait.net_updates_per_tick.value_or(1) != 1)
+      throw InputError("cannot export '" + *net + "': it was evolved with " +
+                       std::to_string(*gait.net_updates_per_tick) + " network updates per tick; the header does one");
+    const std::string robot_name = hinton::gait_robot(gait, *robot);
     std::string text;
     try {
-      text = analysis::export_c_header(spec, export_target(*robot), *prefix);
+      text = analysis::export_c_header(spec, export_target(robot_name), *prefix);
     } catch (const std::invalid_argument& e) {
       throw InputError(std::string("cannot export '") + *net + "': " + e.what());
     }
     std::ofstream f(*out);
     if (!(f << text)) throw InputError("cannot write '" + *out + "'");
-    spdlog::info("wrote {} ({} bytes) for robot {}", *out, text.size(), *robot);
+    spdlog::info("wrote {} ({} bytes) for robot {}", *out, text.size(), robot_name);
     return kExitOk;
   });
   cmd->add_option("--net", *net, "Controller network (JSON)")->required();
   cmd->add_option("--out", *out, "Header file to write")->required();
-  cmd->add_option("--robot", *robot, "Robot whose channels and joint ranges the header uses")->capture_default_str();
+  cmd->add_option("--robot", *robot, "Robot whose channels and joint ranges the header uses (default: the file's, else aibo)");
   cmd->add_option("--prefix", *prefix, "Prefix of the generated C symbols")->capture_default_str();
 }
 

@@ -11,13 +11,14 @@
 #include "hinton/sim/local_sim_port.hpp"
 #include "isee/analysis/spectrum.hpp"
 #include "isee/cli/commands.hpp"
+#include "isee/cli/course.hpp"
 #include "yars/load/robot_loader.hpp"
 
 namespace isee::cli {
 namespace {
 
 struct FftArgs {
-  std::string net, robot = "aibo";
+  std::string net, robot;
   std::vector<std::uint32_t> neurons;
   double seconds = 5.0, skip_s = 3.0;
   std::uint64_t seed = 1;
@@ -35,13 +36,15 @@ void add_fft_command(Program& program) {
       for (const auto& n : net.neurons) found = found || n.id == id;
       if (!found) throw InputError("network '" + a->net + "' has no neuron " + std::to_string(id));
     }
-    hinton::LocalSimPort port(yars::load_robot(a->robot), 1);
+    const auto gait = gait_settings_of(net);
+    hinton::LocalSimPort port(yars::load_robot(hinton::gait_robot(gait, a->robot)), 1);
     const double period = port.layout().control_period_s;
     const auto skip = static_cast<std::uint64_t>(std::llround(a->skip_s / period));
     hinton::EvalTask task;
     task.network = net;
     task.spec.steps = static_cast<std::uint32_t>(skip + std::llround(a->seconds / period));
     task.spec.trial_seeds = {a->seed};
+    apply_gait(gait, task.spec);
     std::vector<std::vector<double>> series(a->neurons.size());
     std::vector<std::size_t> column;
     hinton::EvaluateOptions opt;
@@ -79,7 +82,7 @@ void add_fft_command(Program& program) {
   cmd->add_option("--neuron", a->neurons, "Neuron id (repeat for phase shifts relative to the first)")->required();
   cmd->add_option("--seconds", a->seconds, "Seconds analysed")->check(CLI::Range(0.1, 3600.0))->capture_default_str();
   cmd->add_option("--skip-s", a->skip_s, "Seconds walked before the analysis starts")->check(CLI::Range(0.0, 3600.0))->capture_default_str();
-  cmd->add_option("--robot", a->robot, "Robot")->capture_default_str();
+  cmd->add_option("--robot", a->robot, "Robot (default: the file's metadata, else aibo)");
   cmd->add_option("--seed", a->seed, "Seed (sensor noise)")->capture_default_str();
   cmd->add_flag("--json", a->json, "Print JSON");
 }

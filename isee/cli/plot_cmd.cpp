@@ -14,13 +14,14 @@
 #include "hinton/sim/local_sim_port.hpp"
 #include "isee/analysis/svg_plot.hpp"
 #include "isee/cli/commands.hpp"
+#include "isee/cli/course.hpp"
 #include "yars/load/robot_loader.hpp"
 
 namespace isee::cli {
 namespace {
 
 struct PlotArgs {
-  std::string what, run_dir, net, out, robot = "aibo";
+  std::string what, run_dir, net, out, robot;
   std::vector<std::uint32_t> neurons;
   double seconds = 5.0;
   std::uint64_t seed = 1;
@@ -50,11 +51,13 @@ analysis::Chart fitness_chart(const std::string& dir) {
 
 analysis::Chart neuron_chart(const PlotArgs& a) {
   const auto net = hinton::load_net_file(resolve_data_file(a.net));
-  hinton::LocalSimPort port(yars::load_robot(a.robot), 1);
+  const auto gait = gait_settings_of(net);
+  hinton::LocalSimPort port(yars::load_robot(hinton::gait_robot(gait, a.robot)), 1);
   hinton::EvalTask task;
   task.network = net;
   task.spec.steps = static_cast<std::uint32_t>(std::ceil(a.seconds / port.layout().control_period_s));
   task.spec.trial_seeds = {a.seed};
+  apply_gait(gait, task.spec);
   analysis::Chart c{"neuron outputs of " + (net.name.empty() ? a.net : net.name), "t (s)", "output", {}, false};
   for (auto id : a.neurons) {
     bool found = false;
@@ -103,7 +106,7 @@ void add_plot_command(Program& program) {
   cmd->add_option("--net", a->net, "Controller network (neurons)");
   cmd->add_option("--neuron", a->neurons, "Neuron id, repeatable (neurons)");
   cmd->add_option("--seconds", a->seconds, "Seconds walked (neurons)")->check(CLI::Range(0.1, 3600.0))->capture_default_str();
-  cmd->add_option("--robot", a->robot, "Robot (neurons)")->capture_default_str();
+  cmd->add_option("--robot", a->robot, "Robot (neurons; default: the file's metadata, else aibo)");
   cmd->add_option("--seed", a->seed, "Seed (neurons)")->capture_default_str();
 }
 

@@ -25,11 +25,13 @@ struct Recording {
 };
 
 Recording record(const hinton::NetSpec& net, const std::string& robot, double seconds, std::uint64_t seed) {
-  hinton::LocalSimPort port(yars::load_robot(robot), 1);
+  const auto gait = gait_settings_of(net);
+  hinton::LocalSimPort port(yars::load_robot(hinton::gait_robot(gait, robot)), 1);
   hinton::EvalTask task;
   task.network = net;
   task.spec.steps = static_cast<std::uint32_t>(std::ceil(seconds / port.layout().control_period_s));
   task.spec.trial_seeds = {seed};
+  apply_gait(gait, task.spec);
   Recording rec;
   hinton::EvaluateOptions opt;
   opt.trace = [&](const hinton::TraceTick& t) {
@@ -105,7 +107,7 @@ void add_simplify_command(Program& program) {
   cmd->add_option("--linear-limit", options->linear_limit, "Short cuts only below this |activation|")->check(CLI::Range(0.0, 5.0))->capture_default_str();
   cmd->add_option("--runs", course->runs, "Test-course runs for the speed comparison")->check(CLI::Range(1u, 100u))->capture_default_str();
   cmd->add_option("--seed", course->seed, "Seed")->capture_default_str();
-  cmd->add_option("--robot", course->robot, "Robot")->capture_default_str();
+  cmd->add_option("--robot", course->robot, "Robot (default: the file's metadata, else aibo)");
   cmd->add_flag("--json", *json, "Print JSON");
 }
 

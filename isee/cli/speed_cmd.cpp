@@ -21,7 +21,7 @@ void write_svg(const analysis::Chart& chart, const std::string& out);  // plot_c
 namespace {
 
 void add_course_options(CLI::App* cmd, CourseOptions& o) {
-  cmd->add_option("--robot", o.robot, "Robot")->capture_default_str();
+  cmd->add_option("--robot", o.robot, "Robot (default: the file's metadata, else aibo)");
   cmd->add_option("--runs", o.runs, "Runs (seeds seed, seed+1, ...)")->check(CLI::Range(1u, 1000u))->capture_default_str();
   cmd->add_option("--seed", o.seed, "Seed of the first run")->capture_default_str();
   cmd->add_option("--env", o.env, "Environment")->check(CLI::IsMember({"flat", "barriers"}))->capture_default_str();
@@ -32,10 +32,13 @@ void add_course_options(CLI::App* cmd, CourseOptions& o) {
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
   cmd->add_option("--distance", o.distance_m, "Course length along x (m)")->check(CLI::Range(0.01, 100.0))->capture_default_str();
-  cmd->add_option("--noise", o.noise, "Sensor noise sigma (default: the robot's, 1%)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--noise", o.noise, "Sensor noise sigma (default: the file's metadata, else the robot's, 1%)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option_function<std::string>("--contact", [&o](const std::string& v) { o.contact = v == "on"; },
+                                         "Foot contact sensors on or off (default: the file's, else the robot's)")
+      ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--mass", o.mass, "Randomise body masses by +-this fraction")->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--strength", o.strength, "Randomise motor strength by +-this fraction")->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--substeps", o.substeps, "Physics steps per tick (default: the robot's)")->check(CLI::Range(1u, 1000u));
+  cmd->add_option("--substeps", o.substeps, "Physics steps per tick (default: the file's, else the robot's)")->check(CLI::Range(1u, 1000u));
 }
 
 std::string summary_json(const CourseSummary& s) {

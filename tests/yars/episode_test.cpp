@@ -27,6 +27,23 @@ TEST_CASE("episode: step 0 is the zero pose, resting on the paws", "[yars][episo
   CHECK(o.observables[0] == Approx(0.08 * 0.175 / 1.08).margin(1e-9));  // x of the centre of mass
 }
 
+TEST_CASE("episode: paw positions are the paws' lowest points, 1 mm up at step 0, on the ground when standing",
+          "[yars][episode][paws]") {
+  const auto m = test::aibo();
+  const auto d = describe(*m);
+  const auto r = test::run(m, {}, 125, test::zero_script(*m), true);
+  for (const char* leg : {"rf", "rh", "lh", "lf"}) {
+    const std::size_t ix = test::index_of(d.observables, std::string(leg) + ".paw_x");
+    CHECK(d.observables[ix + 1].name == std::string(leg) + ".paw_y");
+    CHECK(d.observables[ix + 2].name == std::string(leg) + ".paw_z");
+    CHECK(r.trace[0].observables[ix + 2] == Approx(0.001).margin(1e-9));  // start clearance
+    const auto& v = r.last.observables;
+    CHECK(std::abs(v[ix + 2]) < 0.002);  // resting on the ground (soft contact: a little below 0)
+    CHECK((std::string(leg)[1] == 'f') == (v[ix] > v[0]));           // fore paws ahead of the trunk
+    CHECK((std::string(leg)[0] == 'r') == (v[ix + 1] < v[1]));       // right paws at negative y
+  }
+}
+
 TEST_CASE("episode: standing still with zero commands for 10 s", "[yars][episode][stand]") {
   const auto m = test::aibo();
   const auto r = test::run(m, {}, 1250, test::zero_script(*m), true);

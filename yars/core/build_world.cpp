@@ -241,6 +241,9 @@ void build_world(EpisodeState& s) {
     s.max_torque[i] = m.dofs[i].max_torque * scale(rng, s.spec.randomization.motor_strength);
   s.mu = m.contact.mu * scale(rng, s.spec.randomization.ground_friction);
   create_geoms(s);
+  s.sensor_geom.assign(m.contact_sensors.size(), -1);
+  for (std::size_t g = m.geoms.size(); g-- > 0;)
+    if (m.geoms[g].contact_sensor >= 0) s.sensor_geom[m.geoms[g].contact_sensor] = static_cast<int>(g);
   create_joints(s);
   create_environment(s);
   place_start_pose(s, rng);

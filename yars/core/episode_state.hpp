@@ -25,6 +25,7 @@ struct EpisodeState {
   std::vector<dBodyID> bodies;  // per RobotModel::bodies
   std::vector<dGeomID> geoms;   // per RobotModel::geoms
   std::vector<dJointID> joints; // per RobotModel::joints
+  std::vector<int> sensor_geom; // per RobotModel::contact_sensors: its first sensing geometry
   std::vector<dJointFeedback> joint_feedback;  // per joint, read after every physics step
 
   // Contact joints of the current physics step that touch a sensing geometry. Capacity is reserved

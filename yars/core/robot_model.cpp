@@ -1,5 +1,6 @@
 #include "yars/core/robot_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <unordered_set>
@@ -64,6 +65,9 @@ void validate(const RobotModel& m) {
   }
   for (const auto& c : m.contact_sensors)
     if (!names.insert(c.name + ".contact").second) fail(m, "two contact sensors are named '" + c.name + "'");
+  for (std::size_t c = 0; c < m.contact_sensors.size(); ++c)
+    if (std::none_of(m.geoms.begin(), m.geoms.end(), [&](const Geom& g) { return g.contact_sensor == static_cast<int>(c); }))
+      fail(m, "contact sensor '" + m.contact_sensors[c].name + "' has no sensing geometry");
   if (!positive_finite(m.control_period_s)) fail(m, "control period must be > 0");
   if (m.substeps < 1 || m.substeps > 1000) fail(m, "substeps must be in [1, 1000]");
   if (!std::isfinite(m.gravity)) fail(m, "gravity is not finite");

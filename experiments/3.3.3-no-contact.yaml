@@ -1,0 +1,47 @@
+# Thesis 3.3.3: imposed leg networks without contact sensors (Fig. 3.9) on a frozen CPG: the
+# experiment that produced the thesis's walking gait. Three populations co-evolve (fore leg, hind
+# leg, coordination module; the contralateral legs share one network, thesis 3.2); the CPG module
+# is fully frozen. Bred for the real world: 1% sensor noise, body masses +-10% and motor strength
+# +-20% drawn per episode, two trials per generation. Fitness: eq. 3.1 (signed) with eq. 3.2's
+# penalty on direction changes of the motor commands (against vibration "gaits") and a penalty on
+# sideways deviation (walk straight along +x); a fall costs 100. Short episodes (6 s) and early termination of a
+# fallen robot keep a generation under a second on 2 cores.
+#   build/bin/isee run experiments/3.3.3-no-contact.yaml --run-dir runs/3.3.3
+#   build/bin/isee best runs/3.3.3 --out gait.json && build/bin/isee speed --net gait.json
+robot: aibo
+seed: 1
+workers: 2
+budget:
+  generations: 1000
+pairing: best
+evaluation:
+  steps: 750            # 6 s at 125 Hz
+  trials: 2
+  seeding: shared
+  fitness:
+    - {kind: signed_square_sum, channel: x, weight: 1}                           # eq. 3.1
+    - {kind: final, channel: fell, weight: -100}                                 # a fall costs, so dying early never pays
+    - {kind: sum_of_squares, channel: y, weight: -5}                             # straight along +x
+    - {kind: direction_changes, channel: "*.cmd", weight: -0.02, deadband: 0.02}  # eq. 3.2's c(t), against vibration
+  sensor_noise: 0.01
+  contact_sensors: false
+  randomization: {body_mass: 0.1, motor_strength: 0.2}
+populations:
+  - name: fore_leg
+    start: networks/leg-fig3.9-fore.json
+    params: &leg {target_size: 20, min_size: 6, max_size: 60, keep_best: 1, cost_neuron: 0, cost_synapse: 0,
+                  p_insert_neuron: 0.01, connectivity: 0.3, p_insert_synapse: 0.005, p_delete_neuron: 0.02,
+                  p_delete_synapse: 0.01, max_hidden: 8, p_bias: 0.3, sigma_bias: 0.05, p_weight: 0.3,
+                  sigma_weight: 0.1}
+  - name: hind_leg
+    start: networks/leg-fig3.9-hind.json
+    params: *leg
+  - name: cpg
+    start: networks/cpg-so2-ports.json
+    params: {freeze: full, target_size: 1, min_size: 1, max_size: 2, keep_best: 1}
+blueprint:
+  - {population: fore_leg, instance: rf, substitutions: {leg: rf}}
+  - {population: fore_leg, instance: lf, substitutions: {leg: lf}}
+  - {population: hind_leg, instance: rh, substitutions: {leg: rh}}
+  - {population: hind_leg, instance: lh, substitutions: {leg: lh}}
+  - {population: cpg, instance: cpg}
