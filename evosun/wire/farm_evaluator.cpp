@@ -51,6 +51,10 @@ struct FarmEvaluator::Impl {
   std::string endpoint;
   std::map<std::string, Worker> workers;                 // by worker id
   std::unordered_map<std::string, std::string> by_routing;  // routing id -> worker id
+  // Connections of workers declared dead or replaced by a reconnect (routing id -> worker id):
+  // results still arriving on them are judged by the ledger. Bounded: oldest forgotten first.
+  std::unordered_map<std::string, std::string> retired;
+  std::deque<std::string> retired_order;
   std::vector<EvalTask> tasks;
   std::vector<std::string> wire_tasks;  // ServerMessage{task} serialised once per generation
   std::vector<Entry> entries;
@@ -112,8 +116,17 @@ struct FarmEvaluator::Impl {
     if (it == workers.end()) return;
     for (auto i : it->second.leased) requeue(i, "of worker " + id + " (" + why + ")");
     by_routing.erase(it->second.routing);
+    retire(it->second.routing, id);
     workers.erase(it);
     event("worker_left", id + ": " + why);
+  }
+
+  void retire(const std::string& routing, const std::string& worker_id) {
+    if (retired.emplace(routing, worker_id).second) retired_order.push_back(routing);
+    while (retired_order.size() > 4096) {
+      retired.erase(retired_order.front());
+      retired_order.pop_front();
+    }
   }
 
   void on_hello(const std::string& routing, const fpb::Hello& h) {
@@ -130,10 +143,12 @@ struct FarmEvaluator::Impl {
     Worker& w = it->second;
     if (!fresh && w.routing != routing) {  // reconnected: it dropped what it had queued
       by_routing.erase(w.routing);
+      retire(w.routing, h.worker_id());
       for (auto i : w.leased) requeue(i, "of reconnected worker " + h.worker_id());
       w.leased.clear();
     }
     w.routing = routing;
+    retired.erase(routing);
     w.capacity = std::min<unsigned>(h.capacity(), 4096);
     w.last_heard = Clock::now();
     by_routing[routing] = h.worker_id();
@@ -149,8 +164,8 @@ struct FarmEvaluator::Impl {
     send_to(w, m);
   }
 
-  // `w` is null for a result on a connection the server does not know: a worker declared dead
-  // whose connection survived (a healed partition) still has its result judged by the ledger.
+  // `w` is null for a result on a retired connection: a worker declared dead whose connection
+  // survived (a healed partition), or one replaced by a reconnect, still has its result judged.
   void on_result(Worker* w, const std::string& worker_id, const fpb::Result& r) {
     const auto it = by_task.find(r.task_id());
     if (it == by_task.end()) {
@@ -199,7 +214,8 @@ struct FarmEvaluator::Impl {
     if (m.has_hello()) return on_hello(routing, m.hello());
     const auto wid = by_routing.find(routing);
     if (wid == by_routing.end()) {
-      if (m.has_result()) on_result(nullptr, "(unknown connection)", m.result());
+      if (const auto old = retired.find(routing); old != retired.end() && m.has_result())
+        on_result(nullptr, old->second, m.result());
       return send_error(routing, fpb::NO_HELLO, "say Hello first");
     }
     Worker& w = workers.at(wid->second);

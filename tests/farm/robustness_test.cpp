@@ -87,7 +87,7 @@ fpb::ServerMessage task_message(const evosun::EvalTask& t) {
 
 }  // namespace
 
-TEST_CASE("a result on a connection the server no longer knows is judged once and answered NO_HELLO",
+TEST_CASE("a result on a retired connection is judged once and answered NO_HELLO, a stranger's is not judged",
           "[farm][robustness]") {
   evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 2);
   evosun::Evolution evo(point_config(), 77);
@@ -112,6 +112,13 @@ TEST_CASE("a result on a connection the server no longer knows is judged once an
   CHECK(farm.counters().duplicates == 1);
   r.mutable_result()->set_task_id(999999);
   farm.handle_offline("old", {r.SerializeAsString()});
+  CHECK(farm.counters().stale == 1);
+  // A connection that never said Hello cannot hand in results: NO_HELLO, and the ledger is untouched.
+  r.mutable_result()->set_task_id(tasks[1].id);
+  const auto replies = farm.handle_offline("stranger", {r.SerializeAsString()});
+  REQUIRE(replies.size() == 1);
+  CHECK(parse(replies[0].second).error().code() == fpb::NO_HELLO);
+  CHECK(farm.done_offline() == 1);
   CHECK(farm.counters().stale == 1);
 }
 
