@@ -18,20 +18,23 @@ set(isee_fuzz_libs_net_json hinton_io)
 set(isee_fuzz_libs_experiment evosun_config)
 
 set(isee_fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+# The tree's own files are seeds too (not copied into the corpus, so editing them breaks nothing).
+set(isee_fuzz_extra_net_json ${CMAKE_SOURCE_DIR}/examples/networks ${CMAKE_SOURCE_DIR}/experiments/networks)
+set(isee_fuzz_extra_experiment ${CMAKE_SOURCE_DIR}/experiments ${CMAKE_SOURCE_DIR}/deploy/config)
 foreach(t ${isee_fuzz_targets})
   add_executable(${t}-replay ${t}_fuzz.cpp replay_main.cpp)
   target_include_directories(${t}-replay PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(${t}-replay PRIVATE ${isee_fuzz_libs_${t}} spdlog::spdlog)
   set_target_properties(${t}-replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
   add_test(NAME "fuzz: ${t} corpus and 2000 mutations"
-           COMMAND ${t}-replay --mutations 2000 --seed 1 --save-crash ${CMAKE_BINARY_DIR}/fuzz ${isee_fuzz_corpus}/${t})
+           COMMAND ${t}-replay --mutations 2000 --seed 1 --save-crash ${CMAKE_BINARY_DIR}/fuzz ${isee_fuzz_corpus}/${t}
+                   ${isee_fuzz_extra_${t}})
   set_tests_properties("fuzz: ${t} corpus and 2000 mutations" PROPERTIES LABELS fuzz TIMEOUT 60)
 endforeach()
 
 # The seed corpus generator (run it after changing a message: make_corpus fuzz/corpus).
 add_executable(make_corpus make_corpus.cpp)
 target_include_directories(make_corpus PRIVATE ${CMAKE_SOURCE_DIR})
-target_compile_definitions(make_corpus PRIVATE ISEE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(make_corpus PRIVATE evosun_wire hinton_wire)
 set_target_properties(make_corpus PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
 # The corpus in the tree is what the generator writes.
