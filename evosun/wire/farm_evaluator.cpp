@@ -111,7 +111,9 @@ struct FarmEvaluator::Impl {
     event("task_reissued", "task " + std::to_string(tasks[i].id) + " (attempt " + std::to_string(e.attempt) + ") " + why);
   }
 
-  void drop_worker(const std::string& id, const std::string& why) {
+  // `id` by value: callers pass the worker id held by by_routing, which the erase below frees
+  // (a use-after-free on every Goodbye, found by fuzz/farm_server_fuzz.cpp under ASan).
+  void drop_worker(std::string id, const std::string& why) {
     auto it = workers.find(id);
     if (it == workers.end()) return;
     for (auto i : it->second.leased) requeue(i, "of worker " + id + " (" + why + ")");
