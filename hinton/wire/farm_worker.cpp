@@ -38,6 +38,9 @@ struct FarmWorker::Impl {
   }
 
   void connect() {
+    // Results still queued on the old connection get one heartbeat to leave: if the link comes
+    // back (a healed partition) the server judges them instead of evaluating the tasks again.
+    if (socket) socket->set(zmq::sockopt::linger, static_cast<int>(view.heartbeat.count()));
     socket = std::make_unique<zmq::socket_t>(context, zmq::socket_type::dealer);
     socket->set(zmq::sockopt::linger, 0);
     socket->set(zmq::sockopt::maxmsgsize, options.max_message_bytes);

@@ -27,7 +27,9 @@ import time
 from datetime import datetime
 
 SKIP = 77
-HEARTBEAT_MS = 200
+# Tighter than the default (1000 ms x 3) to keep the test short, loose enough for a loaded 2-core
+# machine (a worker does not heartbeat while its simulator builds a batch of episodes).
+HEARTBEAT_MS = 500
 LIVENESS = 3
 ADDR_A, ADDR_B, PORT = "10.231.0.1", "10.231.0.2", 5600
 
@@ -56,7 +58,7 @@ def write_experiment(path, src, generations):
 seed: 5
 workers: 2
 budget: {{generations: {generations}}}
-evaluation: {{steps: 300, fitness: [{{kind: signed_square_sum, channel: x}}]}}
+evaluation: {{steps: 3000, fitness: [{{kind: signed_square_sum, channel: x}}]}}
 populations:
   - {{name: legs, start: {nets}/leg-empty.json, params: {{target_size: 12, min_size: 2, max_size: 30, p_weight: 0.5, sigma_weight: 0.5}}}}
   - {{name: cpg, start: {nets}/cpg-so2.json, params: {{freeze: full, target_size: 1, min_size: 1, max_size: 2}}}}
@@ -159,11 +161,15 @@ def inner(args):
             if server.poll() is not None or time.time() > deadline:
                 raise Failure("evosun saved no generation (see " + server_log + ")")
             time.sleep(0.05)
-        time.sleep(0.3)
+        time.sleep(0.1)  # far is evaluating its share (tasks of 3000 ticks take it seconds)
         ip("link", "set", "vA", "down")
         cut = time.time()
         print(f"link cut at generation {saved_generations(run_dir) + 1}", flush=True)
-        time.sleep(args.cut_s)
+        # Heal as soon as the server has declared far dead, while far is still evaluating: its
+        # late results and heartbeats then reach the server on the surviving connection.
+        while time.time() < cut + 10 and "worker_left: far" not in open(server_log).read():
+            time.sleep(0.02)
+        time.sleep(args.heal_after_dead_s)
         ip("link", "set", "vA", "up")
         healed = time.time()
         print(f"link healed after {healed - cut:.2f} s", flush=True)
@@ -176,7 +182,7 @@ def inner(args):
             if re.search(r"worker_(left|join|rejoin)", l):
                 print(f"  {log_time(l) - cut:+.3f} s  {l.split('] ', 1)[-1]}", flush=True)
         liveness_s = HEARTBEAT_MS * LIVENESS / 1000
-        dead = [l for l in log if "worker_left: far: silent for" in l]
+        dead = [l for l in log if "worker_left: far: silent for" in l and log_time(l) > cut]
         check(len(dead) >= 1, "far is declared dead")
         dead_after = log_time(dead[0]) - cut
         print(f"far declared dead {dead_after:.3f} s after the cut (liveness {liveness_s:.1f} s)", flush=True)
@@ -219,7 +225,8 @@ def main():
     ap.add_argument("--bin-dir", required=True)
     ap.add_argument("--source-dir", required=True)
     ap.add_argument("--generations", type=int, default=3)
-    ap.add_argument("--cut-s", type=float, default=1.2, help="how long the link stays down")
+    ap.add_argument("--heal-after-dead-s", type=float, default=0.1,
+                    help="how long the link stays down after far is declared dead")
     ap.add_argument("--inner", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
     for b in ("evosun", "hinton", "isee"):
@@ -233,7 +240,7 @@ def main():
     # namespace disappears with the processes in it.
     cmd = ["unshare", "--net", "--fork", "--kill-child", "--", sys.executable, os.path.abspath(__file__), "--inner",
            "--bin-dir", args.bin_dir, "--source-dir", args.source_dir, "--generations", str(args.generations),
-           "--cut-s", str(args.cut_s)]
+           "--heal-after-dead-s", str(args.heal_after_dead_s)]
     return subprocess.run(cmd).returncode
 
 
