@@ -4,7 +4,8 @@
 # is fully frozen. Bred for the real world: 1% sensor noise, body masses +-10% and motor strength
 # +-20% drawn per episode, two trials per generation. Fitness: eq. 3.1 (signed) with eq. 3.2's
 # penalty on direction changes of the motor commands (against vibration "gaits") and a penalty on
-# sideways deviation (walk straight along +x); a fall costs 100. Short episodes (6 s) and early termination of a
+# sideways deviation (walk straight along +x); a fall costs 100, and the trunk below 12 cm or
+# tilted over 0.5 rad counts as fallen (without it, evolution found crawling on the shins). Short episodes (6 s) and early termination of a
 # fallen robot keep a generation under a second on 2 cores.
 #   build/bin/isee run experiments/3.3.3-no-contact.yaml --run-dir runs/3.3.3
 #   build/bin/isee best runs/3.3.3 --out gait.json && build/bin/isee speed --net gait.json
@@ -26,13 +27,14 @@ evaluation:
   sensor_noise: 0.01
   contact_sensors: false
   randomization: {body_mass: 0.1, motor_strength: 0.2}
+  fall: {min_height_m: 0.12, max_tilt_rad: 0.5}   # a walking posture: crawling on the shins is a fall
 populations:
   - name: fore_leg
     start: networks/leg-fig3.9-fore.json
     params: &leg {target_size: 20, min_size: 6, max_size: 60, keep_best: 1, cost_neuron: 0, cost_synapse: 0,
-                  p_insert_neuron: 0.01, connectivity: 0.3, p_insert_synapse: 0.005, p_delete_neuron: 0.02,
-                  p_delete_synapse: 0.01, max_hidden: 8, p_bias: 0.3, sigma_bias: 0.05, p_weight: 0.3,
-                  sigma_weight: 0.1}
+                  p_insert_neuron: 0.02, connectivity: 0.3, p_insert_synapse: 0.01, p_delete_neuron: 0.02,
+                  p_delete_synapse: 0.01, max_hidden: 8, p_bias: 0.4, sigma_bias: 0.1, p_weight: 0.5,
+                  sigma_weight: 0.2}
   - name: hind_leg
     start: networks/leg-fig3.9-hind.json
     params: *leg

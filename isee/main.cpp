@@ -15,5 +15,6 @@ int main(int argc, char** argv) {
   isee::cli::add_plot_command(program);
   isee::cli::add_keygen_command(program);
   isee::cli::add_best_command(program);
+  isee::cli::add_gait_command(program);
   return program.run(argc, argv);
 }

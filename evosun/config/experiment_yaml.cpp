@@ -75,10 +75,23 @@ void read_randomization(const Reader& r, const YAML::Node& n, const std::string&
   r.read(n, p, "start_joint_rad", s.rand_start_joint_rad, 0.0, 1.0);
 }
 
+// When an episode counts as fallen (and ends): a walking posture an experiment demands.
+void read_fall(const Reader& r, const YAML::Node& n, const std::string& p, hinton::SimSettings& s) {
+  r.expect_map(n, p, {"min_height_m", "max_tilt_rad"});
+  if (auto v = r.optional<double>(n, p, "min_height_m")) {
+    if (*v < 0 || *v > 10) r.fail(n["min_height_m"], p + ".min_height_m", "must be in [0, 10]");
+    s.fall_min_height_m = *v;
+  }
+  if (auto v = r.optional<double>(n, p, "max_tilt_rad")) {
+    if (!(*v > 0) || *v > 3.14159266) r.fail(n["max_tilt_rad"], p + ".max_tilt_rad", "must be in (0, pi]");
+    s.fall_max_tilt_rad = *v;
+  }
+}
+
 void read_evaluation(const Reader& r, const YAML::Node& n, Experiment& e) {
   const std::string p = "evaluation";
   r.expect_map(n, p, {"steps", "warmup_steps", "trials", "seeding", "combine", "net_updates_per_tick", "fitness",
-                      "environment", "randomization", "sensor_noise", "contact_sensors", "substeps"});
+                      "environment", "randomization", "sensor_noise", "contact_sensors", "substeps", "fall"});
   auto& s = e.evaluation;
   r.read(n, p, "steps", s.steps, 1u, 10'000'000u);
   r.read(n, p, "warmup_steps", s.warmup_steps, 0u, 10'000'000u);
@@ -99,6 +112,7 @@ void read_evaluation(const Reader& r, const YAML::Node& n, Experiment& e) {
   if (n["fitness"]) read_fitness(r, n["fitness"], p + ".fitness", s.terms);
   if (n["environment"]) read_environment(r, n["environment"], p + ".environment", s.sim);
   if (n["randomization"]) read_randomization(r, n["randomization"], p + ".randomization", s.sim);
+  if (n["fall"]) read_fall(r, n["fall"], p + ".fall", s.sim);
   if (auto v = r.optional<double>(n, p, "sensor_noise")) {
     if (*v < 0 || *v > 1) r.fail(n["sensor_noise"], p + ".sensor_noise", "must be in [0, 1]");
     s.sim.sensor_noise = *v;

@@ -21,6 +21,7 @@ struct SimSettings {
   std::optional<double> sensor_noise;
   std::optional<bool> contact_sensors;
   std::optional<std::uint32_t> substeps;
+  std::optional<double> fall_min_height_m, fall_max_tilt_rad;  // when an episode ends as Fell
   bool operator==(const SimSettings&) const = default;
 };
 

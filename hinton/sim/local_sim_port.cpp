@@ -52,6 +52,8 @@ yars::EpisodeSpec to_episode_spec(const SimReset& r) {
   spec.sensor_noise = s.sensor_noise;
   spec.contact_sensors = s.contact_sensors;
   if (s.substeps) spec.substeps = static_cast<int>(*s.substeps);
+  spec.fall_min_height_m = s.fall_min_height_m;
+  spec.fall_max_tilt_rad = s.fall_max_tilt_rad;
   return spec;
 }
 

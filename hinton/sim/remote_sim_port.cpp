@@ -47,6 +47,8 @@ void encode(const SimReset& r, pb::Reset& out) {
   if (s.sensor_noise) out.set_sensor_noise(*s.sensor_noise);
   if (s.contact_sensors) out.set_contact_sensors(*s.contact_sensors);
   if (s.substeps) out.set_substeps(*s.substeps);
+  if (s.fall_min_height_m) out.set_fall_min_height_m(*s.fall_min_height_m);
+  if (s.fall_max_tilt_rad) out.set_fall_max_tilt_rad(*s.fall_max_tilt_rad);
 }
 
 }  // namespace

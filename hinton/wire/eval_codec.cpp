@@ -75,6 +75,8 @@ void encode(const EvalSpec& s, fpb::EvalSpec& out) {
   if (sim.sensor_noise) out.set_sensor_noise(*sim.sensor_noise);
   if (sim.contact_sensors) out.set_contact_sensors(*sim.contact_sensors);
   if (sim.substeps) out.set_substeps(*sim.substeps);
+  if (sim.fall_min_height_m) out.set_fall_min_height_m(*sim.fall_min_height_m);
+  if (sim.fall_max_tilt_rad) out.set_fall_max_tilt_rad(*sim.fall_max_tilt_rad);
   out.set_net_updates_per_tick(s.net_updates_per_tick);
 }
 
@@ -113,6 +115,8 @@ EvalSpec decode(const fpb::EvalSpec& w) {
   if (w.has_sensor_noise()) sim.sensor_noise = finite(w.sensor_noise(), "sensor_noise");
   if (w.has_contact_sensors()) sim.contact_sensors = w.contact_sensors();
   if (w.has_substeps()) sim.substeps = w.substeps();
+  if (w.has_fall_min_height_m()) sim.fall_min_height_m = finite(w.fall_min_height_m(), "fall_min_height_m");
+  if (w.has_fall_max_tilt_rad()) sim.fall_max_tilt_rad = finite(w.fall_max_tilt_rad(), "fall_max_tilt_rad");
   s.net_updates_per_tick = w.net_updates_per_tick() == 0 ? 1 : w.net_updates_per_tick();
   if (auto errors = validation_errors(s); !errors.empty()) throw std::invalid_argument("spec: " + errors.front());
   return s;

@@ -10,7 +10,7 @@ namespace fpb = isee::farm::v1;
 
 inline constexpr const char* kFarmProtocol = "isee.farm";
 inline constexpr unsigned kFarmMajor = 1;
-inline constexpr unsigned kFarmMinor = 0;
+inline constexpr unsigned kFarmMinor = 1;  // 1.1: EvalSpec.fall_min_height_m, fall_max_tilt_rad
 
 // The simulator settings of an evaluation as isee.sim fields (shared by the farm's EvalSpec and
 // the Reset a RemoteSimPort sends).

@@ -1,4 +1,4 @@
-// `isee best DIR --out FILE [--generation G]`: the best controller of a run, assembled from its
+// `isee best DIR --out FILE [--generation G] [--genomes DIR]`: the best controller of a run, assembled from its
 // populations' networks as evaluated, with the settings it was evolved under and its provenance
 // in the metadata, so `isee speed --net FILE` runs it as bred.
 // `isee assemble EXPERIMENT --out FILE`: the start controller of an experiment (the first start
@@ -74,6 +74,7 @@ void add_best_command(Program& program) {
   auto dir = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto generation = std::make_shared<std::optional<std::uint64_t>>();
+  auto genomes_dir = std::make_shared<std::string>();
   auto* cmd = program.add_command("best", "Write the best controller of a run as a network file", [=] {
     auto store = evosun::RunStore::open(*dir);
     const auto rows = store.generations();
@@ -122,6 +123,22 @@ void add_best_command(Program& program) {
     controller.metadata["evolved.fitness"] = json_number(best->mean());
     controller.metadata["evolved.trials"] = std::to_string(best->trials);
     write_net(controller, experiment, *out);
+    if (!genomes_dir->empty()) {
+      // Each population's member on its own, as a start network for a later experiment
+      // (thesis 3.3.4 fixes the legs of an evolved controller and evolves the coupling anew).
+      std::filesystem::create_directories(*genomes_dir);
+      for (auto& [pop, net] : nets) {
+        hinton::NetSpec g = net;
+        g.name = pop;
+        g.description = "Population " + pop + " of the best controller of generation " + std::to_string(gen) +
+                        " of run " + rec.run_id;
+        for (const auto& [k, v] : controller.metadata)
+          if (k.rfind("evolved.", 0) == 0) g.metadata[k] = v;
+        const auto path = std::filesystem::path(*genomes_dir) / (pop + ".json");
+        std::ofstream f(path);
+        if (!(f << hinton::net_to_json(g))) throw InputError("cannot write '" + path.string() + "'");
+      }
+    }
     std::printf("generation %llu: %s fitness %.6g over %u trial(s) -> %s\n", static_cast<unsigned long long>(gen),
                 members.c_str(), best->mean(), best->trials, out->c_str());
     return kExitOk;
@@ -129,6 +146,7 @@ void add_best_command(Program& program) {
   cmd->add_option("dir", *dir, "Run directory")->required();
   cmd->add_option("--out", *out, "Network file to write (JSON)")->required();
   cmd->add_option("--generation", *generation, "Generation to take the best from (default: the last)");
+  cmd->add_option("--genomes", *genomes_dir, "Also write each population's member to DIR/<population>.json");
 
   auto experiment_file = std::make_shared<std::string>();
   auto aout = std::make_shared<std::string>();

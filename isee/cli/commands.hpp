@@ -12,4 +12,5 @@ void add_simplify_command(Program& program);  // isee simplify
 void add_plot_command(Program& program);      // isee plot
 void add_keygen_command(Program& program);    // isee keygen
 void add_best_command(Program& program);      // isee best, isee assemble
+void add_gait_command(Program& program);      // isee gait
 }  // namespace isee::cli

@@ -9,6 +9,7 @@ isee_add_test(test_hinton LABELS hinton
     net_dot_test.cpp
     inputs_csv_test.cpp
     cli_test.cpp
+    cpg_test.cpp
     malloc_counter.cpp
   LIBS hinton_io hinton_core isee_common isee_rng)
 add_dependencies(test_hinton hinton)

@@ -5,7 +5,7 @@ if(TARGET evosun_run)
   isee_add_test(test_run LABELS "evosun;run"
     SOURCES experiment_test.cpp docs_test.cpp checkpoint_test.cpp run_store_test.cpp run_loop_test.cpp cli_test.cpp best_test.cpp
     LIBS evosun_run evosun_store evosun_config hinton_sim)
-  isee_add_test(test_run_slow LABELS "evosun;run;slow" SOURCES cli_slow_test.cpp
+  isee_add_test(test_run_slow LABELS "evosun;run;slow" SOURCES cli_slow_test.cpp experiments_smoke_test.cpp
     LIBS evosun_run evosun_store evosun_config hinton_sim)
   # The CLI tests run the built binary.
   if(TARGET isee)

@@ -68,6 +68,19 @@ TEST_CASE("isee best writes the run's best controller with its settings and prov
   const auto e = evosun::load_experiment(testdata("tiny_aibo.yaml"));
   CHECK(evaluate(net, e, {seed}) == best);
 
+  // --genomes: each population's member alone, identical to the run's stored network.
+  const auto gdir = tmp / "genomes";
+  REQUIRE(run_isee(tmp, "best " + quoted(dir) + " --out " + quoted(out) + " --genomes " + quoted(gdir.string())).code == 0);
+  for (const char* pop : {"fore_leg", "hind_leg", "cpg"}) {
+    const auto g = hinton::load_net_file(gdir / (std::string(pop) + ".json"));
+    const auto id = std::stoull(net.metadata.at("evolved.members").substr(net.metadata.at("evolved.members").find(std::string(pop) + ":") + std::string(pop).size() + 1));
+    const auto stored = store.network(pop, id);
+    REQUIRE(stored);
+    CHECK(g.neurons == stored->neurons);
+    CHECK(g.synapses == stored->synapses);
+    CHECK(g.metadata.at("evolved.run_id") == "tiny-seed5");
+  }
+
   // An earlier generation on request; errors name what is missing.
   REQUIRE(run_isee(tmp, "best " + quoted(dir) + " --generation 0 --out " + quoted(out)).code == 0);
   CHECK(hinton::load_net_file(out).metadata.at("evolved.generation") == "0");

@@ -39,6 +39,8 @@ TEST_CASE("episode: paw positions are the paws' lowest points, 1 mm up at step 0
     CHECK(r.trace[0].observables[ix + 2] == Approx(0.001).margin(1e-9));  // start clearance
     const auto& v = r.last.observables;
     CHECK(std::abs(v[ix + 2]) < 0.002);  // resting on the ground (soft contact: a little below 0)
+    CHECK(d.observables[ix + 3].name == std::string(leg) + ".paw_vx");
+    CHECK(std::hypot(v[ix + 3], v[ix + 4]) < 1e-3);  // standing: the paw does not slide
     CHECK((std::string(leg)[1] == 'f') == (v[ix] > v[0]));           // fore paws ahead of the trunk
     CHECK((std::string(leg)[0] == 'r') == (v[ix + 1] < v[1]));       // right paws at negative y
   }

@@ -142,7 +142,7 @@ TEST_CASE("describe: channel names and layout", "[yars][model]") {
   CHECK(d.observables[kObservablePoseCount + 2].name == "rf1.torque");
   CHECK(test::index_of(d.observables, "rf.paw_force") == kObservablePoseCount + 36);
   CHECK(test::index_of(d.observables, "rf.paw_x") == kObservablePoseCount + 40);
-  CHECK(test::index_of(d.observables, "lf.paw_z") == kObservablePoseCount + 40 + 11);
+  CHECK(test::index_of(d.observables, "lf.paw_vy") == kObservablePoseCount + 40 + 19);
   CHECK(d.observables[d.observables.size() - 2].name == "t");
   CHECK(d.observables.back().name == "fell");
 }

@@ -28,6 +28,10 @@ void check_spec(const EpisodeSpec& spec) {
   fraction("start_joint_rad", r.start_joint_rad, 2 * M_PI);
   if (spec.sensor_noise && !(std::isfinite(*spec.sensor_noise) && *spec.sensor_noise >= 0.0))
     bad("sensor_noise must be a finite value >= 0");
+  if (spec.fall_min_height_m && !(*spec.fall_min_height_m >= 0.0 && *spec.fall_min_height_m <= 10.0))
+    bad("fall_min_height_m must be in [0, 10]");
+  if (spec.fall_max_tilt_rad && !(*spec.fall_max_tilt_rad > 0.0 && *spec.fall_max_tilt_rad <= M_PI))
+    bad("fall_max_tilt_rad must be in (0, pi]");
   if (spec.substeps && (*spec.substeps < 1 || *spec.substeps > 1000)) bad("substeps must be in [1, 1000]");
   if (spec.environment.terrain == Terrain::Barriers) {
     const BarrierSpec& b = spec.environment.barriers;
@@ -67,6 +71,8 @@ Episode::Episode(std::shared_ptr<const RobotModel> model, const EpisodeSpec& spe
   s.dt = m.control_period_s / s.substeps;
   s.sensor_noise = spec.sensor_noise.value_or(m.sensor_noise);
   s.contact_sensors = spec.contact_sensors.value_or(m.contact_sensors_enabled);
+  s.fall_min_height_m = spec.fall_min_height_m.value_or(m.fall.min_height_m);
+  s.fall_max_tilt_rad = spec.fall_max_tilt_rad.value_or(m.fall.max_tilt_rad);
   s.noise_rng.reseed(isee::derive_seed(spec.seed, {static_cast<std::uint64_t>(isee::Stream::SensorNoise)}));
   s.target.assign(m.dofs.size(), 0.0);
   s.target_rate.assign(m.dofs.size(), 0.0);

@@ -42,6 +42,10 @@ struct EpisodeSpec {
   std::uint32_t max_steps = 0;          // 0 = no limit
   std::optional<double> sensor_noise;   // sigma in normalised units; default from the robot file
   std::optional<bool> contact_sensors;  // default from the robot file; off: channels stay, read 0
+  // When the episode ends as Fell (default from the robot file's `fall`): an experiment can demand
+  // a walking posture, so that crawling on the shins ends the episode like a fall.
+  std::optional<double> fall_min_height_m;  // trunk centre of mass below this (m, >= 0)
+  std::optional<double> fall_max_tilt_rad;  // trunk z axis tilted more than this from vertical (rad, (0, pi])
   std::optional<int> substeps;          // physics steps per control tick; default from the robot file
 };
 

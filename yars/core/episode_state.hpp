@@ -38,6 +38,7 @@ struct EpisodeState {
   double dt = 0.004;             // physics step, s
   double sensor_noise = 0;
   bool contact_sensors = true;
+  double fall_min_height_m = 0, fall_max_tilt_rad = 0;  // Fell below / beyond these
   double mu = 1;
   double soft_erp = 0.2, soft_cfm = 1e-5;  // contact spring-damper at dt
   std::vector<double> max_torque;          // per DOF, N m

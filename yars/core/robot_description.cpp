@@ -36,7 +36,10 @@ RobotDescription describe(const RobotModel& m) {
   }
   for (const auto& c : m.contact_sensors) d.observables.push_back({c.name + ".paw_force", 0, kInf, "N"});
   for (const auto& c : m.contact_sensors)
+  {
     for (const char* axis : {"x", "y", "z"}) d.observables.push_back({c.name + ".paw_" + axis, -kInf, kInf, "m"});
+    for (const char* axis : {"vx", "vy"}) d.observables.push_back({c.name + ".paw_" + axis, -kInf, kInf, "m/s"});
+  }
   d.observables.push_back({"t", 0, kInf, "s"});
   d.observables.push_back({"fell", 0, 1, "1"});
   return d;

@@ -91,19 +91,22 @@ void sense(EpisodeState& s) {
   o.observables.insert(o.observables.end(), {p[0], p[1], p[2], roll, pitch, yaw, v[0], v[1], v[2]});
   for (int i = 0; i < m.n_dof(); ++i) o.observables.insert(o.observables.end(), {q[i], qd[i], s.joint_torque[i]});
   for (double f : s.paw_force) o.observables.push_back(std::max(0.0, f));
-  // Where each paw is (its sensing geometry's centre; the lowest point for a sphere), so an
-  // observer can tell stance from swing and measure slip: gait checks, not the network.
+  // Where each paw is (its sensing geometry's centre; the lowest point for a sphere) and how fast
+  // the leg's material at that point moves: zero for a paw that rolls or stands, the slip speed
+  // for one that slides. For gait checks, not for the network.
   for (std::size_t c = 0; c < m.contact_sensors.size(); ++c) {
     const int g = s.sensor_geom[c];
     const dReal* gp = dGeomGetPosition(s.geoms[g]);
     const double drop = m.geoms[g].type == GeomType::Sphere ? m.geoms[g].size[0] : 0.0;
-    o.observables.insert(o.observables.end(), {gp[0], gp[1], gp[2] - drop});
+    dVector3 pv;
+    dBodyGetPointVel(s.bodies[m.geoms[g].body], gp[0], gp[1], gp[2] - drop, pv);
+    o.observables.insert(o.observables.end(), {gp[0], gp[1], gp[2] - drop, pv[0], pv[1]});
   }
   o.observables.push_back(o.t);
 
   const bool diverged = !finite_state(s);
   const double tilt = std::acos(std::clamp(static_cast<double>(r[10]), -1.0, 1.0));  // body z vs world z
-  const bool fell = !diverged && (p[2] < m.fall.min_height_m || tilt > m.fall.max_tilt_rad);
+  const bool fell = !diverged && (p[2] < s.fall_min_height_m || tilt > s.fall_max_tilt_rad);
   o.observables.push_back(fell ? 1.0 : 0.0);
 
   if (diverged) o.status = EpisodeStatus::Diverged;

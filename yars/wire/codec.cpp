@@ -117,6 +117,16 @@ std::optional<WireError> from_wire(const pb::Reset& r, EpisodeSpec& spec) {
       return WireError{pb::BAD_PARAMETER, fmt::format("substeps = {} is outside [1, 1000]", r.substeps())};
     spec.substeps = static_cast<int>(r.substeps());
   }
+  if (r.has_fall_min_height_m()) {
+    if (!(r.fall_min_height_m() >= 0.0 && r.fall_min_height_m() <= 10.0))
+      return WireError{pb::BAD_PARAMETER, fmt::format("fall_min_height_m = {} is outside [0, 10]", r.fall_min_height_m())};
+    spec.fall_min_height_m = r.fall_min_height_m();
+  }
+  if (r.has_fall_max_tilt_rad()) {
+    if (!(r.fall_max_tilt_rad() > 0.0 && r.fall_max_tilt_rad() <= 3.14159266))
+      return WireError{pb::BAD_PARAMETER, fmt::format("fall_max_tilt_rad = {} is outside (0, pi]", r.fall_max_tilt_rad())};
+    spec.fall_max_tilt_rad = r.fall_max_tilt_rad();
+  }
   return std::nullopt;
 }
 
