@@ -150,10 +150,11 @@ def inner(args):
                         "--heartbeat-ms", str(HEARTBEAT_MS), "--liveness", str(LIVENESS), "--log-level", "debug"],
                        server_log)
         endpoint = f"tcp://{ADDR_A}:{PORT}"
-        spawn([hinton, "worker", "--server", endpoint, "--id", "near", "--capacity", "8", "--threads", "1"],
+        # far holds most of a generation (capacity 16 against 4), so its batch outlasts the cut.
+        spawn([hinton, "worker", "--server", endpoint, "--id", "near", "--capacity", "4", "--threads", "1"],
               os.path.join(work, "near.log"))
         spawn(["nsenter", "-t", str(host_b.pid), "-n", hinton, "worker", "--server", endpoint, "--id", "far",
-               "--capacity", "8", "--threads", "1"], os.path.join(work, "far.log"))
+               "--capacity", "16", "--threads", "1"], os.path.join(work, "far.log"))
 
         # Cut mid-generation: once the first generation is saved, shortly into the second.
         deadline = time.time() + 120
