@@ -54,7 +54,7 @@ TEST_CASE("another major version or protocol is refused, naming both - a correct
   auto bad = c.call(hello_request(2));
   REQUIRE(bad.has_error());
   CHECK(bad.error().code() == pb::VERSION_MISMATCH);
-  CHECK_THAT(bad.error().text(), Catch::Contains("2") && Catch::Contains("1.0"));
+  CHECK_THAT(bad.error().text(), Catch::Contains("2") && Catch::Contains("1." + std::to_string(yars::wire::kSimMinor)));
   auto other = c.call(hello_request(1, "isee.farm"));
   REQUIRE(other.has_error());
   CHECK(other.error().code() == pb::VERSION_MISMATCH);

@@ -1,0 +1,43 @@
+# Thesis 3.3.4: connection module and fixed legs. The leg modules are taken from a well-performing
+# controller and may not change (freeze: full); the coordination module starts empty
+# (coupling-empty.json: only its ports) and is evolved from scratch. The thesis found a more complex
+# CPG evolving, similar in shape, amplitude and phase to Fig. 3.5. The legs here are the evolved
+# ones of examples/gaits/ (isee best --genomes), on the same evaluation as 3.3.3.
+#   build/bin/isee run experiments/3.3.4-coupling-fixed-legs.yaml --run-dir runs/3.3.4
+robot: aibo
+seed: 1
+workers: 2
+budget:
+  generations: 1000
+pairing: best
+evaluation:
+  steps: 750            # 6 s at 125 Hz
+  trials: 2
+  seeding: shared
+  fitness:
+    - {kind: signed_square_sum, channel: x, weight: 1}
+    - {kind: final, channel: fell, weight: -100}
+    - {kind: sum_of_squares, channel: y, weight: -5}
+  sensor_noise: 0.01
+  contact_sensors: false
+  randomization: {body_mass: 0.1, motor_strength: 0.2}
+  fall: {min_height_m: 0.12, max_tilt_rad: 0.5}
+populations:
+  - name: fore_leg
+    start: ../examples/gaits/evolved-fore_leg.json
+    params: {freeze: full, target_size: 1, min_size: 1, max_size: 2, keep_best: 1}
+  - name: hind_leg
+    start: ../examples/gaits/evolved-hind_leg.json
+    params: {freeze: full, target_size: 1, min_size: 1, max_size: 2, keep_best: 1}
+  - name: coupling
+    start: networks/coupling-empty.json
+    params: {target_size: 30, min_size: 6, max_size: 90, keep_best: 1, cost_neuron: 0, cost_synapse: 0,
+             p_insert_neuron: 0.05, connectivity: 0.5, p_insert_synapse: 0.05, p_delete_neuron: 0.05,
+             p_delete_synapse: 0.05, max_hidden: 8, p_bias: 0.4, sigma_bias: 0.1, p_weight: 0.5,
+             sigma_weight: 0.5}
+blueprint:
+  - {population: fore_leg, instance: rf, substitutions: {leg: rf}}
+  - {population: fore_leg, instance: lf, substitutions: {leg: lf}}
+  - {population: hind_leg, instance: rh, substitutions: {leg: rh}}
+  - {population: hind_leg, instance: lh, substitutions: {leg: lh}}
+  - {population: coupling, instance: coupling}
