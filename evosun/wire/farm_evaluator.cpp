@@ -64,10 +64,10 @@ struct FarmEvaluator::Impl {
   std::vector<RunEvent> events;
   FarmCounters counters;
   bool paused = false;
-
-  void event(std::string kind, std::string text) {
   // Set by handle_offline: replies are collected here instead of sent.
   std::vector<std::pair<std::string, std::string>>* outbox = nullptr;
+
+  void event(std::string kind, std::string text) {
     spdlog::debug("{}: {}", kind, text);
     events.push_back(RunEvent{std::move(kind), std::move(text)});
   }
@@ -75,13 +75,13 @@ struct FarmEvaluator::Impl {
   bool send_to(Worker& w, const fpb::ServerMessage& m) { return send_bytes(w, m.SerializeAsString()); }
 
   bool send_bytes(Worker& w, const std::string& bytes) {
-    try {
-      router.send(zmq::buffer(w.routing), zmq::send_flags::sndmore);
     if (outbox) {
       outbox->emplace_back(w.routing, bytes);
       w.last_sent = Clock::now();
       return true;
     }
+    try {
+      router.send(zmq::buffer(w.routing), zmq::send_flags::sndmore);
       router.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
       w.last_sent = Clock::now();
       return true;
@@ -94,9 +94,9 @@ struct FarmEvaluator::Impl {
     fpb::ServerMessage m;
     m.mutable_error()->set_code(code);
     m.mutable_error()->set_text(text);
+    if (outbox) return outbox->emplace_back(routing, m.SerializeAsString()), void();
     try {
       router.send(zmq::buffer(routing), zmq::send_flags::sndmore);
-    if (outbox) return outbox->emplace_back(routing, m.SerializeAsString()), void();
       router.send(zmq::buffer(m.SerializeAsString()), zmq::send_flags::dontwait);
     } catch (const zmq::error_t&) {
     }
@@ -405,11 +405,6 @@ std::vector<EvalResult> FarmEvaluator::evaluate(std::span<const EvalTask> tasks)
   return out;
 }
 
-std::vector<TaskRecord> FarmEvaluator::records(const std::vector<Population>& populations) const {
-  std::vector<TaskRecord> out;
-  for (std::size_t i = 0; i < impl_->tasks.size(); ++i)
-    out.push_back(evaluation_record(impl_->tasks[i], impl_->entries[i].result, populations, impl_->entries[i].result_worker));
-  return out;
 void FarmEvaluator::load_offline(std::span<const EvalTask> tasks) { impl_->load(tasks); }
 
 std::vector<std::pair<std::string, std::string>> FarmEvaluator::handle_offline(const std::string& routing,
@@ -431,6 +426,11 @@ std::vector<std::pair<std::string, std::string>> FarmEvaluator::handle_offline(c
 
 std::size_t FarmEvaluator::done_offline() const { return impl_->done; }
 
+std::vector<TaskRecord> FarmEvaluator::records(const std::vector<Population>& populations) const {
+  std::vector<TaskRecord> out;
+  for (std::size_t i = 0; i < impl_->tasks.size(); ++i)
+    out.push_back(evaluation_record(impl_->tasks[i], impl_->entries[i].result, populations, impl_->entries[i].result_worker));
+  return out;
 }
 
 }  // namespace evosun

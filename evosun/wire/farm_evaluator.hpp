@@ -59,8 +59,6 @@ class FarmEvaluator final : public RunEvaluator {
   std::vector<WorkerInfo> workers() const;
   const FarmCounters& counters() const;
 
- private:
-  struct Impl;
   // The socket loop's code without the socket, for fuzz targets and tests: load_offline loads a
   // generation's tasks as evaluate() does; handle_offline handles one received message (the
   // frames after the routing id) and deals pending tasks, returning every reply (routing id,
@@ -70,6 +68,8 @@ class FarmEvaluator final : public RunEvaluator {
                                                                   const std::vector<std::string>& frames);
   std::size_t done_offline() const;
 
+ private:
+  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -180,12 +180,12 @@ std::string RunControl::answer(std::string_view request) {
         reply.set_text("unknown command");
     }
   }
+  return reply.SerializeAsString();
 }
 
 void RunControl::at_boundary() {
   Impl& s = *impl_;
   poll();
-  return reply.SerializeAsString();
   if (reload_requested_.exchange(false)) s.pending_reload = true;
   if (s.pending_reload) {
     s.pending_reload = false;

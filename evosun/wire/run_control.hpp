@@ -27,12 +27,12 @@ class RunControl {
   const std::string& endpoint() const;
 
   void poll();                    // answers waiting requests, never blocks
-  void at_boundary();             // applies a pending reload; holds while paused
-  void on_generation(const RunProgress& progress);
-  void request_reload() { reload_requested_.store(true); }
   // One request frame -> the serialised ControlReply that poll() sends back (every input gets a
   // reply; fuzz/control_fuzz.cpp feeds it arbitrary bytes).
   std::string answer(std::string_view request);
+  void at_boundary();             // applies a pending reload; holds while paused
+  void on_generation(const RunProgress& progress);
+  void request_reload() { reload_requested_.store(true); }
 
   // The live state as JSON (also the STATUS reply).
   std::string status_json() const;

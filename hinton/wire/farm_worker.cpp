@@ -9,8 +9,8 @@
 
 #include "common/curve_guard.hpp"
 #include "hinton/wire/eval_codec.hpp"
-
 #include "hinton/wire/server_frame.hpp"
+
 namespace hinton::wire {
 namespace {
 
@@ -54,8 +54,6 @@ struct FarmWorker::Impl {
     last_heard = Clock::now();
   }
 
-  void send(const fpb::WorkerMessage& m) {
-    socket->send(zmq::buffer(m.SerializeAsString()), zmq::send_flags::dontwait);
   // The server declared this worker dead but the connection survived (a healed partition): say
   // Hello again on it.
   void rejoin_if_needed() {
@@ -67,6 +65,8 @@ struct FarmWorker::Impl {
     spdlog::info("the server did not know this connection any more; hello again");
   }
 
+  void send(const fpb::WorkerMessage& m) {
+    socket->send(zmq::buffer(m.SerializeAsString()), zmq::send_flags::dontwait);
     last_sent = Clock::now();
   }
 
@@ -155,12 +155,12 @@ void FarmWorker::run(const std::function<bool()>& stop) {
       w.heartbeat_if_due();
       while (w.receive_one(std::chrono::milliseconds(0))) {
       }
+      w.rejoin_if_needed();
       return stop();
     };
     std::vector<EvalResult> evaluated;
     // One Result per leased task, echoing its attempt (bad tasks were answered ERROR above).
     auto send_results = [&] {
-      w.rejoin_if_needed();
       for (std::size_t k = 0; k < tasks.size(); ++k) results[index[k]] = evaluated[k];
       for (std::size_t i = 0; i < batch.size(); ++i) {
         fpb::WorkerMessage m;
