@@ -17,6 +17,9 @@ using Clock = std::chrono::steady_clock;
 
 // Long tasks (heartbeats while busy, Cancel of a queued task) run this many ordinary tasks' ticks.
 constexpr unsigned kLongFactor = 25;
+// heartbeat.busy needs an evaluation well above the 300 ms it judges, even on a fast idle machine
+// (1250 steps took 240 ms there).
+constexpr unsigned kBusyFactor = 100;
 
 Ms result_wait(const WorkerContext& ctx, unsigned factor = 1) { return ctx.options().timeout * factor; }
 
@@ -114,14 +117,14 @@ std::string idle_heartbeat(WorkerContext& ctx) {
 
 std::string busy_heartbeat(WorkerContext& ctx) {
   ctx.greet(100, 3);
-  const unsigned steps = ctx.options().steps * kLongFactor;
+  const unsigned steps = ctx.options().steps * kBusyFactor;
   const auto start = Clock::now();
   ctx.send(ctx.task(141, 1, steps));
   std::vector<Incoming> heard;
   for (;;) {
-    auto m = ctx.receive(result_wait(ctx, kLongFactor));
+    auto m = ctx.receive(result_wait(ctx, kBusyFactor));
     require(m.has_value(), "no Result for the {}-step task 141 within {} ms{}", steps,
-            result_wait(ctx, kLongFactor).count(), ctx.worker_state());
+            result_wait(ctx, kBusyFactor).count(), ctx.worker_state());
     if (m->message.has_result() && m->message.result().task_id() == 141) break;
     heard.push_back(*m);
   }

@@ -3,6 +3,9 @@
 // promptly; one per context.
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <thread>
+
 #include <atomic>
 #include <zmq_addon.hpp>
 
@@ -56,6 +59,8 @@ TEST_CASE("an allowlisted CURVE client gets through", "[security][zap]") {
   LogCapture log;
   EchoServer echo(server_security(server, {client}));
   CHECK(round_trip(echo.endpoint(), "ping", client_security(server.public_key, client)) == "echo:ping");
+  // The handshake is counted by the socket monitor's thread, which may lag the round trip.
+  for (int i = 0; i < 200 && echo.counters().accepted == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   CHECK(echo.counters().accepted == 1);
   CHECK(echo.counters().refused_keys == 0);
 }
