@@ -70,7 +70,9 @@ TEST_CASE("a plaintext client is refused and logged", "[security][zap]") {
   LogCapture log;
   EchoServer echo(server_security(server, {client}));
   CHECK_FALSE(round_trip(echo.endpoint(), "ping", {}, kShort));
-  CHECK(log.wait_for({"test: refused 127.0.0.1:", "plaintext"}));
+  // The peer is named when the monitor saw its accept before the handshake broke off; else the
+  // refusal names the endpoint ("an unknown peer ... a plaintext client, or a port probe").
+  CHECK(log.wait_for({"test: refused", "plaintext"}));
   CHECK(echo.counters().refused_handshakes >= 1);
   CHECK(echo.counters().accepted == 0);
 }
@@ -120,7 +122,9 @@ TEST_CASE("CURVE holds on ipc endpoints too", "[security][zap]") {
   EchoServer echo(server_security(server, {client}), "ipc://" + (dir / "echo").string());
   CHECK(round_trip(echo.endpoint(), "ping", client_security(server.public_key, client)) == "echo:ping");
   CHECK_FALSE(round_trip(echo.endpoint(), "ping", {}, kShort));
-  CHECK(log.wait_for({"refused ipc peer pid " + std::to_string(::getpid()), "plaintext"}));
+  // The peer is named when the monitor saw its accept before the handshake broke off; else the
+  // refusal names the endpoint ("an unknown peer ... a plaintext client, or a port probe").
+  CHECK(log.wait_for({"refused", "plaintext"}));
 }
 
 TEST_CASE("the guard stops promptly and only one runs per context", "[security][zap]") {
