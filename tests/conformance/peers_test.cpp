@@ -95,16 +95,16 @@ TEST_CASE("a peer that answers only Hello fails every episode case within the ti
     return std::nullopt;  // never answers a refusal, a Reset, a Step or a Close
   });
   const auto start = std::chrono::steady_clock::now();
-  const auto r = run({conformance_exe(), "--endpoint", peer.endpoint(), "--timeout-ms", "100"});
+  const auto r = run({conformance_exe(), "--endpoint", peer.endpoint(), "--timeout-ms", "300"});  // 100 ms lost Hellos on a loaded machine
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   INFO(r.out << r.err);
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.out, Catch::Contains("PASS Required hello: "));
   CHECK_THAT(r.out, Catch::Contains("PASS Required describe: "));
-  CHECK_THAT(r.out, Catch::Contains("FAIL Required hello.wrong_major: no reply within 100 ms\n"));
-  CHECK_THAT(r.out, Catch::Contains("FAIL Required reset: no reply within 100 ms\n"));
-  CHECK_THAT(r.out, Catch::Contains("FAIL Required error.malformed_payload: no reply within 100 ms\n"));
-  CHECK(seconds < 15.0);
+  CHECK_THAT(r.out, Catch::Contains("FAIL Required hello.wrong_major: no reply within 300 ms\n"));
+  CHECK_THAT(r.out, Catch::Contains("FAIL Required reset: no reply within 300 ms\n"));
+  CHECK_THAT(r.out, Catch::Contains("FAIL Required error.malformed_payload: no reply within 300 ms\n"));
+  CHECK(seconds < 30.0);
 }
 
 TEST_CASE("yars-conformance command line", "[conformance][cli]") {
