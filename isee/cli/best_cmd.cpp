@@ -152,7 +152,6 @@ void add_best_command(Program& program) {
   auto aout = std::make_shared<std::string>();
   auto* as = program.add_command("assemble", "Write an experiment's start controller as a network file", [=] {
     const auto e = evosun::load_experiment(resolve_data_file(*experiment_file));
-    std::map<std::string, const hinton::NetSpec*> firsts;
     evosun::GenomesByPopulation genomes;
     for (const auto& p : e.evolution.populations) genomes.emplace(p.name, &p.start.at(0));
     hinton::NetSpec controller = evosun::assemble(blueprint_of(e), genomes);

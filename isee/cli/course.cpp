@@ -10,15 +10,11 @@
 #include "yars/load/robot_loader.hpp"
 
 namespace isee::cli {
-namespace {
-
-std::size_t index_of(const std::vector<std::string>& names, const std::string& name) {
+std::size_t observable_index(const std::vector<std::string>& names, const std::string& name) {
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return i;
   throw InputError("the simulator has no observable '" + name + "'");
 }
-
-}  // namespace
 
 hinton::GaitSettings gait_settings_of(const hinton::NetSpec& net) {
   try {
@@ -38,8 +34,8 @@ std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, 
   const auto gait = gait_settings_of(nets[0]);  // a sweep's variants share their file's settings
   hinton::LocalSimPort port(yars::load_robot(hinton::gait_robot(gait, o.robot)), 2);
   const auto& layout = port.layout();
-  const std::size_t ix = index_of(layout.observables, "x"), iy = index_of(layout.observables, "y"),
-                    iyaw = index_of(layout.observables, "yaw");
+  const std::size_t ix = observable_index(layout.observables, "x"), iy = observable_index(layout.observables, "y"),
+                    iyaw = observable_index(layout.observables, "yaw");
   std::vector<hinton::EvalTask> tasks;
   for (std::size_t n = 0; n < nets.size(); ++n)
     for (unsigned k = 0; k < o.runs; ++k) {

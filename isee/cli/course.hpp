@@ -18,6 +18,9 @@ hinton::GaitSettings gait_settings_of(const hinton::NetSpec& net);
 // Fills what the caller left unset in `spec` from the file's settings.
 void apply_gait(const hinton::GaitSettings& gait, hinton::EvalSpec& spec);
 
+// Position of an observable in the simulator's list; InputError naming it if it has none.
+std::size_t observable_index(const std::vector<std::string>& observables, const std::string& name);
+
 struct CourseOptions {
   std::string robot;  // empty: the network file's robot, else aibo
   std::string env = "flat";

@@ -30,12 +30,6 @@ struct GaitArgs {
   bool json = false;
 };
 
-std::size_t column(const std::vector<std::string>& names, const std::string& name) {
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return i;
-  throw InputError("the simulator has no observable '" + name + "' (isee gait needs the Aibo's observables)");
-}
-
 struct Recorded {
   std::vector<analysis::GaitSample> samples;
   std::vector<double> swing;  // rf1.q, for the stride frequency
@@ -69,13 +63,13 @@ void add_gait_command(Program& program) {
     const auto model = yars::load_robot(hinton::gait_robot(gait, a->course.robot));
     hinton::LocalSimPort port(model, 2);
     const auto& layout = port.layout();
-    const std::size_t ix = column(layout.observables, "x"), iy = column(layout.observables, "y"),
-                      iz = column(layout.observables, "z"), iroll = column(layout.observables, "roll"),
-                      ipitch = column(layout.observables, "pitch"), iswing = column(layout.observables, "rf1.q");
+    const std::size_t ix = observable_index(layout.observables, "x"), iy = observable_index(layout.observables, "y"),
+                      iz = observable_index(layout.observables, "z"), iroll = observable_index(layout.observables, "roll"),
+                      ipitch = observable_index(layout.observables, "pitch"), iswing = observable_index(layout.observables, "rf1.q");
     std::vector<std::size_t> iforce, ipaw;
     for (const char* leg : kLegs) {
-      iforce.push_back(column(layout.observables, std::string(leg) + ".paw_force"));
-      ipaw.push_back(column(layout.observables, std::string(leg) + ".paw_x"));
+      iforce.push_back(observable_index(layout.observables, std::string(leg) + ".paw_force"));
+      ipaw.push_back(observable_index(layout.observables, std::string(leg) + ".paw_x"));
     }
     const double period = layout.control_period_s;
     const auto skip = static_cast<std::uint64_t>(std::llround(a->course.flying_start_s / period));

@@ -176,6 +176,8 @@ TEST_CASE("eval specs and results survive the wire codec", "[farm][protocol]") {
   s.sim.sensor_noise = 0.0;
   s.sim.contact_sensors = false;
   s.sim.substeps = 3;
+  s.sim.fall_min_height_m = 0.12;
+  s.sim.fall_max_tilt_rad = 0.5;
   s.net_updates_per_tick = 2;
   fpb::EvalSpec w;
   hinton::wire::encode(s, w);

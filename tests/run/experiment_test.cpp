@@ -168,6 +168,7 @@ TEST_CASE("sim settings: environment, randomization and sensors are read as writ
                              "  net_updates_per_tick: 3\n"
                              "  contact_sensors: false\n"
                              "  substeps: 4\n"
+                             "  fall: {min_height_m: 0.12, max_tilt_rad: 0.5}\n"
                              "  environment: {terrain: barriers, barrier_height_m: 0.02, barrier_depth_m: 0.1,\n"
                              "                barrier_spacing_m: 0.5, barrier_count: 7, barrier_first_x_m: -0.25}\n"
                              "  randomization: {body_mass: 0.1, motor_strength: 0.2, ground_friction: 0.3,\n"
@@ -189,6 +190,8 @@ TEST_CASE("sim settings: environment, randomization and sensors are read as writ
   s.rand_start_joint_rad = 0.1;
   s.contact_sensors = false;
   s.substeps = 4;
+  s.fall_min_height_m = 0.12;
+  s.fall_max_tilt_rad = 0.5;
   CHECK(e.evaluation.sim == s);
   CHECK(e.evaluation.steps == 100);
   CHECK(e.evaluation.warmup_steps == 10);
@@ -226,6 +229,11 @@ TEST_CASE("wrong types are errors naming the key path and line", "[run][config][
              Contains(at_line(5)) && Contains("'evaluation.sensor_noise'") && Contains("is not a number"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  contact_sensors: maybe\n"),
              Contains(at_line(5)) && Contains("'evaluation.contact_sensors'") && Contains("true or false"));
+  CHECK_THAT(error_of(kPopulations + "evaluation:\n  fall: {min_height_m: -1}\n"),
+             Contains(at_line(5)) && Contains("'evaluation.fall.min_height_m'") && Contains("[0, 10]"));
+  CHECK_THAT(error_of(kPopulations + "evaluation:\n  fall: {max_tilt_rad: 0}\n"),
+             Contains("'evaluation.fall.max_tilt_rad'") && Contains("(0, pi]"));
+  CHECK_THAT(error_of(kPopulations + "evaluation:\n  fall: {height: 1}\n"), Contains("'evaluation.fall.height'"));
   CHECK_THAT(error_of(kPopulations + "evaluation: 5\n"), Contains(at_line(4)) && Contains("'evaluation': must be a mapping"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  fitness: {kind: sum}\n"),
              Contains(at_line(5)) && Contains("'evaluation.fitness'") && Contains("list"));

@@ -72,7 +72,7 @@ TEST_CASE("a plaintext client is refused and logged", "[security][zap]") {
   CHECK_FALSE(round_trip(echo.endpoint(), "ping", {}, kShort));
   // The peer is named when the monitor saw its accept before the handshake broke off; else the
   // refusal names the endpoint ("an unknown peer ... a plaintext client, or a port probe").
-  CHECK(log.wait_for({"test: refused", "plaintext"}));
+  CHECK((log.wait_for({"test: refused 127.0.0.1:", "plaintext"}) || log.wait_for({"test: refused an unknown peer", "plaintext"})));
   CHECK(echo.counters().refused_handshakes >= 1);
   CHECK(echo.counters().accepted == 0);
 }
@@ -124,7 +124,7 @@ TEST_CASE("CURVE holds on ipc endpoints too", "[security][zap]") {
   CHECK_FALSE(round_trip(echo.endpoint(), "ping", {}, kShort));
   // The peer is named when the monitor saw its accept before the handshake broke off; else the
   // refusal names the endpoint ("an unknown peer ... a plaintext client, or a port probe").
-  CHECK(log.wait_for({"refused", "plaintext"}));
+  CHECK((log.wait_for({"refused ipc peer pid " + std::to_string(::getpid()), "plaintext"}) || log.wait_for({"refused an unknown peer", "plaintext"})));
 }
 
 TEST_CASE("the guard stops promptly and only one runs per context", "[security][zap]") {

@@ -313,6 +313,8 @@ TEST_CASE("reset parameters out of range are refused naming the field", "[wire][
   check([](pb::Reset& r) { r.mutable_randomization()->set_motor_strength(5); }, pb::BAD_PARAMETER, "motor_strength");
   check([](pb::Reset& r) { r.set_sensor_noise(std::nan("")); }, pb::NON_FINITE, "sensor_noise");
   check([](pb::Reset& r) { r.set_substeps(0); }, pb::BAD_PARAMETER, "substeps");
+  check([](pb::Reset& r) { r.set_fall_min_height_m(-0.1); }, pb::BAD_PARAMETER, "fall_min_height_m");
+  check([](pb::Reset& r) { r.set_fall_max_tilt_rad(0); }, pb::BAD_PARAMETER, "fall_max_tilt_rad");
   check([](pb::Reset& r) { r.mutable_environment()->set_barrier_height_m(-1); }, pb::BAD_PARAMETER,
         "barrier_height_m");
   check([](pb::Reset& r) { r.mutable_environment()->set_terrain(static_cast<pb::Environment::Terrain>(9)); },

@@ -106,6 +106,12 @@ TEST_CASE("episode: bad specs are rejected naming the field", "[yars][episode][e
   spec.sensor_noise = NAN;
   CHECK_THROWS_WITH(Episode(m, spec), Catch::Contains("sensor_noise"));
   spec = {};
+  spec.fall_min_height_m = -1;
+  CHECK_THROWS_WITH(Episode(m, spec), Catch::Contains("fall_min_height_m"));
+  spec = {};
+  spec.fall_max_tilt_rad = 4;
+  CHECK_THROWS_WITH(Episode(m, spec), Catch::Contains("fall_max_tilt_rad"));
+  spec = {};
   spec.environment.terrain = Terrain::Barriers;
   spec.environment.barriers.height_m = 0;
   CHECK_THROWS_WITH(Episode(m, spec), Catch::Contains("barriers.height_m"));
@@ -171,4 +177,25 @@ TEST_CASE("episode: a start yaw far beyond the tilt threshold is not a fall, a t
     return c;
   });
   CHECK(rolled.last.status == EpisodeStatus::Fell);
+}
+
+TEST_CASE("episode: the spec's fall thresholds replace the robot's", "[yars][episode][fall]") {
+  const auto m = test::aibo();
+  EpisodeSpec spec;
+  spec.fall_min_height_m = 0.18;  // above the standing height (0.17): standing counts as fallen
+  Episode e(m, spec);
+  const std::vector<double> zero(12, 0.0);
+  Observation o = e.observation();
+  for (int k = 0; k < 50 && !o.done; ++k) o = e.step(zero);
+  CHECK(o.status == EpisodeStatus::Fell);
+  spec = {};
+  spec.fall_max_tilt_rad = 1e-6;  // any tilt at all
+  Episode tilted(m, spec);
+  o = tilted.observation();
+  for (int k = 0; k < 200 && !o.done; ++k) o = tilted.step(zero);
+  CHECK(o.status == EpisodeStatus::Fell);
+  Episode plain(m, {});  // the robot's thresholds: standing is no fall
+  o = plain.observation();
+  for (int k = 0; k < 200; ++k) o = plain.step(zero);
+  CHECK_FALSE(o.done);
 }
