@@ -252,7 +252,7 @@ Experiment parse_experiment(const std::string& text, const std::string& origin, 
   }
   if (auto v = r.optional<std::string>(root, "", "pairing")) {
     const auto pairing = parse_pairing(*v);
-    if (!pairing) r.fail(root["pairing"], "pairing", "'" + *v + "' is not best or index");
+    if (!pairing) r.fail(root["pairing"], "pairing", "'" + *v + "' is not best, alternating or index");
     e.evolution.pairing = *pairing;
   }
   if (const auto ev = root["evaluation"]) read_evaluation(r, ev, e);

@@ -53,6 +53,15 @@ void Evolution::regroup() {
   groups_ = make_groups(state_.pairing, state_.populations, partner_ids);
 }
 
+std::optional<std::size_t> Evolution::alternating_partner_turn() const {
+  if (state_.pairing != PairingPolicy::Alternating) return std::nullopt;
+  std::vector<std::size_t> evolving;
+  for (std::size_t p = 0; p < state_.populations.size(); ++p)
+    if (state_.populations[p].params.freeze != Freeze::Full) evolving.push_back(p);
+  if (evolving.empty()) return std::nullopt;
+  return evolving[state_.generation % evolving.size()];
+}
+
 std::size_t Evolution::population_index(std::string_view name) const {
   for (std::size_t p = 0; p < state_.populations.size(); ++p)
     if (state_.populations[p].name == name) return p;
@@ -154,6 +163,7 @@ GenerationStats Evolution::advance() {
   }
   GenerationStats stats;
   stats.generation = state_.generation;
+  const std::optional<std::size_t> partner_turn = alternating_partner_turn();
   std::vector<Population> next(n_pop);
   for (std::size_t p = 0; p < n_pop; ++p) {
     Population evaluated = state_.populations[p];
@@ -188,7 +198,7 @@ GenerationStats Evolution::advance() {
       next[p] = reproduce(evaluated, counts, state_.run_seed, state_.generation + 1, p);
     }
     ps.next_size = next[p].members.size();
-    state_.partners[p] = ps.best;
+    if (!partner_turn || *partner_turn == p) state_.partners[p] = ps.best;
     stats.populations.push_back(std::move(ps));
     stats.evaluated.push_back(std::move(evaluated));
   }

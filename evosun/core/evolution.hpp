@@ -13,6 +13,7 @@
 // generation), then select over parents and offspring together, then reproduce and vary.
 // Results are attached by task id, so the outcome does not depend on arrival order or worker
 // count. The whole state is the plain value state(); Evolution(state) resumes bit-identically.
+#include <optional>
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -55,6 +56,9 @@ class Evolution {
 
  private:
   void regroup();  // groups_ from state_, after any change of members
+  // With Alternating pairing: the one population that takes its new best as partner after the
+  // current generation; nullopt = every population does (Best, Index, nothing evolving).
+  std::optional<std::size_t> alternating_partner_turn() const;
 
   EvolutionState state_;
   std::vector<Group> groups_;  // derived from state_ (not part of it)

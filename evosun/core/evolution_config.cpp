@@ -28,7 +28,7 @@ void add_prefixed(std::vector<std::string>& errors, const std::string& prefix,
 
 void check_run_settings(std::vector<std::string>& errors, PairingPolicy pairing, std::size_t trials,
                         TrialSeeding seeding) {
-  if (pairing_name(pairing) == "?") errors.push_back("pairing: must be best or index");
+  if (pairing_name(pairing) == "?") errors.push_back("pairing: must be best, alternating or index");
   if (trials < 1) errors.push_back("trials = 0: must be >= 1");
   if (seeding_name(seeding) == "?") errors.push_back("seeding: must be shared or per_group");
 }

@@ -9,12 +9,13 @@ std::string_view pairing_name(PairingPolicy policy) {
   switch (policy) {
     case PairingPolicy::Best: return "best";
     case PairingPolicy::Index: return "index";
+    case PairingPolicy::Alternating: return "alternating";
   }
   return "?";
 }
 
 std::optional<PairingPolicy> parse_pairing(std::string_view name) {
-  for (PairingPolicy p : {PairingPolicy::Best, PairingPolicy::Index})
+  for (PairingPolicy p : {PairingPolicy::Best, PairingPolicy::Index, PairingPolicy::Alternating})
     if (pairing_name(p) == name) return p;
   return std::nullopt;
 }
@@ -25,7 +26,7 @@ std::vector<Group> make_groups(PairingPolicy policy, const std::vector<Populatio
   const std::size_t n_pop = populations.size();
   for (const auto& pop : populations)
     if (pop.members.empty()) throw std::logic_error("make_groups: population '" + pop.name + "' is empty");
-  if (policy == PairingPolicy::Best) {
+  if (policy == PairingPolicy::Best || policy == PairingPolicy::Alternating) {
     for (std::size_t p = 0; p < n_pop; ++p) {
       for (const auto& member : populations[p].members) {
         Group group;

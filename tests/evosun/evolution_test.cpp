@@ -170,6 +170,34 @@ TEST_CASE("pairing best: each member with the others' best of the previous gener
       if (!m.credited) CHECK(m.id == stats.populations[m.population].best.id);
 }
 
+TEST_CASE("pairing alternating: the groups of best, one evolving population changes partner per generation", "[evosun][evolution][pairing]") {
+  Evolution evo(quadruped_config(PairingPolicy::Alternating), 5);
+  Evolution best(quadruped_config(PairingPolicy::Best), 5);
+  REQUIRE(evo.task_count() == best.task_count());  // generation 0: the same groups
+  for (std::size_t k = 0; k < evo.task_count(); ++k) CHECK(evo.tasks()[k].members == best.tasks()[k].members);
+  FingerprintEvaluator eval;
+  // Populations 0 (fore) and 1 (hind) evolve, 2 (cpg) is frozen: turns go fore, hind, fore, ...
+  for (std::size_t g = 0; g < 4; ++g) {
+    std::vector<Individual> before = evo.state().partners;
+    const auto stats = run_generation(evo, eval);
+    const std::size_t turn = g % 2;
+    const auto& after = evo.state().partners;
+    for (std::size_t p = 0; p < 3; ++p) {
+      if (p == turn) CHECK(after[p].id == stats.populations[p].best.id);
+      else CHECK(after[p].id == before[p].id);
+    }
+    // The new partner team was evaluated together: the one whose turn it was, with the others'
+    // unchanged partners, in the generation just run.
+    bool team_evaluated = false;
+    for (const auto& ind : stats.evaluated[turn].members) team_evaluated |= ind.id == after[turn].id;
+    CHECK(team_evaluated);
+    for (const auto& t : evo.tasks())
+      for (const auto& m : t.members)
+        if (!m.credited) CHECK(m.id == after[m.population].id);
+  }
+  CHECK(pairing_name(PairingPolicy::Alternating) == "alternating");
+  CHECK(parse_pairing("alternating") == PairingPolicy::Alternating);
+}
 TEST_CASE("pairing index: i-th members together, smaller populations cycle, mean credit", "[evosun][evolution][pairing]") {
   EvolutionConfig c = quadruped_config(PairingPolicy::Index);
   c.trials = 1;

@@ -267,7 +267,7 @@ TEST_CASE("unknown enum names are errors naming the key path and line", "[run][c
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  fitness:\n    - {kind: foo, channel: x}\n"),
              Contains(at_line(6)) && Contains("'evaluation.fitness[0].kind'") && Contains("'foo' is not one of"));
   CHECK_THAT(error_of(kPopulations + "pairing: worst\n"),
-             Contains(at_line(4)) && Contains("'pairing'") && Contains("'worst' is not best or index"));
+             Contains(at_line(4)) && Contains("'pairing'") && Contains("'worst' is not best, alternating or index"));
   CHECK_THAT(error_of(kPopulations + "    params: {freeze: maybe}\n"),
              Contains(at_line(4)) && Contains("'populations[0].params.freeze'") && Contains("'maybe'"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  seeding: random\n"),
