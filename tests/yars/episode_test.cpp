@@ -41,9 +41,36 @@ TEST_CASE("episode: paw positions are the paws' lowest points, 1 mm up at step 0
     CHECK(std::abs(v[ix + 2]) < 0.002);  // resting on the ground (soft contact: a little below 0)
     CHECK(d.observables[ix + 3].name == std::string(leg) + ".paw_vx");
     CHECK(std::hypot(v[ix + 3], v[ix + 4]) < 1e-3);  // standing: the paw does not slide
+    CHECK(v[test::index_of(d.observables, std::string(leg) + ".paw_slip")] < 1e-3);
     CHECK((std::string(leg)[1] == 'f') == (v[ix] > v[0]));           // fore paws ahead of the trunk
     CHECK((std::string(leg)[0] == 'r') == (v[ix + 1] < v[1]));       // right paws at negative y
   }
+}
+
+TEST_CASE("episode: paw slip is the horizontal paw speed of a loaded paw, 0 in the air", "[yars][episode][paws]") {
+  const auto m = test::aibo();
+  const auto d = describe(*m);
+  const auto r = test::run(m, {}, 375, test::sine_script(*m), true);
+  std::size_t loaded = 0, sliding = 0;
+  for (const char* leg : {"rf", "rh", "lh", "lf"}) {
+    const std::size_t slip = test::index_of(d.observables, std::string(leg) + ".paw_slip");
+    const std::size_t vx = test::index_of(d.observables, std::string(leg) + ".paw_vx");
+    const std::size_t force = test::index_of(d.observables, std::string(leg) + ".paw_force");
+    CHECK(d.observables[slip].unit == "m/s");
+    CHECK(r.trace[0].observables[slip] == 0.0);  // step 0: 1 mm above the ground
+    for (const auto& o : r.trace) {
+      const auto& v = o.observables;
+      if (v[force] > m->contact.threshold_n) {
+        ++loaded;
+        sliding += v[slip] > 1e-3;
+        REQUIRE(v[slip] == Approx(std::hypot(v[vx], v[vx + 1])).margin(1e-12));
+      } else {
+        REQUIRE(v[slip] == 0.0);
+      }
+    }
+  }
+  CHECK(loaded > 375);   // paws carry the robot most of the time
+  CHECK(sliding > 0);    // and a sine gait slides a little somewhere
 }
 
 TEST_CASE("episode: standing still with zero commands for 10 s", "[yars][episode][stand]") {

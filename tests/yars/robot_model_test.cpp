@@ -143,6 +143,8 @@ TEST_CASE("describe: channel names and layout", "[yars][model]") {
   CHECK(test::index_of(d.observables, "rf.paw_force") == kObservablePoseCount + 36);
   CHECK(test::index_of(d.observables, "rf.paw_x") == kObservablePoseCount + 40);
   CHECK(test::index_of(d.observables, "lf.paw_vy") == kObservablePoseCount + 40 + 19);
+  CHECK(test::index_of(d.observables, "rf.paw_slip") == kObservablePoseCount + 40 + 20);
+  CHECK(test::index_of(d.observables, "lf.paw_slip") == kObservablePoseCount + 40 + 23);
   CHECK(d.observables[d.observables.size() - 2].name == "t");
   CHECK(d.observables.back().name == "fell");
 }

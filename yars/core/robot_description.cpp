@@ -40,6 +40,7 @@ RobotDescription describe(const RobotModel& m) {
     for (const char* axis : {"x", "y", "z"}) d.observables.push_back({c.name + ".paw_" + axis, -kInf, kInf, "m"});
     for (const char* axis : {"vx", "vy"}) d.observables.push_back({c.name + ".paw_" + axis, -kInf, kInf, "m/s"});
   }
+  for (const auto& c : m.contact_sensors) d.observables.push_back({c.name + ".paw_slip", 0, kInf, "m/s"});
   d.observables.push_back({"t", 0, kInf, "s"});
   d.observables.push_back({"fell", 0, 1, "1"});
   return d;

@@ -94,6 +94,7 @@ void sense(EpisodeState& s) {
   // Where each paw is (its sensing geometry's centre; the lowest point for a sphere) and how fast
   // the leg's material at that point moves: zero for a paw that rolls or stands, the slip speed
   // for one that slides. For gait checks, not for the network.
+  const std::size_t paws_at = o.observables.size();
   for (std::size_t c = 0; c < m.contact_sensors.size(); ++c) {
     const int g = s.sensor_geom[c];
     const dReal* gp = dGeomGetPosition(s.geoms[g]);
@@ -101,6 +102,12 @@ void sense(EpisodeState& s) {
     dVector3 pv;
     dBodyGetPointVel(s.bodies[m.geoms[g].body], gp[0], gp[1], gp[2] - drop, pv);
     o.observables.insert(o.observables.end(), {gp[0], gp[1], gp[2] - drop, pv[0], pv[1]});
+  }
+  // Slip: how fast a loaded paw slides (a paw carrying more than the paw switch's threshold),
+  // 0 in the air. A fitness term on it breeds gaits that push off instead of skating.
+  for (std::size_t c = 0; c < m.contact_sensors.size(); ++c) {
+    const double vx = o.observables[paws_at + 5 * c + 3], vy = o.observables[paws_at + 5 * c + 4];
+    o.observables.push_back(s.paw_force[c] > m.contact.threshold_n ? std::hypot(vx, vy) : 0.0);
   }
   o.observables.push_back(o.t);
 
