@@ -22,9 +22,10 @@ inline std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-inline Outcome run(const std::string& binary, const std::string& args) {
+// Any shell command line (e.g. a script under scripts/).
+inline Outcome run_command(const std::string& command) {
   const std::string base = "/tmp/isee-cli-" + std::to_string(::getpid());
-  const std::string cmd = std::string(ISEE_BIN_DIR) + "/" + binary + " " + args + " > " + base + ".out 2> " + base + ".err";
+  const std::string cmd = command + " > " + base + ".out 2> " + base + ".err";
   const int status = std::system(cmd.c_str());
   Outcome o;
   o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -33,6 +34,10 @@ inline Outcome run(const std::string& binary, const std::string& args) {
   std::remove((base + ".out").c_str());
   std::remove((base + ".err").c_str());
   return o;
+}
+
+inline Outcome run(const std::string& binary, const std::string& args) {
+  return run_command(std::string(ISEE_BIN_DIR) + "/" + binary + " " + args);
 }
 
 }  // namespace clitest
