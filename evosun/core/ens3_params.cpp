@@ -49,6 +49,8 @@ std::vector<std::string> validation_errors(const Ens3Params& p) {
   std::vector<std::string> errors;
   if (p.target_size < 1) errors.push_back(field("target_size", p.target_size) + ": must be >= 1");
   check_non_negative(errors, "gamma", p.gamma);
+  if (!(p.fitness_memory >= 0.0 && p.fitness_memory < 1.0))
+    errors.push_back(field("fitness_memory", p.fitness_memory) + ": must be in [0, 1)");
   if (p.min_size < 1) errors.push_back(field("min_size", p.min_size) + ": must be >= 1");
   // Removing the last offspring of an individual also removes the parent (size drops by 2), and
   // giving a first offspring to a non-surviving best adds 2, so the bounds need a gap of one.

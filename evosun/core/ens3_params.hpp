@@ -24,6 +24,10 @@ struct Ens3Params {
   // Selection (eq. for b_i in docs/ens3.md).
   std::size_t target_size = 50;  // N: expected number of offspring per generation (ISEE popSize)
   double gamma = 0.55;           // selection pressure (ISEE birthGamma); 0 = all equal
+  // A parent is ranked by m * its remembered fitness + (1 - m) * this generation's (offspring by
+  // theirs alone): one unlucky trial cannot throw out a controller that has worked for
+  // generations. 0 = this generation only (ISEE). In [0, 1).
+  double fitness_memory = 0.0;
   std::size_t keep_best = 1;     // the best `keep_best` always get >= 1 offspring (ISEE saveNBest)
   std::size_t min_size = 2;      // bounds on parents + offspring of the next generation
   std::size_t max_size = 200;
@@ -63,6 +67,7 @@ template <class P, class F>
 void for_each_param(P& params, F&& f) {
   f("target_size", params.target_size);
   f("gamma", params.gamma);
+  f("fitness_memory", params.fitness_memory);
   f("keep_best", params.keep_best);
   f("min_size", params.min_size);
   f("max_size", params.max_size);

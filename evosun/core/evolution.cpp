@@ -176,7 +176,13 @@ GenerationStats Evolution::advance() {
       Individual& ind = evaluated.members[i];
       if (count[p][i] == 0) throw std::logic_error("advance: individual without a credited task");
       ind.fitness = sum[p][i] / static_cast<double>(count[p][i]);
-      ind.system_fitness = system_fitness(*ind.fitness, ind.genome, params);
+      double ranked = *ind.fitness;
+      if (params.fitness_memory > 0.0) {
+        if (ind.remembered_fitness)
+          ranked = params.fitness_memory * *ind.remembered_fitness + (1.0 - params.fitness_memory) * ranked;
+        ind.remembered_fitness = ranked;
+      }
+      ind.system_fitness = system_fitness(ranked, ind.genome, params);
       candidates.push_back({ind.id, *ind.system_fitness});
       ps.mean_fitness += *ind.fitness;
       ps.mean_system_fitness += *ind.system_fitness;

@@ -22,7 +22,10 @@ struct Individual {
   // Set once the individual's generation is evaluated (mean over its credited tasks) and cleared
   // when it is carried over as a parent: every generation re-evaluates everybody (ISEE).
   std::optional<double> fitness;         // output performance reported by the evaluator
-  std::optional<double> system_fitness;  // fitness - costs (docs/ens3.md)
+  std::optional<double> system_fitness;  // ranked fitness - costs (docs/ens3.md)
+  // With fitness_memory > 0: the fitness it was ranked by in its last evaluated generation (the
+  // running mix of its measurements); kept when it is carried over, unset for a newborn.
+  std::optional<double> remembered_fitness;
   bool operator==(const Individual&) const = default;
 };
 

@@ -19,6 +19,7 @@ void encode(const Individual& in, pb::Individual& out) {
   out.set_born(in.born);
   if (in.fitness) out.set_fitness(*in.fitness);
   if (in.system_fitness) out.set_system_fitness(*in.system_fitness);
+  if (in.remembered_fitness) out.set_remembered_fitness(*in.remembered_fitness);
 }
 
 Individual decode(const pb::Individual& in, const std::string& where) {
@@ -30,6 +31,11 @@ Individual decode(const pb::Individual& in, const std::string& where) {
   out.born = in.born();
   if (in.has_fitness()) out.fitness = in.fitness();
   if (in.has_system_fitness()) out.system_fitness = in.system_fitness();
+  if (in.has_remembered_fitness()) {
+    if (!std::isfinite(in.remembered_fitness()))
+      throw isee::InputError(where + ": individual " + std::to_string(in.id()) + " has a non-finite remembered fitness");
+    out.remembered_fitness = in.remembered_fitness();
+  }
   return out;
 }
 
@@ -97,6 +103,8 @@ EvolutionState decode_checkpoint(const std::string& bytes) {
         field = *f;
       } else {
         const auto it = p.params().find(key);
+        // Parameters added after the first checkpoints keep their default when absent.
+        if (it == p.params().end() && std::string_view(key) == "fitness_memory") return;
         if (it == p.params().end())
           throw isee::InputError("checkpoint population '" + p.name() + "' lacks parameter " + key);
         field = static_cast<T>(it->second);

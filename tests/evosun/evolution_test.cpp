@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 #include <set>
 
@@ -147,6 +148,56 @@ TEST_CASE("advance: re-evaluation, selection over parents and offspring, stats",
     }
   }
   CHECK(best_survived);
+}
+
+TEST_CASE("fitness_memory: parents are ranked by the running mix of their measurements", "[evosun][evolution]") {
+  EvolutionConfig c = single_population_config(10);
+  c.populations[0].params.fitness_memory = 0.75;
+  c.trials = 1;
+  Evolution evo(c, 21);
+  // Generation 0: a newborn is ranked by its own measurement, which it remembers.
+  for (const auto& t : evo.tasks()) evo.submit({t.id, 100.0});
+  auto stats = evo.advance();
+  const auto& params = stats.evaluated[0].params;
+  for (const auto& m : stats.evaluated[0].members) {
+    REQUIRE(m.remembered_fitness);
+    CHECK(*m.remembered_fitness == 100.0);
+    CHECK(*m.system_fitness == Approx(system_fitness(100.0, m.genome, params)));
+  }
+  // Carried over, a parent keeps its memory; a newborn has none.
+  std::map<IndividualId, double> remembered;
+  for (const auto& m : evo.state().populations[0].members) {
+    CHECK(!m.fitness);
+    CHECK(m.remembered_fitness.has_value() == (m.age > 0));
+    if (m.remembered_fitness) remembered[m.id] = *m.remembered_fitness;
+  }
+  REQUIRE(!remembered.empty());
+  // Generation 1: everybody measures 0. Parents: 0.75 * 100 + 0.25 * 0 = 75; newborns: 0.
+  for (const auto& t : evo.tasks()) evo.submit({t.id, 0.0});
+  stats = evo.advance();
+  for (const auto& m : stats.evaluated[0].members) {
+    CHECK(*m.fitness == 0.0);  // what was measured is reported as it is
+    const double ranked = remembered.contains(m.id) ? 75.0 : 0.0;
+    CHECK(*m.remembered_fitness == Approx(ranked));
+    CHECK(*m.system_fitness == Approx(system_fitness(ranked, m.genome, params)));
+  }
+  // So the best (and the partner) is a parent with its record, not a newborn that merely tied.
+  CHECK(remembered.contains(stats.populations[0].best.id));
+  CHECK(evo.state().partners[0].id == stats.populations[0].best.id);
+}
+
+TEST_CASE("fitness_memory 0 leaves no memory, and values from 1 up or below 0 are rejected", "[evosun][evolution]") {
+  Evolution evo(single_population_config(10), 21);
+  FingerprintEvaluator eval;
+  const auto stats = run_generation(evo, eval);
+  for (const auto& m : stats.evaluated[0].members) CHECK(!m.remembered_fitness);
+  Ens3Params p = default_ens3_params();
+  for (double bad : {1.0, -0.1, std::nan("")}) {
+    p.fitness_memory = bad;
+    const auto errors = validation_errors(p);
+    REQUIRE(errors.size() == 1);
+    CHECK_THAT(errors[0], Catch::Contains("fitness_memory") && Catch::Contains("[0, 1)"));
+  }
 }
 
 TEST_CASE("pairing best: each member with the others' best of the previous generation", "[evosun][evolution][pairing]") {

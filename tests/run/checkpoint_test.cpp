@@ -69,6 +69,7 @@ TEST_CASE("checkpoint round trip keeps optional fitness, special doubles and eve
   m[1].fitness = 1e-310;  // subnormal
   m[1].system_fitness = -123.456789012345678;
   m[1].age = 17;
+  m[1].remembered_fitness = 42.125;
   state.populations[1].params.gamma = 0.1 + 0.2;  // not a short decimal
   state.populations[1].params.max_synapses = 123456789;
   state.populations[2].params.freeze = evosun::Freeze::Structure;
@@ -82,6 +83,8 @@ TEST_CASE("checkpoint round trip keeps optional fitness, special doubles and eve
   REQUIRE(back.populations[0].members[0].fitness.has_value());
   CHECK(std::signbit(*back.populations[0].members[0].fitness));
   CHECK_FALSE(back.populations[0].members[0].system_fitness.has_value());
+  CHECK_FALSE(back.populations[0].members[0].remembered_fitness.has_value());
+  CHECK(back.populations[0].members[1].remembered_fitness == 42.125);
   CHECK(std::signbit(*back.results.back()));
   // A resumed Evolution accepts the decoded state.
   CHECK_NOTHROW(evosun::Evolution(evosun::decode_checkpoint(evosun::encode_checkpoint(mid_run_state(2)))));
@@ -110,6 +113,13 @@ TEST_CASE("damaged or foreign checkpoint bytes are InputErrors", "[run][checkpoi
     bad = c;
     bad.mutable_populations(0)->mutable_params()->erase("p_bias");
     CHECK_THAT(message_of(bad.SerializeAsString()), Contains("'drive'") && Contains("p_bias"));
+    bad = c;
+    bad.mutable_populations(0)->mutable_members(0)->set_remembered_fitness(std::nan(""));
+    CHECK_THAT(message_of(bad.SerializeAsString()), Contains("'drive'") && Contains("remembered fitness"));
+    // fitness_memory came later: a checkpoint without it resumes with the default.
+    auto older = c;
+    older.mutable_populations(0)->mutable_params()->erase("fitness_memory");
+    CHECK(evosun::decode_checkpoint(older.SerializeAsString()).populations[0].params.fitness_memory == 0.0);
     bad = c;
     // A genome whose synapse points at a neuron that does not exist.
     auto* syn = bad.mutable_populations(0)->mutable_members(0)->mutable_genome()->add_synapses();
