@@ -9,7 +9,7 @@ seed: 1
 workers: 2
 budget:
   generations: 500
-pairing: best
+pairing: alternating   # one leg population changes partner per generation: no untested teams
 evaluation:
   steps: 750            # 6 s at 125 Hz
   trials: 2
@@ -17,8 +17,9 @@ evaluation:
   fitness:
     - {kind: signed_square_sum, channel: x, weight: 1}                           # eq. 3.1
     - {kind: final, channel: fell, weight: -100}                                 # a fall costs, so dying early never pays
-    - {kind: sum_of_squares, channel: y, weight: -5}                             # straight along +x
+    - {kind: sum_of_squares, channel: y, weight: -10}                            # straight along +x
     - {kind: direction_changes, channel: "*.cmd", weight: -0.02, deadband: 0.02}  # eq. 3.2's c(t), against vibration
+    - {kind: sum, channel: "*.paw_slip", weight: -1}                             # push off, do not skate
   sensor_noise: 0.01
   contact_sensors: false
   randomization: {body_mass: 0.1, motor_strength: 0.2}
@@ -28,7 +29,7 @@ populations:
     start: ../examples/gaits/evolved-fore_leg.json
     params: &leg {target_size: 20, min_size: 6, max_size: 60, keep_best: 1, cost_neuron: 2.5, cost_synapse: 4.5,
                   p_insert_neuron: 0.005, connectivity: 0.3, p_insert_synapse: 0.002, p_delete_neuron: 0.05,
-                  p_delete_synapse: 0.03, max_hidden: 8, p_bias: 0.3, sigma_bias: 0.05, p_weight: 0.3,
+                  p_delete_synapse: 0.03, max_hidden: 8, fitness_memory: 0.8, p_bias: 0.3, sigma_bias: 0.05, p_weight: 0.3,
                   sigma_weight: 0.1}
   - name: hind_leg
     start: ../examples/gaits/evolved-hind_leg.json

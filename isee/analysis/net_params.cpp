@@ -24,11 +24,16 @@ std::vector<ParamRef> parse_params(const std::string& text, const hinton::NetSpe
   std::stringstream all(text);
   std::string part;
   while (std::getline(all, part, '+')) {
+    ParamRef r;
+    std::string body = part;
+    if (!body.empty() && body.front() == '-') {
+      r.sign = -1.0;
+      body.erase(0, 1);
+    }
     std::vector<std::string> f;
-    std::stringstream one(part);
+    std::stringstream one(body);
     std::string x;
     while (std::getline(one, x, ':')) f.push_back(x);
-    ParamRef r;
     if (f.size() == 2 && f[0] == "b") {
       r.is_bias = true;
       r.a = id_of(f[1], part);
@@ -42,7 +47,7 @@ std::vector<ParamRef> parse_params(const std::string& text, const hinton::NetSpe
       for (const auto& s : net.synapses) found = found || (s.source == r.a && s.target == r.b);
       if (!found) throw std::invalid_argument("'" + part + "': the network has no synapse " + f[1] + " -> " + f[2]);
     } else {
-      throw std::invalid_argument("'" + part + "' is neither b:ID nor w:SRC:TGT");
+      throw std::invalid_argument("'" + part + "' is neither b:ID nor w:SRC:TGT (optionally with a leading -)");
     }
     out.push_back(r);
   }
@@ -55,10 +60,10 @@ hinton::NetSpec with_value(const hinton::NetSpec& net, const std::vector<ParamRe
   for (const auto& r : refs) {
     if (r.is_bias) {
       for (auto& n : out.neurons)
-        if (n.id == r.a) n.bias = value;
+        if (n.id == r.a) n.bias = r.sign * value;
     } else {
       for (auto& s : out.synapses)
-        if (s.source == r.a && s.target == r.b) s.weight = value;
+        if (s.source == r.a && s.target == r.b) s.weight = r.sign * value;
     }
   }
   return out;

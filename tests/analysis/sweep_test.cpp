@@ -33,6 +33,14 @@ TEST_CASE("sweep parameters: biases, weights and groups set together", "[analysi
   CHECK_THROWS_WITH(parse_params("w:3:1", net), Catch::Contains("no synapse 3 -> 1"));
   CHECK_THROWS_WITH(parse_params("x:1", net), Catch::Contains("neither"));
   CHECK_THROWS_WITH(parse_params("b:one", net), Catch::Contains("not a neuron id"));
+  // A leading '-' sets minus the value: an antisymmetric pair moves together.
+  const auto pair = with_value(net, parse_params("w:1:2+-w:2:3+-b:3", net), 0.5);
+  CHECK(pair.synapses[0].weight == 0.5);
+  CHECK(pair.synapses[1].weight == -0.5);
+  CHECK(pair.neurons[2].bias == -0.5);
+  CHECK(pair.synapses[2].weight == 1.0);  // untouched
+  CHECK_THROWS_WITH(parse_params("--w:1:2", net), Catch::Contains("neither"));
+  CHECK_THROWS_WITH(parse_params("-", net), Catch::Contains("neither"));
 }
 
 TEST_CASE("isee sweep reports one speed per value and the nominal knee bias walks", "[analysis][sweep][cli]") {

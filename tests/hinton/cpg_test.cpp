@@ -64,19 +64,28 @@ double lag_deg(const std::vector<std::array<double, 4>>& y, int k, int from) {
 }  // namespace
 
 TEST_CASE("CPG: phi sets the frequency, about 2 pi / phi updates per period", "[hinton][cpg]") {
-  const auto y = run(cpg(), 3000);
+  const NetSpec spec = cpg();
+  double w_self = 0, w_cross = 0;  // alpha cos phi and alpha sin phi of the first oscillator
+  for (const auto& s : spec.synapses) {
+    if (s.source == 0 && s.target == 0) w_self = s.weight;
+    if (s.source == 1 && s.target == 0) w_cross = s.weight;
+  }
+  CHECK(std::abs(w_cross) == Approx(0.14));  // the thesis's initial CPG (thesis 4.3)
+  CHECK(std::hypot(w_self, w_cross) == Approx(1.05));
+  const double phi = std::atan2(w_cross, w_self);
+  const auto y = run(spec, 3000);
   const double p = period(y, 0, 1000);
-  // phi = 0.1 rad per update -> 62.8 updates; alpha > 1 and the tanh slow it a little.
-  CHECK(p > 2 * std::numbers::pi / 0.1);
-  CHECK(p < 1.1 * 2 * std::numbers::pi / 0.1);
-  CHECK(125.0 / p == Approx(1.9).margin(0.1));  // Hz at the Aibo's 125 Hz
-  // A larger phi runs faster.
+  // phi = 0.1337 rad per update -> 47 updates; alpha > 1 and the tanh slow it a little.
+  CHECK(p > 2 * std::numbers::pi / phi);
+  CHECK(p < 1.1 * 2 * std::numbers::pi / phi);
+  CHECK(125.0 / p == Approx(2.55).margin(0.1));  // Hz at the Aibo's 125 Hz
+  // Twice the phi runs twice as fast.
   auto fast = cpg();
-  const double phi = 0.2, alpha = 1.05;
+  const double alpha = 1.05;
   for (auto& s : fast.synapses)
     if (s.source / 2 == s.target / 2 && s.source < 4 && s.target < 4) {
-      if (s.source == s.target) s.weight = alpha * std::cos(phi);
-      else s.weight = (s.source % 2 == 1 ? 1 : -1) * alpha * std::sin(phi);
+      if (s.source == s.target) s.weight = alpha * std::cos(2 * phi);
+      else s.weight = (s.source % 2 == 1 ? 1 : -1) * alpha * std::sin(2 * phi);
     }
   CHECK(period(run(fast, 3000), 0, 1000) == Approx(p / 2).epsilon(0.1));
 }
