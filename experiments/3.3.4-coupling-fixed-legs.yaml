@@ -17,7 +17,9 @@ evaluation:
   fitness:
     - {kind: signed_square_sum, channel: x, weight: 1}
     - {kind: final, channel: fell, weight: -100}
-    - {kind: sum_of_squares, channel: y, weight: -5}
+    - {kind: sum_of_squares, channel: y, weight: -10}
+    - {kind: direction_changes, channel: "*.cmd", weight: -0.02, deadband: 0.02}
+    - {kind: sum, channel: "*.paw_slip", weight: -1}
   sensor_noise: 0.01
   contact_sensors: false
   randomization: {body_mass: 0.1, motor_strength: 0.2}
@@ -31,7 +33,7 @@ populations:
     params: {freeze: full, target_size: 1, min_size: 1, max_size: 2, keep_best: 1}
   - name: coupling
     start: networks/coupling-empty.json
-    params: {target_size: 30, min_size: 6, max_size: 90, keep_best: 1, cost_neuron: 0, cost_synapse: 0,
+    params: {target_size: 30, min_size: 6, max_size: 90, keep_best: 1, fitness_memory: 0.8, cost_neuron: 0, cost_synapse: 0,
              p_insert_neuron: 0.05, connectivity: 0.5, p_insert_synapse: 0.05, p_delete_neuron: 0.05,
              p_delete_synapse: 0.05, max_hidden: 8, p_bias: 0.4, sigma_bias: 0.1, p_weight: 0.5,
              sigma_weight: 0.5}
