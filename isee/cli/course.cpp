@@ -29,6 +29,23 @@ void apply_gait(const hinton::GaitSettings& gait, hinton::EvalSpec& spec) {
   hinton::apply_gait_settings(gait, spec.sim);
 }
 
+hinton::EvalTask course_task(const hinton::NetSpec& net, const hinton::GaitSettings& gait, const CourseOptions& o,
+                             std::uint64_t task_id, unsigned run, std::uint32_t steps) {
+  hinton::EvalTask t;
+  t.task_id = task_id;
+  t.network = net;
+  t.spec.steps = steps;
+  t.spec.trial_seeds = {o.seed + run};
+  t.spec.sim.terrain = o.env == "barriers" ? hinton::SimSettings::Terrain::Barriers : hinton::SimSettings::Terrain::Flat;
+  t.spec.sim.sensor_noise = o.noise;
+  t.spec.sim.rand_body_mass = o.mass;
+  t.spec.sim.rand_motor_strength = o.strength;
+  if (o.substeps) t.spec.sim.substeps = *o.substeps;
+  t.spec.sim.contact_sensors = o.contact;
+  apply_gait(gait, t.spec);
+  return t;
+}
+
 std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, const CourseOptions& o) {
   if (nets.empty()) return {};
   const auto gait = gait_settings_of(nets[0]);  // a sweep's variants share their file's settings
@@ -36,23 +53,10 @@ std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, 
   const auto& layout = port.layout();
   const std::size_t ix = observable_index(layout.observables, "x"), iy = observable_index(layout.observables, "y"),
                     iyaw = observable_index(layout.observables, "yaw");
+  const auto steps = static_cast<std::uint32_t>(std::ceil((o.flying_start_s + o.max_s) / layout.control_period_s));
   std::vector<hinton::EvalTask> tasks;
   for (std::size_t n = 0; n < nets.size(); ++n)
-    for (unsigned k = 0; k < o.runs; ++k) {
-      hinton::EvalTask t;
-      t.task_id = tasks.size();
-      t.network = nets[n];
-      t.spec.steps = static_cast<std::uint32_t>(std::ceil((o.flying_start_s + o.max_s) / layout.control_period_s));
-      t.spec.trial_seeds = {o.seed + k};
-      t.spec.sim.terrain = o.env == "barriers" ? hinton::SimSettings::Terrain::Barriers : hinton::SimSettings::Terrain::Flat;
-      t.spec.sim.sensor_noise = o.noise;
-      t.spec.sim.rand_body_mass = o.mass;
-      t.spec.sim.rand_motor_strength = o.strength;
-      if (o.substeps) t.spec.sim.substeps = *o.substeps;
-      t.spec.sim.contact_sensors = o.contact;
-      apply_gait(gait, t.spec);
-      tasks.push_back(std::move(t));
-    }
+    for (unsigned k = 0; k < o.runs; ++k) tasks.push_back(course_task(nets[n], gait, o, tasks.size(), k, steps));
   std::map<std::uint64_t, std::vector<analysis::Pose>> paths;
   hinton::EvaluateOptions opt;
   opt.trace = [&](const hinton::TraceTick& tick) {

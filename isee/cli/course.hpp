@@ -45,6 +45,12 @@ struct CourseSummary {
   unsigned reached = 0;
 };
 
+// The episode of run `run` (seed options.seed + run) of `net` on the course's conditions, `steps`
+// ticks long; what the options leave unset comes from the file's settings. Shared by isee speed,
+// sweep and gait, so that they always measure under the same conditions.
+hinton::EvalTask course_task(const hinton::NetSpec& net, const hinton::GaitSettings& gait, const CourseOptions& options,
+                             std::uint64_t task_id, unsigned run, std::uint32_t steps);
+
 // One summary per network. Throws isee::InputError for a network that cannot run on the robot.
 std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, const CourseOptions& options);
 

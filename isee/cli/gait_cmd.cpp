@@ -73,21 +73,9 @@ void add_gait_command(Program& program) {
     }
     const double period = layout.control_period_s;
     const auto skip = static_cast<std::uint64_t>(std::llround(a->course.flying_start_s / period));
+    const auto steps = static_cast<std::uint32_t>(skip + std::llround(a->seconds / period));
     std::vector<hinton::EvalTask> tasks;
-    for (unsigned k = 0; k < a->course.runs; ++k) {
-      hinton::EvalTask t;
-      t.task_id = k;
-      t.network = net;
-      t.spec.steps = static_cast<std::uint32_t>(skip + std::llround(a->seconds / period));
-      t.spec.trial_seeds = {a->course.seed + k};
-      t.spec.sim.sensor_noise = a->course.noise;
-      t.spec.sim.rand_body_mass = a->course.mass;
-      t.spec.sim.rand_motor_strength = a->course.strength;
-      t.spec.sim.substeps = a->course.substeps;
-      t.spec.sim.contact_sensors = a->course.contact;
-      apply_gait(gait, t.spec);
-      tasks.push_back(std::move(t));
-    }
+    for (unsigned k = 0; k < a->course.runs; ++k) tasks.push_back(course_task(net, gait, a->course, k, k, steps));
     std::vector<Recorded> rec(tasks.size());
     hinton::EvaluateOptions opt;
     opt.trace = [&](const hinton::TraceTick& tick) {
