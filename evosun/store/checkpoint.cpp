@@ -1,6 +1,9 @@
 #include "evosun/store/checkpoint.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <string_view>
 
 #include "common/app.hpp"
 #include "hinton/io/net_proto.hpp"
@@ -10,6 +13,14 @@ namespace evosun {
 namespace {
 
 namespace pb = isee::run::v1;
+
+// Parameters added after the first checkpoints were written: a checkpoint without one resumes
+// with its default. Any other missing parameter means a damaged checkpoint.
+constexpr std::array<std::string_view, 1> kParamsAddedLater = {"fitness_memory"};
+
+bool added_later(std::string_view key) {
+  return std::find(kParamsAddedLater.begin(), kParamsAddedLater.end(), key) != kParamsAddedLater.end();
+}
 
 void encode(const Individual& in, pb::Individual& out) {
   out.set_id(in.id);
@@ -103,8 +114,7 @@ EvolutionState decode_checkpoint(const std::string& bytes) {
         field = *f;
       } else {
         const auto it = p.params().find(key);
-        // Parameters added after the first checkpoints keep their default when absent.
-        if (it == p.params().end() && std::string_view(key) == "fitness_memory") return;
+        if (it == p.params().end() && added_later(key)) return;  // keeps its default
         if (it == p.params().end())
           throw isee::InputError("checkpoint population '" + p.name() + "' lacks parameter " + key);
         field = static_cast<T>(it->second);
