@@ -32,6 +32,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Catch2 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 pkg_check_modules(KISSFFT REQUIRED IMPORTED_TARGET kissfft-float)
 find_package(Threads REQUIRED)
 

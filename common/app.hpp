@@ -6,19 +6,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/input_error.hpp"
+
 namespace isee {
 
 // Exit codes of every binary.
 inline constexpr int kExitOk = 0;       // success
 inline constexpr int kExitFailure = 1;  // bad input file, runtime error, failed check
 inline constexpr int kExitUsage = 2;    // bad command line
-
-// Thrown for anything wrong with what the user gave us (file contents, values); the message names
-// the offending element and is printed as "error: <message>".
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 class Program {
  public:

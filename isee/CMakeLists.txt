@@ -1,7 +1,7 @@
 # isee: the user-facing command (run, resume, stats) and the local farm launcher.
-add_executable(isee main.cpp cli/run_cmd.cpp cli/stats_cmd.cpp cli/control_cmd.cpp cli/speed_cmd.cpp cli/course.cpp cli/fft_cmd.cpp cli/export_cmd.cpp cli/simplify_cmd.cpp cli/plot_cmd.cpp cli/best_cmd.cpp cli/gait_cmd.cpp cli/keygen_cmd.cpp launch/supervisor.cpp)
+add_executable(isee main.cpp cli/run_cmd.cpp cli/stats_cmd.cpp cli/control_cmd.cpp cli/speed_cmd.cpp cli/course.cpp cli/fft_cmd.cpp cli/export_cmd.cpp cli/simplify_cmd.cpp cli/plot_cmd.cpp cli/best_cmd.cpp cli/gait_cmd.cpp cli/keygen_cmd.cpp cli/replay_cmd.cpp cli/report_cmd.cpp cli/dashboard_cmd.cpp cli/gait_run.cpp cli/best_controller.cpp launch/supervisor.cpp)
 target_include_directories(isee PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(isee PRIVATE evosun_run hinton_sim yars_load isee_common isee_security isee_proto cppzmq PkgConfig::ZMQ)
+target_link_libraries(isee PRIVATE evosun_run evosun_wire hinton_sim yars_load isee_common isee_security isee_proto cppzmq PkgConfig::ZMQ)
 # Analysis of walking behaviour (thesis chapter 4): pure functions over trajectories.
 add_library(isee_analysis STATIC analysis/speed.cpp analysis/spectrum.cpp analysis/net_params.cpp analysis/export_c.cpp analysis/simplify.cpp analysis/svg_plot.cpp analysis/gait_check.cpp)
 target_include_directories(isee_analysis PUBLIC ${CMAKE_SOURCE_DIR})
@@ -10,3 +10,19 @@ target_link_libraries(isee PRIVATE isee_analysis)
 
 # The launcher starts its siblings: build them with it.
 add_dependencies(isee evosun hinton yars)
+
+# Pages for a person to look at (isee replay, report, dashboard): the data of a replay, HTML
+# templates and scripts from isee/view/assets compiled in, the libraries inlined from Debian.
+set(ISEE_VIEW_ASSETS replay.html viewer.css errors.js replay.js report.html report.css report.js dashboard.html dashboard.js)
+list(TRANSFORM ISEE_VIEW_ASSETS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/view/assets/ OUTPUT_VARIABLE asset_paths)
+list(JOIN ISEE_VIEW_ASSETS "," asset_names)  # a ;-list would be split by the shell
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DASSET_DIR=${CMAKE_CURRENT_SOURCE_DIR}/view/assets -DASSETS=${asset_names}
+          -DOUT_CPP=${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/view/embed_assets.cmake
+  DEPENDS ${asset_paths} ${CMAKE_CURRENT_SOURCE_DIR}/view/embed_assets.cmake
+  COMMENT "Embedding isee/view/assets")
+add_library(isee_view STATIC view/recording.cpp view/replay_data.cpp view/page.cpp view/run_history.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
+target_include_directories(isee_view PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(isee_view PUBLIC hinton_sim yars_load evosun_store nlohmann_json::nlohmann_json)
+target_link_libraries(isee PRIVATE isee_view PkgConfig::HTTPLIB)

@@ -16,5 +16,8 @@ int main(int argc, char** argv) {
   isee::cli::add_keygen_command(program);
   isee::cli::add_best_command(program);
   isee::cli::add_gait_command(program);
+  isee::cli::add_replay_command(program);
+  isee::cli::add_report_command(program);
+  isee::cli::add_dashboard_command(program);
   return program.run(argc, argv);
 }

@@ -6,9 +6,11 @@ include(Catch)
 add_library(isee_catch_main OBJECT main.cpp)
 target_link_libraries(isee_catch_main PUBLIC Catch2::Catch2)
 
-# isee_add_test(<name> LABELS <labels...> SOURCES <files...> LIBS <targets...>)
+# isee_add_test(<name> LABELS <labels...> [TIMEOUT seconds] SOURCES <files...> LIBS <targets...>)
+# Every test case gets the TIMEOUT (default 300 s, 900 s for "slow"), so a hang fails with its
+# name instead of eating CI's time.
 function(isee_add_test name)
-  cmake_parse_arguments(T "" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "LABELS;SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:isee_catch_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
@@ -25,7 +27,13 @@ function(isee_add_test name)
   if("slow" IN_LIST T_LABELS)
     set(labels slow)
   endif()
-  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${labels}" TEST_PREFIX "${name}: "
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+    if("slow" IN_LIST T_LABELS)
+      set(T_TIMEOUT 900)
+    endif()
+  endif()
+  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT} TEST_PREFIX "${name}: "
                        DISCOVERY_TIMEOUT 30)
 endfunction()
 

@@ -254,6 +254,28 @@ std::map<std::string, std::uint64_t> RunStore::event_counts() {
   return out;
 }
 
+std::vector<EventRow> RunStore::events(std::size_t limit) {
+  std::vector<EventRow> out;
+  sql::Statement s(db_, "SELECT time, generation, kind, text FROM (SELECT * FROM events ORDER BY id DESC LIMIT ?1) ORDER BY id");
+  s.bind(1, static_cast<std::int64_t>(limit));
+  while (s.step()) out.push_back({s.text(0), static_cast<std::uint64_t>(s.int64(1)), s.text(2), s.text(3)});
+  return out;
+}
+
+std::map<std::uint64_t, std::map<std::string, std::vector<double>>> RunStore::member_fitness() {
+  std::map<std::uint64_t, std::map<std::string, std::vector<double>>> out;
+  sql::Statement s(db_, "SELECT generation, population, fitness FROM evaluations WHERE fitness IS NOT NULL ORDER BY generation, population, id");
+  while (s.step()) out[static_cast<std::uint64_t>(s.int64(0))][s.text(1)].push_back(s.real(2));
+  return out;
+}
+
+std::map<std::uint64_t, std::uint64_t> RunStore::workers_per_generation() {
+  std::map<std::uint64_t, std::uint64_t> out;
+  sql::Statement s(db_, "SELECT generation, COUNT(DISTINCT worker) FROM tasks GROUP BY generation");
+  while (s.step()) out[static_cast<std::uint64_t>(s.int64(0))] = static_cast<std::uint64_t>(s.int64(1));
+  return out;
+}
+
 std::vector<std::pair<std::uint64_t, std::string>> RunStore::config_changes() {
   std::vector<std::pair<std::uint64_t, std::string>> out;
   sql::Statement s(db_, "SELECT generation, what FROM config_changes ORDER BY id");

@@ -40,6 +40,13 @@ struct TaskRecord {
   std::string worker;    // who evaluated it ("inline" in process)
 };
 
+// One row of the events table (docs/rundb.md): what happened to the run, in order.
+struct EventRow {
+  std::string time;  // UTC, wall clock
+  std::uint64_t generation = 0;
+  std::string kind, text;
+};
+
 // One row of `isee stats`: deterministic values only.
 struct PopulationRow {
   std::string name;
@@ -79,6 +86,13 @@ class RunStore {
   std::vector<GenerationRow> generations();
   std::uint64_t evaluations_done();
   std::map<std::string, std::uint64_t> event_counts();
+  // The last `limit` events, oldest first.
+  std::vector<EventRow> events(std::size_t limit);
+  // Every evaluated member's credited fitness (members without a credited task left out), by
+  // generation and population: for quantiles of a generation's fitness.
+  std::map<std::uint64_t, std::map<std::string, std::vector<double>>> member_fitness();
+  // Distinct workers that returned a task of each generation.
+  std::map<std::uint64_t, std::uint64_t> workers_per_generation();
   // (generation, what) of every recorded config change, oldest first.
   std::vector<std::pair<std::uint64_t, std::string>> config_changes();
 

@@ -32,6 +32,7 @@ struct Entry {
 
 struct Worker {
   std::string routing;
+  std::string host;               // the peer's address as ZeroMQ reports it (TCP), else "local"
   unsigned capacity = 1;
   std::set<std::size_t> leased;   // entry indices
   Clock::time_point last_heard, last_sent;
@@ -131,7 +132,7 @@ struct FarmEvaluator::Impl {
     }
   }
 
-  void on_hello(const std::string& routing, const fpb::Hello& h) {
+  void on_hello(const std::string& routing, const fpb::Hello& h, std::string host) {
     if (h.protocol() != hinton::wire::kFarmProtocol || h.major() != hinton::wire::kFarmMajor)
       return send_error(routing, fpb::VERSION_MISMATCH,
                         "protocol " + h.protocol() + " " + std::to_string(h.major()) + "." + std::to_string(h.minor()) +
@@ -150,6 +151,7 @@ struct FarmEvaluator::Impl {
       w.leased.clear();
     }
     w.routing = routing;
+    w.host = std::move(host);
     retired.erase(routing);
     w.capacity = std::min<unsigned>(h.capacity(), 4096);
     w.last_heard = Clock::now();
@@ -206,6 +208,12 @@ struct FarmEvaluator::Impl {
     ++counters.results;
   }
 
+  // Where a message came from, for the operator's view: ZeroMQ knows it for TCP peers only.
+  static std::string peer_address(const zmq::message_t& payload) {
+    const char* address = zmq_msg_gets(payload.handle(), "Peer-Address");  // null: not a TCP peer
+    return address && *address ? address : "local";
+  }
+
   void handle(const std::string& routing, const zmq::message_t& payload) {
     fpb::WorkerMessage m;
     if (!m.ParseFromArray(payload.data(), static_cast<int>(payload.size()))) {
@@ -213,7 +221,7 @@ struct FarmEvaluator::Impl {
       return send_error(routing, fpb::MALFORMED, "message of " + std::to_string(payload.size()) +
                                                      " bytes is not a parsable isee.farm.v1.WorkerMessage");
     }
-    if (m.has_hello()) return on_hello(routing, m.hello());
+    if (m.has_hello()) return on_hello(routing, m.hello(), peer_address(payload));
     const auto wid = by_routing.find(routing);
     if (wid == by_routing.end()) {
       if (const auto old = retired.find(routing); old != retired.end() && m.has_result())
@@ -361,7 +369,7 @@ std::vector<WorkerInfo> FarmEvaluator::workers() const {
   std::vector<WorkerInfo> out;
   const auto now = Clock::now();
   for (const auto& [id, w] : impl_->workers)
-    out.push_back(WorkerInfo{id, w.capacity, w.leased.size(), std::chrono::duration<double>(now - w.last_heard).count(),
+    out.push_back(WorkerInfo{id, w.host, w.capacity, w.leased.size(), std::chrono::duration<double>(now - w.last_heard).count(),
                              w.results});
   return out;
 }

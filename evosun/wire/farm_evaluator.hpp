@@ -27,6 +27,7 @@ struct FarmOptions {
 
 struct WorkerInfo {
   std::string id;
+  std::string host;  // peer address (TCP), else "local"
   unsigned capacity = 0;
   std::size_t leased = 0;
   double silent_s = 0;

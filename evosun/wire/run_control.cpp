@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -57,6 +58,7 @@ const std::string& RunControl::endpoint() const { return impl_->endpoint; }
 std::string RunControl::status_json() const {
   const Impl& s = *impl_;
   std::string out = "{\"run_id\": " + isee::json_string(s.session.store.record().run_id) +
+                    ", \"run_dir\": " + isee::json_string(std::filesystem::absolute(s.session.dir).string()) +
                     ", \"generation\": " + std::to_string(s.session.evolution->generation()) +
                     ", \"paused\": " + (s.farm.paused() ? "true" : "false") +
                     ", \"evaluations\": " + std::to_string(s.evaluations) +
@@ -65,7 +67,8 @@ std::string RunControl::status_json() const {
   const auto workers = s.farm.workers();
   for (std::size_t i = 0; i < workers.size(); ++i) {
     const auto& w = workers[i];
-    out += (i ? ", " : "") + std::string("{\"id\": ") + isee::json_string(w.id) + ", \"capacity\": " + std::to_string(w.capacity) +
+    out += (i ? ", " : "") + std::string("{\"id\": ") + isee::json_string(w.id) + ", \"host\": " + isee::json_string(w.host) +
+           ", \"capacity\": " + std::to_string(w.capacity) +
            ", \"leased\": " + std::to_string(w.leased) + ", \"silent_s\": " + isee::json_number(w.silent_s) +
            ", \"results\": " + std::to_string(w.results) + "}";
   }

@@ -15,5 +15,7 @@ std::string net_to_dot(const NetSpec& spec);
 // Renders DOT text to an SVG file with Graphviz (`dot -Tsvg`, found in PATH). Throws
 // isee::InputError if `dot` is not installed, fails, or the file cannot be written.
 void render_svg(const std::string& dot, const std::filesystem::path& svg_path);
+// The same drawing as SVG text (through a temporary file), for pages that inline it.
+std::string dot_to_svg(const std::string& dot);
 
 }  // namespace hinton

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 
 #include "common/app.hpp"
@@ -74,6 +75,29 @@ void render_svg(const std::string& dot, const std::filesystem::path& svg_path) {
                            " (exit status " +
                            std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
   }
+}
+
+std::string dot_to_svg(const std::string& dot) {
+  char name[] = "/tmp/isee-dot-XXXXXX";
+  const int fd = ::mkstemp(name);
+  if (fd < 0) throw isee::InputError(std::string("cannot create a temporary file: ") + std::strerror(errno));
+  ::close(fd);
+  const std::filesystem::path path(name);
+  std::string svg;
+  try {
+    render_svg(dot, path);
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    svg = text.str();
+  } catch (...) {
+    std::filesystem::remove(path);
+    throw;
+  }
+  std::filesystem::remove(path);
+  // Drop the XML prolog and DOCTYPE: the drawing is inlined into HTML.
+  if (const auto at = svg.find("<svg"); at != std::string::npos) svg.erase(0, at);
+  return svg;
 }
 
 }  // namespace hinton

@@ -78,7 +78,10 @@ void LocalSimPort::reset(std::span<const SimReset> resets, std::span<SimObservat
     }
   });
   for (std::size_t i = 0; i < resets.size(); ++i)
-    if (made[i]) episodes_[resets[i].episode_id] = std::move(made[i]);
+    if (made[i]) {
+      if (observer_) observer_(resets[i].episode_id, *made[i]);
+      episodes_[resets[i].episode_id] = std::move(made[i]);
+    }
 }
 
 void LocalSimPort::step(std::span<const SimStep> steps, std::span<SimObservation> out) {
@@ -95,6 +98,9 @@ void LocalSimPort::step(std::span<const SimStep> steps, std::span<SimObservation
       fail(out[i], e.what());
     }
   });
+  if (observer_)
+    for (std::size_t i = 0; i < steps.size(); ++i)
+      if (eps[i] != nullptr) observer_(steps[i].episode_id, *eps[i]);
 }
 
 void LocalSimPort::close(std::span<const std::uint64_t> ids) {

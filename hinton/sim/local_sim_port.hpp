@@ -1,6 +1,7 @@
 #pragma once
 // LocalSimPort: yars in process. Episodes of a batch step concurrently on `threads` threads; results
 // are identical for any thread count (yars episodes share nothing).
+#include <functional>
 #include <map>
 #include <memory>
 
@@ -20,12 +21,18 @@ class LocalSimPort final : public SimPort {
   void close(std::span<const std::uint64_t> episode_ids) override;
   std::uint64_t new_episode_id() override { return next_id_++; }
 
+  // Called after every reset and step for each episode of the batch that has one, in batch order,
+  // on the calling thread: lets a viewer record what observations do not carry (body poses).
+  using EpisodeObserver = std::function<void(std::uint64_t episode_id, const yars::Episode& episode)>;
+  void set_observer(EpisodeObserver observer) { observer_ = std::move(observer); }
+
  private:
   std::shared_ptr<const yars::RobotModel> model_;
   SimLayout layout_;
   yars::wire::ThreadPool pool_;
   std::map<std::uint64_t, std::unique_ptr<yars::Episode>> episodes_;
   std::uint64_t next_id_ = 1;
+  EpisodeObserver observer_;
 };
 
 // yars::EpisodeSpec for a reset (shared with the remote port's encoder through the same fields).

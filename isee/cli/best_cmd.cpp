@@ -18,57 +18,10 @@
 #include "evosun/store/run_store.hpp"
 #include "hinton/eval/gait_settings.hpp"
 #include "hinton/io/net_json.hpp"
+#include "isee/cli/best_controller.hpp"
 #include "isee/cli/commands.hpp"
 
 namespace isee::cli {
-namespace {
-
-evosun::Blueprint blueprint_of(const evosun::Experiment& e) {
-  if (!e.evolution.blueprint.instances.empty()) return e.evolution.blueprint;
-  std::vector<std::string> names;
-  for (const auto& p : e.evolution.populations) names.push_back(p.name);
-  return evosun::one_instance_per_population(names);
-}
-
-hinton::GaitSettings settings_of(const evosun::Experiment& e) {
-  hinton::GaitSettings g;
-  g.robot = e.robot;
-  g.sensor_noise = e.evaluation.sim.sensor_noise;
-  g.contact_sensors = e.evaluation.sim.contact_sensors;
-  g.substeps = e.evaluation.sim.substeps;
-  g.net_updates_per_tick = e.evaluation.net_updates_per_tick;
-  return g;
-}
-
-void write_net(hinton::NetSpec net, const evosun::Experiment& e, const std::string& out) {
-  hinton::write_gait_settings(settings_of(e), net);
-  std::ofstream f(out);
-  if (!(f << hinton::net_to_json(net))) throw InputError("cannot write '" + out + "'");
-}
-
-// "fore_leg:12,hind_leg:3(partner),cpg:0(partner)" -> population -> id; the credit marks do not
-// change the controller.
-std::map<std::string, std::uint64_t> parse_members(const std::string& text) {
-  std::map<std::string, std::uint64_t> out;
-  std::stringstream all(text);
-  std::string item;
-  while (std::getline(all, item, ',')) {
-    const auto colon = item.rfind(':');
-    if (colon == std::string::npos) throw InputError("run.db task members '" + text + "' are malformed");
-    out[item.substr(0, colon)] = std::stoull(item.substr(colon + 1));
-  }
-  return out;
-}
-
-struct Group {
-  std::map<std::string, std::uint64_t> members;
-  double sum = 0;
-  unsigned trials = 0;
-  std::uint64_t first_task = 0;
-  double mean() const { return sum / trials; }
-};
-
-}  // namespace
 
 void add_best_command(Program& program) {
   auto dir = std::make_shared<std::string>();
@@ -77,52 +30,14 @@ void add_best_command(Program& program) {
   auto genomes_dir = std::make_shared<std::string>();
   auto* cmd = program.add_command("best", "Write the best controller of a run as a network file", [=] {
     auto store = evosun::RunStore::open(*dir);
-    const auto rows = store.generations();
-    if (rows.empty()) throw InputError("the run in '" + *dir + "' has no evaluated generation yet");
-    const std::uint64_t gen = generation->value_or(rows.back().index);
-    const auto tasks = store.tasks(gen);
-    if (tasks.empty()) throw InputError("the run in '" + *dir + "' has no generation " + std::to_string(gen));
+    const auto best = best_controller(store, *generation);
+    const auto experiment = recorded_experiment(store.record());
     const auto& rec = store.record();
-    const auto experiment = evosun::parse_experiment(rec.experiment_yaml, rec.experiment_path + " (as recorded in the run)",
-                                                     std::filesystem::path(rec.experiment_path).parent_path(), false);
-    // The group with the best mean over its trials; ties go to the earliest task.
-    std::map<std::map<std::string, std::uint64_t>, Group> groups;
-    for (const auto& t : tasks) {
-      auto members = parse_members(t.members);
-      auto [it, fresh] = groups.try_emplace(members);
-      if (fresh) {
-        it->second.members = members;
-        it->second.first_task = t.task_id;
-      }
-      it->second.sum += t.fitness;
-      ++it->second.trials;
-    }
-    const Group* best = nullptr;
-    for (const auto& [k, g] : groups)
-      if (!best || g.mean() > best->mean() || (g.mean() == best->mean() && g.first_task < best->first_task)) best = &g;
-    std::map<std::string, hinton::NetSpec> nets;
-    evosun::GenomesByPopulation genomes;
-    std::string members;
-    for (const auto& [pop, id] : best->members) {
-      auto net = store.network(pop, id);
-      if (!net) throw InputError("run.db has no network " + pop + "/" + std::to_string(id));
-      nets.emplace(pop, std::move(*net));
-      members += (members.empty() ? "" : ",") + pop + ":" + std::to_string(id);
-    }
-    for (const auto& [pop, net] : nets) genomes.emplace(pop, &net);
-    hinton::NetSpec controller = evosun::assemble(blueprint_of(experiment), genomes);
-    controller.name = rec.run_id + "-g" + std::to_string(gen);
-    controller.description = "Best controller of generation " + std::to_string(gen) + " of run " + rec.run_id +
-                             " (experiment " + rec.experiment_path + ", seed " + std::to_string(rec.seed) + ")";
-    controller.metadata["evolved.run_id"] = rec.run_id;
-    controller.metadata["evolved.experiment"] = rec.experiment_path;
-    controller.metadata["evolved.seed"] = std::to_string(rec.seed);
-    controller.metadata["evolved.command"] = rec.command_line;
-    controller.metadata["evolved.generation"] = std::to_string(gen);
-    controller.metadata["evolved.members"] = members;
-    controller.metadata["evolved.fitness"] = json_number(best->mean());
-    controller.metadata["evolved.trials"] = std::to_string(best->trials);
-    write_net(controller, experiment, *out);
+    const auto gen = best.generation;
+    const auto& controller = best.controller;
+    auto nets = best.genomes;
+    const auto& members = best.members;
+    write_controller(controller, experiment, *out);
     if (!genomes_dir->empty()) {
       // Each population's member on its own, as a start network for a later experiment
       // (thesis 3.3.4 fixes the legs of an evolved controller and evolves the coupling anew).
@@ -140,7 +55,7 @@ void add_best_command(Program& program) {
       }
     }
     std::printf("generation %llu: %s fitness %.6g over %u trial(s) -> %s\n", static_cast<unsigned long long>(gen),
-                members.c_str(), best->mean(), best->trials, out->c_str());
+                members.c_str(), best.fitness, best.trials, out->c_str());
     return kExitOk;
   });
   cmd->add_option("dir", *dir, "Run directory")->required();
@@ -157,7 +72,7 @@ void add_best_command(Program& program) {
     hinton::NetSpec controller = evosun::assemble(blueprint_of(e), genomes);
     controller.name = std::filesystem::path(*experiment_file).stem().string() + "-start";
     controller.description = "Start controller of " + *experiment_file + " (first start network of every population)";
-    write_net(controller, e, *aout);
+    write_controller(controller, e, *aout);
     std::printf("%zu neurons, %zu synapses -> %s\n", controller.neurons.size(), controller.synapses.size(), aout->c_str());
     return kExitOk;
   });

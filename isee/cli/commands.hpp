@@ -13,4 +13,7 @@ void add_plot_command(Program& program);      // isee plot
 void add_keygen_command(Program& program);    // isee keygen
 void add_best_command(Program& program);      // isee best, isee assemble
 void add_gait_command(Program& program);      // isee gait
+void add_replay_command(Program& program);    // isee replay
+void add_report_command(Program& program);    // isee report
+void add_dashboard_command(Program& program); // isee dashboard
 }  // namespace isee::cli

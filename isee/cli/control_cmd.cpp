@@ -2,11 +2,10 @@
 // operator's view of a running evosun (its --control endpoint, logged at start). Against an
 // endpoint secured with evosun --control-allow: --server-key EVOSUN.pub --curve-secret OPERATOR.key.
 #include <cstdio>
-#include <zmq.hpp>
 
-#include "common/curve_guard.hpp"
+#include "common/curve_keys.hpp"
+#include "evosun/wire/control_client.hpp"
 #include "isee/cli/commands.hpp"
-#include "proto/farm.pb.h"
 
 namespace isee::cli {
 namespace {
@@ -27,33 +26,9 @@ void add_target_options(CLI::App* cmd, Target& t) {
 }
 
 fpb::ControlReply ask(const Target& t, fpb::ControlRequest::Command command) {
-  const auto& server = t.server;
-  const int timeout_ms = t.timeout_ms;
-  const auto security = curve::load_client_security(t.server_key, t.curve_secret);
-  zmq::context_t ctx;
-  zmq::socket_t req(ctx, zmq::socket_type::req);
-  req.set(zmq::sockopt::linger, 0);
-  req.set(zmq::sockopt::maxmsgsize, std::int64_t{64} << 20);  // a status of many workers fits easily
-  curve::make_curve_client(req, security);
-  req.connect(server);
-  fpb::ControlRequest r;
-  r.set_protocol("isee.control");
-  r.set_major(1);
-  r.set_minor(0);
-  r.set_command(command);
-  req.send(zmq::buffer(r.SerializeAsString()), zmq::send_flags::none);
-  zmq::pollitem_t item{req.handle(), 0, ZMQ_POLLIN, 0};
-  if (zmq::poll(&item, 1, std::chrono::milliseconds(timeout_ms)) == 0)
-    throw InputError("no answer from " + server + " within " + std::to_string(timeout_ms) +
-                     " ms (is it evosun's --control endpoint?" +
-                     (security.enabled() ? " Are these keys the right ones?)" : " Secured with CURVE?)"));
-  zmq::message_t msg;
-  (void)req.recv(msg, zmq::recv_flags::none);
-  fpb::ControlReply reply;
-  if (!reply.ParseFromArray(msg.data(), static_cast<int>(msg.size())))
-    throw InputError(server + " answered something that is not an isee.control reply");
-  if (!reply.ok()) throw InputError(server + ": " + reply.text());
-  return reply;
+  evosun::ControlClient client(t.server, curve::load_client_security(t.server_key, t.curve_secret),
+                               std::chrono::milliseconds(t.timeout_ms));
+  return client.ask(command);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // Runs networks over the test course (isee speed, isee sweep): every (network, run) pair is one
 // episode, all of them evaluated together so their ticks share simulator batches.
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,11 @@ struct CourseSummary {
 // sweep and gait, so that they always measure under the same conditions.
 hinton::EvalTask course_task(const hinton::NetSpec& net, const hinton::GaitSettings& gait, const CourseOptions& options,
                              std::uint64_t task_id, unsigned run, std::uint32_t steps);
+
+// The command-line flags of CourseOptions: the episode's conditions (robot, env, noise, contact,
+// mass, strength, substeps), and with them the course's (runs, seed, flying start, limit, distance).
+void add_episode_options(CLI::App* cmd, CourseOptions& options);
+void add_course_options(CLI::App* cmd, CourseOptions& options);
 
 // One summary per network. Throws isee::InputError for a network that cannot run on the robot.
 std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, const CourseOptions& options);

@@ -2,26 +2,16 @@
 // simulator? Per run, after the flying start: trunk height and tilt, paw lift-off per stride
 // cycle, stance slip against trunk speed (analysis/gait_check.hpp); then the test-course speed
 // with the physics step halved, which must stay within 5 %. Exit status 1 when a check fails.
-#include <cmath>
 #include <cstdio>
-#include <map>
 
 #include "common/json_text.hpp"
 #include "common/paths.hpp"
-#include "hinton/eval/evaluate.hpp"
 #include "hinton/io/net_json.hpp"
-#include "hinton/sim/local_sim_port.hpp"
-#include "isee/analysis/gait_check.hpp"
-#include "isee/analysis/spectrum.hpp"
 #include "isee/cli/commands.hpp"
-#include "isee/cli/course.hpp"
-#include "yars/load/robot_loader.hpp"
+#include "isee/cli/gait_run.hpp"
 
 namespace isee::cli {
 namespace {
-
-constexpr double kMaxStepChange = 0.05;  // speed change allowed when the physics step is halved
-const char* const kLegs[] = {"rf", "rh", "lh", "lf"};
 
 struct GaitArgs {
   std::string net;
@@ -30,13 +20,7 @@ struct GaitArgs {
   bool json = false;
 };
 
-struct Recorded {
-  std::vector<analysis::GaitSample> samples;
-  std::vector<double> swing;  // rf1.q, for the stride frequency
-  std::string status;
-};
-
-std::string run_json(std::uint64_t seed, const Recorded& rec, const analysis::GaitReport& r) {
+std::string run_json(std::uint64_t seed, const std::string& status, const analysis::GaitReport& r) {
   std::string paws;
   for (std::size_t p = 0; p < r.paws.size(); ++p)
     paws += std::string(p ? ", " : "") + "{\"paw\": " + json_string(kLegs[p]) + ", \"liftoff_fraction\": " +
@@ -44,7 +28,7 @@ std::string run_json(std::uint64_t seed, const Recorded& rec, const analysis::Ga
             json_number(r.paws[p].slip_m_s) + "}";
   std::string problems;
   for (std::size_t i = 0; i < r.problems.size(); ++i) problems += std::string(i ? ", " : "") + json_string(r.problems[i]);
-  return "{\"seed\": " + std::to_string(seed) + ", \"status\": " + json_string(rec.status) + ", \"stride_hz\": " +
+  return "{\"seed\": " + std::to_string(seed) + ", \"status\": " + json_string(status) + ", \"stride_hz\": " +
          json_number(r.stride_hz) + ", \"cycles\": " + std::to_string(r.cycles) + ", \"trunk_speed_cm_s\": " +
          json_number(100 * r.trunk_speed_m_s) + ", \"min_height_m\": " + json_number(r.min_height_m) +
          ", \"mean_height_m\": " + json_number(r.mean_height_m) + ", \"max_abs_roll_rad\": " + json_number(r.max_abs_roll_rad) +
@@ -59,53 +43,15 @@ void add_gait_command(Program& program) {
   a->course.runs = 3;
   auto* cmd = program.add_command("gait", "Check that a controller walks rather than exploits the simulator", [a] {
     const auto net = hinton::load_net_file(resolve_data_file(a->net));
-    const auto gait = gait_settings_of(net);
-    const auto model = yars::load_robot(hinton::gait_robot(gait, a->course.robot));
-    hinton::LocalSimPort port(model, 2);
-    const auto& layout = port.layout();
-    const std::size_t ix = observable_index(layout.observables, "x"), iy = observable_index(layout.observables, "y"),
-                      iz = observable_index(layout.observables, "z"), iroll = observable_index(layout.observables, "roll"),
-                      ipitch = observable_index(layout.observables, "pitch"), iswing = observable_index(layout.observables, "rf1.q");
-    std::vector<std::size_t> iforce, ipaw;
-    for (const char* leg : kLegs) {
-      iforce.push_back(observable_index(layout.observables, std::string(leg) + ".paw_force"));
-      ipaw.push_back(observable_index(layout.observables, std::string(leg) + ".paw_x"));
-    }
-    const double period = layout.control_period_s;
-    const auto skip = static_cast<std::uint64_t>(std::llround(a->course.flying_start_s / period));
-    const auto steps = static_cast<std::uint32_t>(skip + std::llround(a->seconds / period));
-    std::vector<hinton::EvalTask> tasks;
-    for (unsigned k = 0; k < a->course.runs; ++k) tasks.push_back(course_task(net, gait, a->course, k, k, steps));
-    std::vector<Recorded> rec(tasks.size());
-    hinton::EvaluateOptions opt;
-    opt.trace = [&](const hinton::TraceTick& tick) {
-      if (tick.observation.step <= skip) return;
-      const auto& v = tick.observation.observables;
-      analysis::GaitSample s{tick.observation.t, v[ix], v[iy], v[iz], v[iroll], v[ipitch], {}};
-      for (std::size_t p = 0; p < iforce.size(); ++p)
-        s.paws.push_back({v[iforce[p]], v[ipaw[p]], v[ipaw[p] + 1], v[ipaw[p] + 2], v[ipaw[p] + 3], v[ipaw[p] + 4]});
-      rec[tick.task_id].samples.push_back(std::move(s));
-      rec[tick.task_id].swing.push_back(v[iswing]);
-    };
-    const auto results = hinton::evaluate(tasks, port, opt);
-    bool pass = true;
+    const auto v = check_controller_gait(net, a->course, a->seconds);
     std::string runs_json;
-    for (std::size_t k = 0; k < tasks.size(); ++k) {
-      if (results[k].status == hinton::EvalStatus::Error) throw InputError(results[k].error);
-      rec[k].status = std::string(hinton::eval_status_name(results[k].status));
-      analysis::GaitReport r;
-      try {
-        if (rec[k].swing.size() < 8) throw std::invalid_argument("too few samples");
-        r = analysis::check_gait(rec[k].samples, analysis::dominant_tone(rec[k].swing, 1.0 / period).frequency_hz);
-      } catch (const std::invalid_argument& e) {
-        r.problems.push_back(std::string("no steady walking to check (") + e.what() + ")");
-      }
-      if (results[k].status != hinton::EvalStatus::Ok) r.problems.push_back("the episode ended: " + rec[k].status);
-      pass = pass && r.ok();
-      runs_json += std::string(k ? ", " : "") + run_json(tasks[k].spec.trial_seeds[0], rec[k], r);
+    for (std::size_t k = 0; k < v.runs.size(); ++k) {
+      const auto& run = v.runs[k];
+      const auto& r = run.report;
+      runs_json += std::string(k ? ", " : "") + run_json(run.seed, run.status, r);
       if (!a->json) {
         std::printf("run %zu seed %llu: %s  stride %.2f Hz over %u cycles, trunk %.1f cm/s, height %.3f-%.3f m, "
-                    "|roll| <= %.2f, |pitch| <= %.2f rad\n", k, static_cast<unsigned long long>(tasks[k].spec.trial_seeds[0]),
+                    "|roll| <= %.2f, |pitch| <= %.2f rad\n", k, static_cast<unsigned long long>(run.seed),
                     r.ok() ? "ok  " : "FAIL", r.stride_hz, r.cycles, 100 * r.trunk_speed_m_s, r.min_height_m,
                     r.mean_height_m, r.max_abs_roll_rad, r.max_abs_pitch_rad);
         for (std::size_t p = 0; p < r.paws.size(); ++p)
@@ -115,26 +61,18 @@ void add_gait_command(Program& program) {
         for (const auto& why : r.problems) std::printf("    problem: %s\n", why.c_str());
       }
     }
-    // The physics step halved: the same course with twice the substeps.
-    CourseOptions normal = a->course, fine = a->course;
-    const unsigned substeps = a->course.substeps.value_or(gait.substeps.value_or(static_cast<unsigned>(model->substeps)));
-    normal.substeps = substeps;
-    fine.substeps = 2 * substeps;
-    const double v = run_course({net}, normal).at(0).mean_cm_s, vh = run_course({net}, fine).at(0).mean_cm_s;
-    const double change = v != 0 ? vh / v - 1.0 : INFINITY;
-    const bool step_ok = std::abs(change) <= kMaxStepChange;
-    pass = pass && step_ok;
     if (a->json) {
       std::printf("{\"net\": %s, \"runs\": [%s], \"step\": {\"substeps\": %u, \"speed_cm_s\": %s, \"halved_substeps\": %u, "
                   "\"halved_speed_cm_s\": %s, \"change\": %s, \"ok\": %s}, \"pass\": %s}\n",
-                  json_string(a->net).c_str(), runs_json.c_str(), substeps, json_number(v).c_str(), 2 * substeps,
-                  json_number(vh).c_str(), json_number(change).c_str(), step_ok ? "true" : "false", pass ? "true" : "false");
+                  json_string(a->net).c_str(), runs_json.c_str(), v.substeps, json_number(v.speed_cm_s).c_str(), 2 * v.substeps,
+                  json_number(v.halved_speed_cm_s).c_str(), json_number(v.change).c_str(), v.step_ok ? "true" : "false",
+                  v.pass ? "true" : "false");
     } else {
-      std::printf("physics step halved (%u -> %u substeps): %.2f -> %.2f cm/s (%+.1f%%, limit 5%%) %s\n", substeps,
-                  2 * substeps, v, vh, 100 * change, step_ok ? "ok" : "FAIL");
-      std::printf("%s\n", pass ? "a gait: every check passed" : "NOT a gait: a check failed");
+      std::printf("physics step halved (%u -> %u substeps): %.2f -> %.2f cm/s (%+.1f%%, limit 5%%) %s\n", v.substeps,
+                  2 * v.substeps, v.speed_cm_s, v.halved_speed_cm_s, 100 * v.change, v.step_ok ? "ok" : "FAIL");
+      std::printf("%s\n", v.pass ? "a gait: every check passed" : "NOT a gait: a check failed");
     }
-    return pass ? kExitOk : kExitFailure;
+    return v.pass ? kExitOk : kExitFailure;
   });
   cmd->add_option("--net", a->net, "Controller network (JSON)")->required();
   cmd->add_option("--runs", a->course.runs, "Runs (seeds seed, seed+1, ...)")->check(CLI::Range(1u, 100u))->capture_default_str();

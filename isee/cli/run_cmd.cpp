@@ -87,7 +87,9 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
   {
     launch::Supervisor sup;
     evosun_args.insert(evosun_args.begin(), sibling_executable("evosun").string());
-    for (const auto& a : {"--bind", "tcp://127.0.0.1:*", "--log-level"}) evosun_args.emplace_back(a);
+    // A control endpoint we know, so the user can watch the run (isee status, isee dashboard).
+    const std::string control = "ipc://" + (sockets / "control").string();
+    for (const auto& a : {"--bind", "tcp://127.0.0.1:*", "--control", control.c_str(), "--log-level"}) evosun_args.emplace_back(a);
     evosun_args.push_back(log_level);
     for (auto& f : key_flags(keys, "evosun")) evosun_args.push_back(std::move(f));
     const auto server = sup.start({"evosun", evosun_args, true, false}, std::chrono::seconds(60)).endpoint;
@@ -103,9 +105,11 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
       for (auto& f : key_flags(keys, "hinton")) hinton.push_back(std::move(f));
       sup.start({"hinton-" + std::to_string(i), hinton, false, true});
     }
+    const std::string operator_keys =
+        keys.empty() ? "" : " --server-key " + keys + "/evosun.pub --curve-secret " + keys + "/operator.key";
     spdlog::info("farm up: evosun at {}, {} worker(s) with their simulators{}", server, workers,
-                 keys.empty() ? "" : ", CURVE with the keys in " + keys + " (isee status: --server-key " + keys +
-                                         "/evosun.pub --curve-secret " + keys + "/operator.key)");
+                 keys.empty() ? "" : ", CURVE with the keys in " + keys);
+    spdlog::info("watch it live: isee dashboard --server {}{} (then open http://127.0.0.1:8080)", control, operator_keys);
     bool stopping = false;
     for (;;) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -129,6 +133,15 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
   return code;
 }
 
+// The last log line of a run: how to look at what it evolved.
+int hint_after(int code, const std::string& run_dir) {
+  if (code == kExitOk)
+    spdlog::info("see what it evolved: isee report {0} --out {0}/report.html, then open {0}/report.html in a browser "
+                 "(or isee best {0} --out best.json && isee replay --net best.json)",
+                 run_dir);
+  return code;
+}
+
 }  // namespace
 
 void add_run_commands(Program& program) {
@@ -143,7 +156,7 @@ void add_run_commands(Program& program) {
     a->run.command_line = line.str();
     if (a->inline_eval) {
       auto session = evosun::start_session(a->run);
-      return run_inline(session);
+      return hint_after(run_inline(session), a->run.run_dir);
     }
     // Validate here too, so a bad file is reported once, before any process starts.
     const auto experiment = evosun::load_experiment(resolve_data_file(a->run.config));
@@ -153,7 +166,8 @@ void add_run_commands(Program& program) {
     if (a->run.seed) args.insert(args.end(), {"--seed", std::to_string(*a->run.seed)});
     if (a->run.generations) args.insert(args.end(), {"--generations", std::to_string(*a->run.generations)});
     const std::string run_id = std::filesystem::path(a->run.run_dir).filename().string();
-    return run_farm(args, experiment.robot, workers, a->capacity, run_id, program.log_level(), a->keys);
+    return hint_after(run_farm(args, experiment.robot, workers, a->capacity, run_id, program.log_level(), a->keys),
+                      a->run.run_dir);
   });
   cmd->add_option("config", a->run.config, "Experiment file (YAML), e.g. experiments/demo.yaml")->required();
   cmd->add_option("--run-dir", a->run.run_dir, "Directory for the run (holds run.db)")->required();
@@ -174,7 +188,7 @@ void add_run_commands(Program& program) {
                                   [dir, gens, inline_resume, keys, a, &program] {
     if (*inline_resume) {
       auto session = evosun::resume_session(*dir, *gens);
-      return run_inline(session);
+      return hint_after(run_inline(session), *dir);
     }
     // Validate and look, without writing: evosun --resume records the resume (and a new budget).
     const auto preview = evosun::preview_resume(*dir, *gens);
@@ -187,7 +201,7 @@ void add_run_commands(Program& program) {
     std::vector<std::string> args{"--resume", *dir};
     if (*gens) args.insert(args.end(), {"--generations", std::to_string(**gens)});
     const std::string run_id = std::filesystem::path(*dir).filename().string();
-    return run_farm(args, robot, workers, a->capacity, run_id, program.log_level(), *keys);
+    return hint_after(run_farm(args, robot, workers, a->capacity, run_id, program.log_level(), *keys), *dir);
   });
   res->add_option("dir", *dir, "Run directory")->required();
   res->add_option("--generations", *gens, "New generation budget (recorded in the run)")->check(CLI::PositiveNumber);

@@ -118,14 +118,25 @@ void create_joints(EpisodeState& s) {
   }
 }
 
+}  // namespace
+
+std::vector<StaticBox> barrier_boxes(const EnvironmentSpec& environment) {
+  std::vector<StaticBox> out;
+  if (environment.terrain != Terrain::Barriers) return out;
+  const BarrierSpec& b = environment.barriers;
+  constexpr double kBarrierWidth = 2.0;  // m, across the path
+  for (int i = 0; i < b.count; ++i)
+    out.push_back({{b.first_x_m + i * b.spacing_m + 0.5 * b.depth_m, 0, 0.5 * b.height_m}, {b.depth_m, kBarrierWidth, b.height_m}});
+  return out;
+}
+
+namespace {
+
 void create_environment(EpisodeState& s) {
   dCreatePlane(s.ode.environment_space(), 0, 0, 1, 0);
-  if (s.spec.environment.terrain != Terrain::Barriers) return;
-  const BarrierSpec& b = s.spec.environment.barriers;
-  constexpr double kBarrierWidth = 2.0;  // m, across the path
-  for (int i = 0; i < b.count; ++i) {
-    dGeomID box = dCreateBox(s.ode.environment_space(), b.depth_m, kBarrierWidth, b.height_m);
-    dGeomSetPosition(box, b.first_x_m + i * b.spacing_m + 0.5 * b.depth_m, 0, 0.5 * b.height_m);
+  for (const StaticBox& b : barrier_boxes(s.spec.environment)) {
+    dGeomID box = dCreateBox(s.ode.environment_space(), b.size[0], b.size[1], b.size[2]);
+    dGeomSetPosition(box, b.center[0], b.center[1], b.center[2]);
   }
 }
 

@@ -90,6 +90,17 @@ Episode& Episode::operator=(Episode&&) noexcept = default;
 
 const Observation& Episode::observation() const { return state_->obs; }
 const RobotModel& Episode::model() const { return *state_->model; }
+
+std::vector<BodyPose> Episode::body_poses() const {
+  std::vector<BodyPose> out(state_->bodies.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const dReal* p = dBodyGetPosition(state_->bodies[i]);
+    const dReal* q = dBodyGetQuaternion(state_->bodies[i]);  // w, x, y, z
+    out[i].pos = {p[0], p[1], p[2]};
+    out[i].quat = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  }
+  return out;
+}
 const EpisodeSpec& Episode::spec() const { return state_->spec; }
 
 const Observation& Episode::step(std::span<const double> motor_commands) {

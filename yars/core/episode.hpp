@@ -4,8 +4,11 @@
 // at a time) and give bit-identical results regardless of threads: one world per episode with its
 // own threading implementation, dWorldStep (QuickStep draws from ODE's process-global RNG), and
 // every random number from isee::Rng streams derived from EpisodeSpec::seed.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "yars/core/episode_spec.hpp"
 #include "yars/core/ode_thread.hpp"
@@ -15,6 +18,13 @@
 namespace yars {
 
 struct EpisodeState;
+
+// Where a rigid body is: its frame origin (= centre of mass, RobotModel::Body) in the world (m) and
+// its orientation. For the root body, pos is the x, y, z of the observation.
+struct BodyPose {
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond quat = Eigen::Quaterniond::Identity();
+};
 
 class Episode {
  public:
@@ -33,6 +43,10 @@ class Episode {
   // std::invalid_argument on a wrong count or a non-finite value (naming the channel) and
   // std::logic_error once the episode is done.
   const Observation& step(std::span<const double> motor_commands);
+
+  // Every body's pose now, in RobotModel::bodies order (for viewers; the observation carries what a
+  // controller may see).
+  std::vector<BodyPose> body_poses() const;
 
   const RobotModel& model() const;
   const EpisodeSpec& spec() const;

@@ -25,6 +25,16 @@ struct EnvironmentSpec {
   BarrierSpec barriers;
 };
 
+// A static box of the environment, world frame: centre and full extents (m).
+struct StaticBox {
+  double center[3] = {0, 0, 0};
+  double size[3] = {0, 0, 0};
+};
+
+// The barriers an environment places (none on flat ground): what the simulator collides with and
+// what a viewer draws.
+std::vector<StaticBox> barrier_boxes(const EnvironmentSpec& environment);
+
 // Per-episode, seeded (isee::Stream::Randomize); all 0 = off. Scales are uniform in [1-r, 1+r].
 struct Randomization {
   double body_mass = 0;         // each body's mass and inertia, independently

@@ -23,6 +23,9 @@ struct Geom {
   int body = -1;              // index into RobotModel::bodies
   std::string link;           // URDF link the geometry came from (a merged fixed link keeps its name)
   int contact_sensor = -1;    // index into RobotModel::contact_sensors, -1 = none
+  // Colour for viewers (r, g, b, a in [0, 1]): the URDF link's visual material, else a default.
+  // No effect on the physics.
+  Eigen::Vector4d rgba = Eigen::Vector4d(0.7, 0.7, 0.7, 1.0);
 };
 
 struct Body {

@@ -18,6 +18,16 @@ using Eigen::Isometry3d;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
+// The colour of the link's first visual material, else neutral grey (URDF colours are optional).
+Eigen::Vector4d link_color(const urdf::Link& link) {
+  for (const auto& v : link.visual_array)
+    if (v && v->material) {
+      const auto& c = v->material->color;
+      return {c.r, c.g, c.b, c.a};
+    }
+  return {0.7, 0.7, 0.7, 1.0};
+}
+
 // urdfdom reports parse errors through console_bridge; collect them for the exception message
 // instead of letting them go to stdout/stderr.
 class CaptureLog : public console_bridge::OutputHandler {
@@ -145,6 +155,7 @@ class Builder {
       const Isometry3d pose = world * to_eigen(c->origin);
       Geom g;
       g.link = link->name;
+      g.rgba = link_color(*link);
       g.pos = pose.translation();
       g.rot = pose.linear();
       switch (c->geometry->type) {
