@@ -10,25 +10,21 @@ namespace isee {
 Program::Program(std::string name, std::string description)
     : name_(std::move(name)), app_(std::move(description), name_) {
   app_.set_version_flag("--version", std::string(name_) + " " + kVersion);
-  app_.add_option("--log-level", log_level_,
-                  "Log verbosity on stderr: trace, debug, info, warn, error, critical, off")
+  app_.add_option("--log-level", log_level_, "Log verbosity on stderr: trace, debug, info, warn, error, critical, off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();
   // Lets --log-level follow a subcommand too: `hinton run-net ... --log-level debug`.
   app_.fallthrough();
 }
 
-CLI::App* Program::add_command(const std::string& name, const std::string& description,
-                               std::function<int()> action) {
+CLI::App* Program::add_command(const std::string& name, const std::string& description, std::function<int()> action) {
   CLI::App* sub = app_.add_subcommand(name, description);
   sub->fallthrough();
   sub->callback([this, action = std::move(action)] { action_ = action; });
   return sub;
 }
 
-void Program::set_default_action(std::function<int()> action) {
-  default_action_ = std::move(action);
-}
+void Program::set_default_action(std::function<int()> action) { default_action_ = std::move(action); }
 
 int Program::run(int argc, char** argv) {
   if (!default_action_) app_.require_subcommand(1);

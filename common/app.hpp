@@ -25,8 +25,7 @@ class Program {
 
   // Registers a subcommand; `action` runs after a successful parse when it was chosen and returns
   // the exit code.
-  CLI::App* add_command(const std::string& name, const std::string& description,
-                        std::function<int()> action);
+  CLI::App* add_command(const std::string& name, const std::string& description, std::function<int()> action);
 
   // Action when no subcommand is given (for daemons without subcommands); by default a subcommand
   // is required.

@@ -52,11 +52,12 @@ std::string handshake_failure(std::uint32_t code) {
   switch (code) {
     case ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH: return "not a CURVE client (plaintext)";
     case ZMQ_PROTOCOL_ERROR_ZMTP_CRYPTOGRAPHIC: return "CURVE handshake does not decrypt (wrong server key?)";
-    default: return "handshake failed (ZMQ protocol error 0x" + [&] {
-      char b[16];
-      std::snprintf(b, sizeof b, "%x", code);
-      return std::string(b);
-    }() + ")";
+    default:
+      return "handshake failed (ZMQ protocol error 0x" + [&] {
+        char b[16];
+        std::snprintf(b, sizeof b, "%x", code);
+        return std::string(b);
+      }() + ")";
   }
 }
 
@@ -82,7 +83,8 @@ struct CurveGuard::State {
   // the rest at debug level and counted in the next warning.
   void refuse(const std::string& peer, const std::string& reason, std::uint64_t GuardCounters::*counter) {
     bump(counter);
-    const std::string host = peer.substr(0, peer.rfind(':') == std::string::npos || peer[0] == '[' ? peer.size() : peer.rfind(':'));
+    const std::string host =
+        peer.substr(0, peer.rfind(':') == std::string::npos || peer[0] == '[' ? peer.size() : peer.rfind(':'));
     auto& r = recent[host + "\n" + reason];
     const auto now = std::chrono::steady_clock::now();
     if (r.last != std::chrono::steady_clock::time_point{} && now - r.last < std::chrono::seconds(10)) {
@@ -91,7 +93,8 @@ struct CurveGuard::State {
       return;
     }
     if (r.suppressed > 0)
-      spdlog::warn("{}: refused {}: {} ({} more from {} since the last warning)", domain, peer, reason, r.suppressed, host);
+      spdlog::warn("{}: refused {}: {} ({} more from {} since the last warning)", domain, peer, reason, r.suppressed,
+                   host);
     else
       spdlog::warn("{}: refused {}: {}", domain, peer, reason);
     r = {now, 0};
@@ -119,7 +122,8 @@ struct CurveGuard::State {
       const std::string who = address.empty() ? "a local peer" : address;
       const auto mechanism = f[5].to_string_view();
       if (mechanism != "CURVE" || f.size() != 7 || f[6].size() != 32) {
-        refuse(who, "mechanism " + std::string(mechanism) + ", this endpoint needs CURVE", &GuardCounters::refused_keys);
+        refuse(who, "mechanism " + std::string(mechanism) + ", this endpoint needs CURVE",
+               &GuardCounters::refused_keys);
       } else {
         char z85[kKeyChars + 1] = {0};
         zmq_z85_encode(z85, static_cast<const std::uint8_t*>(f[6].data()), 32);
@@ -195,12 +199,12 @@ struct CurveGuard::State {
     // guard may take over in the same context.
     try {
       zap.unbind(kZapEndpoint);
-    } catch (const zmq::error_t&) {
-    }
+    } catch (const zmq::error_t&) {}
   }
 };
 
-CurveGuard::CurveGuard(zmq::context_t& context, zmq::socket_t& server, const ServerSecurity& security, std::string domain)
+CurveGuard::CurveGuard(zmq::context_t& context, zmq::socket_t& server, const ServerSecurity& security,
+                       std::string domain)
     : state_(std::make_unique<State>(context)) {
   if (!security.enabled()) throw std::logic_error("CurveGuard needs a key pair");
   State& s = *state_;

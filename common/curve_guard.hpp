@@ -22,9 +22,9 @@
 namespace isee::curve {
 
 struct GuardCounters {
-  std::uint64_t accepted = 0;           // handshakes completed (ZAP said 200)
-  std::uint64_t refused_keys = 0;       // ZAP said 400: key not in the allowlist
-  std::uint64_t refused_handshakes = 0; // plaintext peers, wrong server key, broken handshakes
+  std::uint64_t accepted = 0;            // handshakes completed (ZAP said 200)
+  std::uint64_t refused_keys = 0;        // ZAP said 400: key not in the allowlist
+  std::uint64_t refused_handshakes = 0;  // plaintext peers, wrong server key, broken handshakes
 };
 
 class CurveGuard {

@@ -63,8 +63,8 @@ std::string only_key(const fs::path& file, const std::string& role) {
   const auto lines = meaningful_lines(file, role);
   if (lines.empty()) throw InputError(role + " '" + file.string() + "' holds no key");
   if (lines.size() > 1)
-    throw InputError(role + " '" + file.string() + "' holds more than one line (line " + std::to_string(lines[1].number) +
-                     "); a key file holds exactly one key");
+    throw InputError(role + " '" + file.string() + "' holds more than one line (line " +
+                     std::to_string(lines[1].number) + "); a key file holds exactly one key");
   return checked_key(lines[0].text, file, lines[0].number);
 }
 
@@ -100,18 +100,22 @@ void write_key_pair(const fs::path& dir, const std::string& name, const KeyPair&
       if (fs::exists(p)) throw InputError("'" + p.string() + "' exists; give --force to replace it");
   write_file(key, "# CURVE secret key '" + name + "' (isee keygen). Keep it private.\n" + keys.secret_key + "\n",
              fs::perms::owner_read | fs::perms::owner_write);
-  write_file(pub, "# CURVE public key '" + name + "' (isee keygen): give it to peers and allowlists.\n" + keys.public_key + "\n",
-             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
+  write_file(
+      pub,
+      "# CURVE public key '" + name + "' (isee keygen): give it to peers and allowlists.\n" + keys.public_key + "\n",
+      fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
 }
 
 KeyPair load_secret_key(const fs::path& file) {
-  struct stat st{};
+  struct stat st {};
   if (::stat(file.c_str(), &st) != 0)
     throw InputError("cannot read secret key file '" + file.string() + "': " + std::strerror(errno));
   if (st.st_mode & (S_IROTH | S_IWOTH))
-    throw InputError("secret key file '" + file.string() + "' is accessible by other users (mode " +
-                     [&] { std::ostringstream o; o << std::oct << (st.st_mode & 0777); return o.str(); }() +
-                     "); chmod 600 it");
+    throw InputError("secret key file '" + file.string() + "' is accessible by other users (mode " + [&] {
+      std::ostringstream o;
+      o << std::oct << (st.st_mode & 0777);
+      return o.str();
+    }() + "); chmod 600 it");
   if (st.st_mode & S_IRGRP) spdlog::warn("secret key file '{}' is readable by its group", file.string());
   KeyPair k;
   k.secret_key = only_key(file, "secret key file");
@@ -135,7 +139,8 @@ std::map<std::string, std::string> load_allowlist(const fs::path& file_or_dir) {
     for (const auto& f : files) allowed.emplace(load_public_key(f), f.stem().string());
   } else {
     if (file_or_dir.extension() == ".key")
-      throw InputError("allowlist '" + file_or_dir.string() + "' is a secret key file; an allowlist holds public keys (.pub)");
+      throw InputError("allowlist '" + file_or_dir.string() +
+                       "' is a secret key file; an allowlist holds public keys (.pub)");
     for (const auto& l : meaningful_lines(file_or_dir, "allowlist")) {
       const auto space = l.text.find_first_of(" \t");
       const std::string key = checked_key(l.text.substr(0, space), file_or_dir, l.number);
@@ -146,15 +151,15 @@ std::map<std::string, std::string> load_allowlist(const fs::path& file_or_dir) {
   }
   if (allowed.empty())
     throw InputError("allowlist '" + file_or_dir.string() + "' holds no public keys" +
-                     (fs::is_directory(file_or_dir, ec) ? " (no *.pub files)" : "") + ": every client would be refused");
+                     (fs::is_directory(file_or_dir, ec) ? " (no *.pub files)" : "") +
+                     ": every client would be refused");
   return allowed;
 }
 
 ServerSecurity load_server_security(const std::string& secret_file, const std::string& allowlist,
                                     const std::string& secret_flag, const std::string& allow_flag) {
   if (secret_file.empty() && allowlist.empty()) return {};
-  if (allowlist.empty())
-    throw InputError(secret_flag + " needs " + allow_flag + " (the client keys to admit)");
+  if (allowlist.empty()) throw InputError(secret_flag + " needs " + allow_flag + " (the client keys to admit)");
   if (secret_file.empty()) throw InputError(allow_flag + " needs " + secret_flag + " (this server's key pair)");
   return {load_secret_key(secret_file), load_allowlist(allowlist)};
 }
@@ -163,7 +168,8 @@ ClientSecurity load_client_security(const std::string& server_key_file, const st
                                     const std::string& server_key_flag, const std::string& secret_flag) {
   if (server_key_file.empty()) return {};
   if (secret_file.empty())
-    throw InputError(server_key_flag + " needs " + secret_flag + " (this client's key pair, in the server's allowlist)");
+    throw InputError(server_key_flag + " needs " + secret_flag +
+                     " (this client's key pair, in the server's allowlist)");
   return {load_public_key(server_key_file), load_secret_key(secret_file)};
 }
 

@@ -30,8 +30,6 @@ std::filesystem::path executable_dir() {
   return exe.parent_path();
 }
 
-std::filesystem::path sibling_executable(std::string_view name) {
-  return executable_dir() / std::string(name);
-}
+std::filesystem::path sibling_executable(std::string_view name) { return executable_dir() / std::string(name); }
 
 }  // namespace isee

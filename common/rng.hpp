@@ -27,11 +27,11 @@ constexpr std::uint64_t derive_seed(std::uint64_t seed, std::initializer_list<st
 
 // Stream tags, so streams of different purposes never coincide.
 enum class Stream : std::uint64_t {
-  Variation = 1,   // ENS3 mutation of an offspring
-  Selection = 2,   // ENS3 Poisson draws
-  TrialSeed = 3,   // per-generation / per-individual evaluation seeds
-  SensorNoise = 4, // yars sensor noise
-  Randomize = 5,   // yars per-episode body/motor/ground randomisation and start pose
+  Variation = 1,    // ENS3 mutation of an offspring
+  Selection = 2,    // ENS3 Poisson draws
+  TrialSeed = 3,    // per-generation / per-individual evaluation seeds
+  SensorNoise = 4,  // yars sensor noise
+  Randomize = 5,    // yars per-episode body/motor/ground randomisation and start pose
 };
 
 // xoshiro256** 1.0 (Blackman, Vigna 2018), seeded through SplitMix64.

@@ -65,9 +65,9 @@ class CaseContext {
 };
 
 struct Case {
-  std::string name;         // e.g. "hello.wrong_major"
+  std::string name;  // e.g. "hello.wrong_major"
   Level level;
-  std::string description;  // one line: what is sent and expected
+  std::string description;                       // one line: what is sent and expected
   std::function<std::string(CaseContext&)> run;  // returns what was verified
 };
 

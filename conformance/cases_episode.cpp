@@ -32,8 +32,10 @@ std::string reset(CaseContext& ctx) {
   auto r = reset_request(id, 11);
   auto obs = c->observation(r);
   check_observation(obs, id, 0, ctx.welcome().robot(), "reset");
-  require(!obs.done() && obs.status() == pb::RUNNING, "the step-0 observation has done = {}, status {}, expected "
-          "RUNNING", obs.done(), pb::EpisodeStatus_Name(obs.status()));
+  require(!obs.done() && obs.status() == pb::RUNNING,
+          "the step-0 observation has done = {}, status {}, expected "
+          "RUNNING",
+          obs.done(), pb::EpisodeStatus_Name(obs.status()));
   run_steps(*c, ctx, id, 0, 3);
   auto again = reset_request(id, 12);
   obs = c->observation(again);
@@ -81,7 +83,8 @@ std::string batch(CaseContext& ctx) {
     results = c->results(tick);
     for (unsigned j = 0; j < n; ++j) {
       const auto id = ids[n - 1 - j];
-      require(results[j].has_observation(), "batched Step #{} (episode {}) answered with {}", j, id, describe(results[j]));
+      require(results[j].has_observation(), "batched Step #{} (episode {}) answered with {}", j, id,
+              describe(results[j]));
       check_observation(results[j].observation(), id, k + 1, ctx.welcome().robot(),
                         fmt::format("result #{} of batched tick {}", j, k));
     }
@@ -93,7 +96,8 @@ std::string batch(CaseContext& ctx) {
     add_step(two, ids[0], 6, motor_pattern(ctx.motor_count(), 6));
     results = c->results(two);
     for (int j = 0; j < 2; ++j) {
-      require(results[j].has_observation(), "Step #{} of two for one episode answered with {}", j, describe(results[j]));
+      require(results[j].has_observation(), "Step #{} of two for one episode answered with {}", j,
+              describe(results[j]));
       check_observation(results[j].observation(), ids[0], 6 + j, ctx.welcome().robot(),
                         fmt::format("Step #{} of two for one episode in one request", j));
     }
@@ -127,8 +131,8 @@ std::string retransmission(CaseContext& ctx) {
   const auto second = run_steps(*c, ctx, id, 0, 2);  // counter is now 2
   for (int attempt = 0; attempt < 2; ++attempt) {
     // The same Step again, then with other motors: both answered with observation 2, nothing stepped.
-    auto again = step_request(id, 1, attempt == 0 ? motor_pattern(ctx.motor_count(), 1)
-                                                  : std::vector<double>(ctx.motor_count(), 0.9));
+    auto again = step_request(
+        id, 1, attempt == 0 ? motor_pattern(ctx.motor_count(), 1) : std::vector<double>(ctx.motor_count(), 0.9));
     const auto repeat = c->observation(again);
     require(repeat.step() == 2, "a retransmitted Step 1 (counter 2) answered step {}, expected 2 again", repeat.step());
     require(same_observation(repeat, second), "the retransmitted answer differs from the first: {}",
@@ -194,9 +198,10 @@ std::string close(CaseContext& ctx) {
 
 std::vector<Case> episode_cases() {
   return {
-      {"reset", Level::Required, "Reset -> step-0 observation (t = 0, described sizes, RUNNING); a second Reset restarts",
-       reset},
-      {"step", Level::Required, "10 Steps -> step +1 each, t = step * period; motors outside [-1, 1] are clamped", step},
+      {"reset", Level::Required,
+       "Reset -> step-0 observation (t = 0, described sizes, RUNNING); a second Reset restarts", reset},
+      {"step", Level::Required, "10 Steps -> step +1 each, t = step * period; motors outside [-1, 1] are clamped",
+       step},
       {"step.batch", Level::Required,
        "up to 8 episodes reset and stepped in single requests, answered in request order; mixed kinds", batch},
       {"step.retransmission", Level::Required, "Step n-1 is answered again, bit for bit, without stepping",

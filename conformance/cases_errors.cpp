@@ -40,8 +40,10 @@ void expect_unchanged(Connection& c, CaseContext& ctx, std::uint64_t id, std::ui
 void expect_closed(Connection& c, CaseContext& ctx, std::uint64_t id, const std::string& after) {
   auto r = step_request(id, 0, std::vector<double>(ctx.motor_count(), 0.0));
   const auto err = c.command_error(r);
-  require(err.code() == pb::UNKNOWN_EPISODE, "after {} a Step on the id got {}, expected UNKNOWN_EPISODE (a refused "
-          "Reset leaves the id closed)", after, code_name(err.code()));
+  require(err.code() == pb::UNKNOWN_EPISODE,
+          "after {} a Step on the id got {}, expected UNKNOWN_EPISODE (a refused "
+          "Reset leaves the id closed)",
+          after, code_name(err.code()));
 }
 
 std::uint64_t open_episode(Connection& c, CaseContext& ctx) {
@@ -71,8 +73,8 @@ std::string frame_layout(CaseContext& ctx) {
     const auto reply = c->exchange_frames(frames);
     require(reply.has_error() && reply.error().code() == pb::MALFORMED,
             "a message of {} payload frames (each a valid Request) got {}, expected a MALFORMED Reply.error",
-            frames.size(), reply.has_error() ? code_name(reply.error().code()) : fmt::format("{} result(s)",
-                                                                                          reply.results_size()));
+            frames.size(),
+            reply.has_error() ? code_name(reply.error().code()) : fmt::format("{} result(s)", reply.results_size()));
   }
   expect_closed(*c, ctx, r.commands(0).reset().episode_id(), "the refused multi-frame Reset");
   return "messages of 3 and 2 payload frames (each a valid Reset) are refused with MALFORMED, nothing executed";
@@ -180,8 +182,8 @@ std::string bad_parameter(CaseContext& ctx) {
     bad.apply(add_reset(r, id, 64));
     const auto err = c->command_error(r);
     expect_error(err, pb::BAD_PARAMETER, id, fmt::format("a Reset with an out-of-range {}", bad.field));
-    require(err.text().find(bad.field) != std::string::npos, "the BAD_PARAMETER text '{}' does not name {}",
-            err.text(), bad.field);
+    require(err.text().find(bad.field) != std::string::npos, "the BAD_PARAMETER text '{}' does not name {}", err.text(),
+            bad.field);
     expect_closed(*c, ctx, id, fmt::format("the Reset with a bad {}", bad.field));
   }
   const auto open = open_episode(*c, ctx);  // a refused restart closes an open id too
@@ -198,7 +200,8 @@ std::string too_many_episodes(CaseContext& ctx) {
   const unsigned limit = ctx.welcome().max_episodes();
   const unsigned per_request = ctx.welcome().max_commands();
   if (limit > kMaxEpisodesToExceed)
-    throw CaseSkipped(fmt::format("max_episodes {} is above {}, too many to open cheaply", limit, kMaxEpisodesToExceed));
+    throw CaseSkipped(
+        fmt::format("max_episodes {} is above {}, too many to open cheaply", limit, kMaxEpisodesToExceed));
   std::vector<std::uint64_t> ids;
   while (ids.size() < limit) {
     pb::Request r;
@@ -211,7 +214,8 @@ std::string too_many_episodes(CaseContext& ctx) {
   }
   const auto extra = ctx.fresh_episode_id();
   auto over = reset_request(extra, 67);
-  expect_error(c->command_error(over), pb::TOO_MANY_EPISODES, extra, fmt::format("Reset #{} (limit {})", limit + 1, limit));
+  expect_error(c->command_error(over), pb::TOO_MANY_EPISODES, extra,
+               fmt::format("Reset #{} (limit {})", limit + 1, limit));
   auto restart = reset_request(ids.front(), 68);  // an open id restarts, it does not count twice
   c->observation(restart);
   auto cl = close_request(ids.front());
@@ -230,7 +234,8 @@ std::string too_many_commands(CaseContext& ctx) {
   auto c = ctx.greeted();
   const unsigned limit = ctx.welcome().max_commands();
   if (limit > kMaxCommandsToExceed)
-    throw CaseSkipped(fmt::format("max_commands {} is above {}, too many to send cheaply", limit, kMaxCommandsToExceed));
+    throw CaseSkipped(
+        fmt::format("max_commands {} is above {}, too many to send cheaply", limit, kMaxCommandsToExceed));
   pb::Request r;
   const auto base = ctx.fresh_episode_id();
   for (unsigned j = 0; j <= limit; ++j) add_close(r, base);  // Close of an unknown id: cheap to answer

@@ -102,8 +102,10 @@ std::string concurrency(CaseContext& ctx) {
     auto cl = close_request(id);
     c->observation(cl);
   }
-  return fmt::format("an episode stepped beside another (in the same requests, restarted midway) equals it alone "
-                     "over {} ticks", kTicks);
+  return fmt::format(
+      "an episode stepped beside another (in the same requests, restarted midway) equals it alone "
+      "over {} ticks",
+      kTicks);
 }
 
 std::string ownership(CaseContext& ctx) {
@@ -117,12 +119,16 @@ std::string ownership(CaseContext& ctx) {
   owner->observation(s0);
   auto s1 = step_request(id, 1, zeros);
   auto err = other->command_error(s1);
-  require(err.code() == pb::UNKNOWN_EPISODE, "another connection's Step on the episode got {}, expected "
-          "UNKNOWN_EPISODE", code_name(err.code()));
+  require(err.code() == pb::UNKNOWN_EPISODE,
+          "another connection's Step on the episode got {}, expected "
+          "UNKNOWN_EPISODE",
+          code_name(err.code()));
   auto cl = close_request(id);
   err = other->command_error(cl);
-  require(err.code() == pb::UNKNOWN_EPISODE, "another connection's Close of the episode got {}, expected "
-          "UNKNOWN_EPISODE", code_name(err.code()));
+  require(err.code() == pb::UNKNOWN_EPISODE,
+          "another connection's Close of the episode got {}, expected "
+          "UNKNOWN_EPISODE",
+          code_name(err.code()));
   auto r2 = reset_request(id, 92);
   check_observation(other->observation(r2), id, 0, ctx.welcome().robot(), "the same id reset on another connection");
   check_observation(owner->observation(s1), id, 2, ctx.welcome().robot(),

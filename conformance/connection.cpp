@@ -15,8 +15,7 @@ std::string describe(const pb::Result& result) {
   if (result.has_observation())
     return fmt::format("an observation (episode {}, step {}, status {})", result.observation().episode_id(),
                        result.observation().step(), pb::EpisodeStatus_Name(result.observation().status()));
-  if (result.has_error())
-    return fmt::format("error {} '{}'", code_name(result.error().code()), result.error().text());
+  if (result.has_error()) return fmt::format("error {} '{}'", code_name(result.error().code()), result.error().text());
   return "an empty Result";
 }
 
@@ -36,7 +35,8 @@ std::string Connection::receive_frame() {
   zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
   const auto deadline = std::chrono::steady_clock::now() + timeout_;
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) throw CaseFailure(fmt::format("no reply within {} ms", timeout_.count()));
     int ready = 0;
     try {
@@ -75,8 +75,8 @@ pb::Reply Connection::exchange(pb::Request& request) {
   const std::uint64_t id = send(request);
   pb::Reply reply = receive();
   if (reply.request_id() != id)
-    throw CaseFailure(fmt::format("reply carries request_id {}, the request had {} (it must be echoed)",
-                                  reply.request_id(), id));
+    throw CaseFailure(
+        fmt::format("reply carries request_id {}, the request had {} (it must be echoed)", reply.request_id(), id));
   return reply;
 }
 
@@ -133,8 +133,8 @@ pb::Reply Connection::hello(const std::string& protocol, unsigned major, unsigne
 pb::Welcome Connection::greet() {
   const pb::Reply reply = hello("isee.sim", 1, 0);
   if (reply.has_error())
-    throw CaseFailure(fmt::format("Hello isee.sim 1.0 refused: {} '{}'", code_name(reply.error().code()),
-                                  reply.error().text()));
+    throw CaseFailure(
+        fmt::format("Hello isee.sim 1.0 refused: {} '{}'", code_name(reply.error().code()), reply.error().text()));
   if (!reply.has_welcome()) throw CaseFailure("Hello isee.sim 1.0 answered without a Welcome");
   return reply.welcome();
 }

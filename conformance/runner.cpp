@@ -79,8 +79,8 @@ std::vector<CaseResult> run_cases(const std::vector<Case>& cases, const RunOptio
     if (!still_serving(options, zmq, why)) {
       auto& r = results.back();
       r.outcome = Outcome::Fail;
-      r.reason = fmt::format("{}{}the simulator no longer answers a Hello: {}", r.reason, r.reason.empty() ? "" : "; ",
-                             why);
+      r.reason =
+          fmt::format("{}{}the simulator no longer answers a Hello: {}", r.reason, r.reason.empty() ? "" : "; ", why);
       gone_after = c.name;
     }
     spdlog::debug("{} {} ({:.3f} s)", outcome_name(results.back().outcome), c.name, results.back().seconds);
@@ -105,15 +105,17 @@ std::string format_json(const std::string& endpoint, const std::vector<CaseResul
   const auto required_failed = std::count_if(results.begin(), results.end(), [](const CaseResult& r) {
     return r.outcome == Outcome::Fail && r.level == Level::Required;
   });
-  std::string out = fmt::format("{{\"endpoint\": {}, \"passed\": {}, \"failed\": {}, \"skipped\": {}, "
-                                "\"required_failed\": {}, \"cases\": [",
-                                isee::json_string(endpoint), count(results, Outcome::Pass),
-                                count(results, Outcome::Fail), count(results, Outcome::Skip), required_failed);
+  std::string out = fmt::format(
+      "{{\"endpoint\": {}, \"passed\": {}, \"failed\": {}, \"skipped\": {}, "
+      "\"required_failed\": {}, \"cases\": [",
+      isee::json_string(endpoint), count(results, Outcome::Pass), count(results, Outcome::Fail),
+      count(results, Outcome::Skip), required_failed);
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
-    out += fmt::format("{}\n  {{\"name\": {}, \"level\": \"{}\", \"outcome\": \"{}\", \"reason\": {}, \"seconds\": {}}}",
-                       i == 0 ? "" : ",", isee::json_string(r.name), level_name(r.level), outcome_name(r.outcome),
-                       isee::json_string(r.reason), isee::json_number(r.seconds));
+    out +=
+        fmt::format("{}\n  {{\"name\": {}, \"level\": \"{}\", \"outcome\": \"{}\", \"reason\": {}, \"seconds\": {}}}",
+                    i == 0 ? "" : ",", isee::json_string(r.name), level_name(r.level), outcome_name(r.outcome),
+                    isee::json_string(r.reason), isee::json_number(r.seconds));
   }
   return out + "\n]}\n";
 }

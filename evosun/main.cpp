@@ -43,19 +43,26 @@ int main(int argc, char** argv) {
   app.add_option("--bind", farm.bind, "Endpoint for workers: tcp://HOST:PORT, tcp://HOST:*, ipc://PATH")
       ->capture_default_str();
   app.add_option("--control", control, "Operator endpoint for isee status / isee ctl")->capture_default_str();
-  app.add_option("--heartbeat-ms", heartbeat_ms, "Heartbeat interval")->check(CLI::Range(10u, 60000u))->capture_default_str();
+  app.add_option("--heartbeat-ms", heartbeat_ms, "Heartbeat interval")
+      ->check(CLI::Range(10u, 60000u))
+      ->capture_default_str();
   app.add_option("--liveness", farm.liveness, "Missed heartbeats before a worker is dead")
       ->check(CLI::Range(2u, 100u))
       ->capture_default_str();
-  app.add_option("--lease-s", lease_s, "Seconds before a leased task is reissued")->check(CLI::Range(1.0, 1e6))->capture_default_str();
+  app.add_option("--lease-s", lease_s, "Seconds before a leased task is reissued")
+      ->check(CLI::Range(1.0, 1e6))
+      ->capture_default_str();
   app.add_option("--max-message-bytes", farm.max_message_bytes,
                  "Largest message a worker may send; a larger one makes ZeroMQ drop that worker")
       ->check(CLI::Range(std::int64_t{256}, std::int64_t{1} << 30))
       ->capture_default_str();
-  app.add_option("--curve-secret", curve_secret, "CURVE secret key file of this server (isee keygen): encrypts the farm endpoint");
-  app.add_option("--curve-allow", curve_allow, "Worker public keys admitted: a file (one key per line) or a directory of .pub files");
-  app.add_option("--control-allow", control_allow,
-                 "Operator public keys admitted to the control endpoint (needs --curve-secret; else it stays plaintext)");
+  app.add_option("--curve-secret", curve_secret,
+                 "CURVE secret key file of this server (isee keygen): encrypts the farm endpoint");
+  app.add_option("--curve-allow", curve_allow,
+                 "Worker public keys admitted: a file (one key per line) or a directory of .pub files");
+  app.add_option(
+      "--control-allow", control_allow,
+      "Operator public keys admitted to the control endpoint (needs --curve-secret; else it stays plaintext)");
   program.set_default_action([&] {
     if (resume.empty() && (args.config.empty() || args.run_dir.empty()))
       throw isee::InputError("give --config FILE --run-dir DIR for a new run, or --resume DIR");
@@ -64,9 +71,8 @@ int main(int argc, char** argv) {
     farm.security = isee::curve::load_server_security(curve_secret, curve_allow);
     isee::curve::check_message_limit(farm.max_message_bytes, farm.security.enabled(), "--max-message-bytes");
     if (!control_allow.empty() && curve_secret.empty()) throw isee::InputError("--control-allow needs --curve-secret");
-    const auto control_security =
-        isee::curve::load_server_security(control_allow.empty() ? "" : curve_secret, control_allow, "--curve-secret",
-                                          "--control-allow");
+    const auto control_security = isee::curve::load_server_security(control_allow.empty() ? "" : curve_secret,
+                                                                    control_allow, "--curve-secret", "--control-allow");
     auto session = resume.empty() ? evosun::start_session(args) : evosun::resume_session(resume, args.generations);
     farm.heartbeat = std::chrono::milliseconds(heartbeat_ms);
     farm.lease = std::chrono::milliseconds(static_cast<long long>(lease_s * 1000));

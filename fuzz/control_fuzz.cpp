@@ -28,8 +28,9 @@ struct Daemon {
   static evosun::Session start(const fs::path& dir) {
     fs::remove_all(dir);
     fs::create_directories(dir);
-    std::ofstream(dir / "exp.yaml") << "robot: point\nseed: 4\nevaluation: {steps: 30, trials: 1}\n"
-                                       "populations:\n  - name: point\n    empty: {inputs: [x.sense], outputs: [v.cmd]}\n";
+    std::ofstream(dir / "exp.yaml")
+        << "robot: point\nseed: 4\nevaluation: {steps: 30, trials: 1}\n"
+           "populations:\n  - name: point\n    empty: {inputs: [x.sense], outputs: [v.cmd]}\n";
     evosun::NewRunArgs args;
     args.config = (dir / "exp.yaml").string();
     args.run_dir = (dir / "run").string();
@@ -42,7 +43,8 @@ struct Daemon {
   }
 
   Daemon()
-      : session(start(dir)), farm(farm_options(), farmtest::point_spec(), false, 1),
+      : session(start(dir)),
+        farm(farm_options(), farmtest::point_spec(), false, 1),
         control("inproc://fuzz-control", session, farm, interrupts) {}
   ~Daemon() { fs::remove_all(dir); }
 };
@@ -64,8 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(!reply.text().empty(), "every reply explains itself");
   fpb::ControlRequest req;
   const bool valid = req.ParseFromArray(data, static_cast<int>(size)) && req.protocol() == evosun::kControlProtocol &&
-                     req.major() == 1 && fpb::ControlRequest::Command_IsValid(req.command()) &&
-                     req.command() != 0;
+                     req.major() == 1 && fpb::ControlRequest::Command_IsValid(req.command()) && req.command() != 0;
   FUZZ_CHECK(reply.ok() == valid, "ok exactly for a valid request");
   if (valid && req.command() == fpb::ControlRequest::STATUS)
     FUZZ_CHECK(reply.status_json().starts_with("{\"run_id\": "), "STATUS carries the status JSON");

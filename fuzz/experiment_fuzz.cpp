@@ -13,7 +13,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const auto e = evosun::parse_experiment(text, "fuzz.yaml", "/nonexistent", false);
     FUZZ_CHECK(!e.robot.empty(), "an accepted experiment names its robot");
-  } catch (const isee::InputError&) {
-  }
+  } catch (const isee::InputError&) {}
   return 0;
 }

@@ -58,8 +58,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string routing = "r" + std::to_string(head & 3);
     const std::string payload = f.empty() ? std::string() : f.substr(1);
     std::vector<std::string> message;
-    if (head & 0x80) message = {payload.substr(0, payload.size() / 2), payload.substr(payload.size() / 2)};
-    else if (!(head & 0x40)) message = {payload};
+    if (head & 0x80)
+      message = {payload.substr(0, payload.size() / 2), payload.substr(payload.size() / 2)};
+    else if (!(head & 0x40))
+      message = {payload};
     std::vector<std::pair<std::string, std::string>> replies;
     try {
       replies = farm.handle_offline(routing, message);
@@ -79,7 +81,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       FUZZ_CHECK(has_error(replies, routing, fpb::MALFORMED), "a bad message gets MALFORMED");
     FUZZ_CHECK(farm.done_offline() <= tasks.size(), "no task finishes twice");
     FUZZ_CHECK(farm.counters().results == farm.done_offline(), "every accepted result finishes one task");
-    for (const auto& w : farm.workers()) FUZZ_CHECK(w.leased <= tasks.size(), "a worker holds only tasks of the generation");
+    for (const auto& w : farm.workers())
+      FUZZ_CHECK(w.leased <= tasks.size(), "a worker holds only tasks of the generation");
   }
   return 0;
 }

@@ -65,7 +65,7 @@ inline std::string detail(const char* why, const std::string& more = {}) {
 }  // namespace isee::fuzz
 
 // FUZZ_CHECK(condition, "why it must hold" [, std::string detail])
-#define FUZZ_CHECK(cond, ...)                                                                  \
-  do {                                                                                         \
+#define FUZZ_CHECK(cond, ...)                                                                      \
+  do {                                                                                             \
     if (!(cond)) ::isee::fuzz::fail(#cond, __FILE__, __LINE__, ::isee::fuzz::detail(__VA_ARGS__)); \
   } while (0)

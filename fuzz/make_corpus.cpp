@@ -86,12 +86,15 @@ void sim_corpus() {
   put(t, "hello-major-2", join_frames({ser(sim_hello(2))}));
   put(t, "hello-other-protocol", join_frames({ser(sim_hello(1, "isee.farm"))}));
   put(t, "steps-before-hello", join_frames({ser(sim_reset(1, 5))}));
-  put(t, "episode", join_frames({ser(sim_hello()), ser(sim_reset(1, 3)), ser(sim_step(1, 1, 0.1)), ser(sim_step(1, 2, -0.2)),
-                                 ser(sim_step(1, 3, 0.0)), ser(sim_step(1, 4, 0.0))}));
-  put(t, "step-retransmitted", join_frames({ser(sim_hello()), ser(sim_reset(4, 0)), ser(sim_step(4, 1, 0.1)), ser(sim_step(4, 1, 0.1))}));
+  put(t, "episode",
+      join_frames({ser(sim_hello()), ser(sim_reset(1, 3)), ser(sim_step(1, 1, 0.1)), ser(sim_step(1, 2, -0.2)),
+                   ser(sim_step(1, 3, 0.0)), ser(sim_step(1, 4, 0.0))}));
+  put(t, "step-retransmitted",
+      join_frames({ser(sim_hello()), ser(sim_reset(4, 0)), ser(sim_step(4, 1, 0.1)), ser(sim_step(4, 1, 0.1))}));
   put(t, "step-bad-motor-count", join_frames({ser(sim_hello()), ser(sim_reset(1, 0)), ser(sim_step(1, 1, 0.1, 3))}));
-  put(t, "step-non-finite", join_frames({ser(sim_hello()), ser(sim_reset(1, 0)),
-                                         ser(sim_step(1, 1, std::numeric_limits<double>::quiet_NaN()))}));
+  put(t, "step-non-finite",
+      join_frames(
+          {ser(sim_hello()), ser(sim_reset(1, 0)), ser(sim_step(1, 1, std::numeric_limits<double>::quiet_NaN()))}));
   put(t, "step-unknown-episode", join_frames({ser(sim_hello()), ser(sim_step(9, 1, 0.0))}));
   spb::Request close;
   close.add_commands()->mutable_close()->set_episode_id(1);
@@ -156,24 +159,31 @@ void farm_server_corpus() {
   put(t, "empty", "");
   put(t, "hello", join_frames({on(0, ser(farm_hello("w0")))}));
   put(t, "hello-major-2", join_frames({on(0, ser(farm_hello("w0", 4, "point", 2))), on(0, ser(farm_hello("w0")))}));
-  put(t, "hello-bad-fields", join_frames({on(0, ser(farm_hello("", 4))), on(1, ser(farm_hello("w1", 0))),
-                                          on(2, ser(farm_hello("w2", 4, "aibo")))}));
+  put(t, "hello-bad-fields",
+      join_frames(
+          {on(0, ser(farm_hello("", 4))), on(1, ser(farm_hello("w1", 0))), on(2, ser(farm_hello("w2", 4, "aibo")))}));
   put(t, "before-hello", join_frames({on(0, ser(hb)), on(1, ser(result(tasks[0].id, 1.0)))}));
   std::vector<std::string> all{on(0, ser(farm_hello("w0", 3))), on(1, ser(farm_hello("w1", 3)))};
-  for (std::size_t i = 0; i < tasks.size(); ++i) all.push_back(on(static_cast<int>(i % 2), ser(result(tasks[i].id, 0.5 * i))));
+  for (std::size_t i = 0; i < tasks.size(); ++i)
+    all.push_back(on(static_cast<int>(i % 2), ser(result(tasks[i].id, 0.5 * i))));
   all.push_back(on(0, ser(hb)));
   put(t, "generation", join_frames(all));
-  put(t, "duplicate-and-stale", join_frames({on(0, ser(farm_hello("w0"))), on(0, ser(result(tasks[0].id, 1.0))),
-                                             on(0, ser(result(tasks[0].id, 2.0))), on(0, ser(result(999999, 1.0)))}));
-  put(t, "error-results", join_frames({on(0, ser(farm_hello("w0"))), on(0, ser(result(tasks[1].id, 0, hinton::EvalStatus::Error))),
-                                       on(0, ser(result(tasks[1].id, 0, hinton::EvalStatus::Aborted))),
-                                       on(0, ser(result(tasks[1].id, 0, hinton::EvalStatus::Fell)))}));
-  put(t, "non-finite-fitness", join_frames({on(0, ser(farm_hello("w0"))),
-                                            on(0, ser(result(tasks[2].id, std::numeric_limits<double>::infinity())))}));
-  put(t, "reconnect-and-goodbye", join_frames({on(0, ser(farm_hello("w0"))), on(1, ser(farm_hello("w0"))), on(1, ser(bye)),
-                                               on(2, ser(result(tasks[0].id, 1.0)))}));
-  put(t, "bad-layout", join_frames({std::string(1, '\x80') + ser(farm_hello("w0")), std::string(1, '\x40'),
-                                    on(0, std::string("\xff\xff\xff", 3))}));
+  put(t, "duplicate-and-stale",
+      join_frames({on(0, ser(farm_hello("w0"))), on(0, ser(result(tasks[0].id, 1.0))),
+                   on(0, ser(result(tasks[0].id, 2.0))), on(0, ser(result(999999, 1.0)))}));
+  put(t, "error-results",
+      join_frames({on(0, ser(farm_hello("w0"))), on(0, ser(result(tasks[1].id, 0, hinton::EvalStatus::Error))),
+                   on(0, ser(result(tasks[1].id, 0, hinton::EvalStatus::Aborted))),
+                   on(0, ser(result(tasks[1].id, 0, hinton::EvalStatus::Fell)))}));
+  put(t, "non-finite-fitness",
+      join_frames(
+          {on(0, ser(farm_hello("w0"))), on(0, ser(result(tasks[2].id, std::numeric_limits<double>::infinity())))}));
+  put(t, "reconnect-and-goodbye",
+      join_frames({on(0, ser(farm_hello("w0"))), on(1, ser(farm_hello("w0"))), on(1, ser(bye)),
+                   on(2, ser(result(tasks[0].id, 1.0)))}));
+  put(t, "bad-layout",
+      join_frames({std::string(1, '\x80') + ser(farm_hello("w0")), std::string(1, '\x40'),
+                   on(0, std::string("\xff\xff\xff", 3))}));
   put(t, "oversized-worker-id", join_frames({on(0, ser(farm_hello(std::string(60000, 'w'))))}));
 }
 
@@ -263,16 +273,18 @@ void net_json_corpus() {
   put(t, "dangling-synapse", R"({"neurons": [{"id": 0, "role": "OUTPUT", "bias": 0.5, "label": "a.cmd"}],
     "synapses": [{"from": 3, "to": 0, "weight": 1.0}]})");
   put(t, "deep-nesting", std::string(5000, '[') + std::string(5000, ']'));
-  put(t, "oversized-label", R"({"neurons": [{"id": 0, "role": "INPUT", "bias": 0, "label": ")" + std::string(60000, 'l') +
-                                R"("}], "synapses": []})");
+  put(t, "oversized-label",
+      R"({"neurons": [{"id": 0, "role": "INPUT", "bias": 0, "label": ")" + std::string(60000, 'l') +
+          R"("}], "synapses": []})");
 }
 
 void experiment_corpus() {
   const std::string t = "experiment";
   put(t, "empty", "");
-  put(t, "point", "robot: point\nseed: 4\nbudget: {generations: 3}\nevaluation: {steps: 30, trials: 1}\n"
-                  "populations:\n  - name: point\n    empty: {inputs: [x.sense], outputs: [v.cmd]}\n"
-                  "    params: {target_size: 8, cost_neuron: 0, cost_synapse: 0}\n");
+  put(t, "point",
+      "robot: point\nseed: 4\nbudget: {generations: 3}\nevaluation: {steps: 30, trials: 1}\n"
+      "populations:\n  - name: point\n    empty: {inputs: [x.sense], outputs: [v.cmd]}\n"
+      "    params: {target_size: 8, cost_neuron: 0, cost_synapse: 0}\n");
   put(t, "unknown-key", "robot: point\nspeed: 3\n");
   put(t, "wrong-type", "robot: [1, 2]\nseed: -1\n");
   put(t, "bad-yaml", "robot: point\n  seed: : 3\n\t- [\n");

@@ -142,12 +142,18 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     try {
-      if (a == "--mutations") mutations = std::stoul(value());
-      else if (a == "--seed") seed = std::stoull(value());
-      else if (a == "--max-len") max_len = std::stoul(value());
-      else if (a == "--save-crash") crash_dir = value();
-      else if (a.starts_with("--")) return usage(argv[0]);
-      else inputs.emplace_back(a);
+      if (a == "--mutations")
+        mutations = std::stoul(value());
+      else if (a == "--seed")
+        seed = std::stoull(value());
+      else if (a == "--max-len")
+        max_len = std::stoul(value());
+      else if (a == "--save-crash")
+        crash_dir = value();
+      else if (a.starts_with("--"))
+        return usage(argv[0]);
+      else
+        inputs.emplace_back(a);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
       return usage(argv[0]);

@@ -137,7 +137,8 @@ int main(int argc, char** argv) {
     for (auto& s : sims) s->stop();
     for (auto& t : sim_threads) t.join();
   }
-  std::printf("demo evaluations: in process %.1f eval/s, farm %.1f eval/s, ratio %.3f (goal >= 0.9), %u cores, %zu tasks\n",
-              inline_rate, farm_rate, farm_rate / inline_rate, threads, tasks.size());
+  std::printf(
+      "demo evaluations: in process %.1f eval/s, farm %.1f eval/s, ratio %.3f (goal >= 0.9), %u cores, %zu tasks\n",
+      inline_rate, farm_rate, farm_rate / inline_rate, threads, tasks.size());
   return 0;
 }

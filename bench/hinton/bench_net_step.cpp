@@ -41,9 +41,7 @@ double ns_per_step(const hinton::CompiledNet& net, int steps, int repetitions) {
   return samples[samples.size() / 2];
 }
 
-const char* name(hinton::Representation r) {
-  return r == hinton::Representation::Sparse ? "sparse" : "dense";
-}
+const char* name(hinton::Representation r) { return r == hinton::Representation::Sparse ? "sparse" : "dense"; }
 
 }  // namespace
 
@@ -62,11 +60,10 @@ int main(int argc, char** argv) {
       {"500 @20%", 40, 420, 40, 46000},
       {"500 @40%", 40, 420, 40, 92000},
   };
-  std::printf("%-24s %8s %8s %8s %12s %12s %8s %7s\n", "network", "neurons", "synapses", "density",
-              "dense ns", "sparse ns", "d/s", "auto");
+  std::printf("%-24s %8s %8s %8s %12s %12s %8s %7s\n", "network", "neurons", "synapses", "density", "dense ns",
+              "sparse ns", "d/s", "auto");
   for (const Case& c : cases) {
-    const auto spec =
-        hinton::testing::random_net(42, c.n_input, c.n_hidden, c.n_output, c.n_synapse);
+    const auto spec = hinton::testing::random_net(42, c.n_input, c.n_hidden, c.n_output, c.n_synapse);
     const auto dense = hinton::compile(spec, {hinton::Representation::Dense});
     const auto sparse = hinton::compile(spec, {hinton::Representation::Sparse});
     const auto automatic = hinton::compile(spec);
@@ -76,9 +73,8 @@ int main(int argc, char** argv) {
     const int reps = quick ? 3 : 7;
     const double d = ns_per_step(dense, steps, reps);
     const double s = ns_per_step(sparse, steps, reps);
-    std::printf("%-24s %8zu %8zu %7.1f%% %12.1f %12.1f %8.2f %7s\n", c.label, dense.n_neuron(),
-                dense.n_synapse(), 100.0 * dense.density(), d, s, d / s,
-                name(automatic.representation()));
+    std::printf("%-24s %8zu %8zu %7.1f%% %12.1f %12.1f %8.2f %7s\n", c.label, dense.n_neuron(), dense.n_synapse(),
+                100.0 * dense.density(), d, s, d / s, name(automatic.representation()));
   }
   return 0;
 }

@@ -108,11 +108,14 @@ evosun::EvolutionConfig load_config(std::size_t population) {
       rep.tasks += tasks.size();
       for (std::size_t i = 0; i < results.size(); ++i) {
         if (results[i].task != tasks[i].id || results[i].fitness != fitness_of(tasks[i].id)) ++rep.wrong_fitness;
-        if (evo.submit(results[i])) ++rep.accepted;
-        else ++rep.refused_by_evolution;
+        if (evo.submit(results[i]))
+          ++rep.accepted;
+        else
+          ++rep.refused_by_evolution;
       }
       if (!evo.generation_complete()) {
-        std::fprintf(stderr, "farm-load server: generation %llu incomplete\n", static_cast<unsigned long long>(evo.generation()));
+        std::fprintf(stderr, "farm-load server: generation %llu incomplete\n",
+                     static_cast<unsigned long long>(evo.generation()));
         rep.error = 1;
         break;
       }
@@ -215,12 +218,18 @@ int main(int argc, char** argv) {
     if (i + 1 >= argc) return usage();
     const std::string v = argv[++i];
     try {
-      if (k == "--workers") a.workers = static_cast<unsigned>(std::stoul(v));
-      else if (k == "--seconds") a.seconds = std::stod(v);
-      else if (k == "--capacity") a.capacity = static_cast<unsigned>(std::stoul(v));
-      else if (k == "--threads") a.threads = static_cast<unsigned>(std::stoul(v));
-      else if (k == "--population") a.population = std::stoul(v);
-      else return usage();
+      if (k == "--workers")
+        a.workers = static_cast<unsigned>(std::stoul(v));
+      else if (k == "--seconds")
+        a.seconds = std::stod(v);
+      else if (k == "--capacity")
+        a.capacity = static_cast<unsigned>(std::stoul(v));
+      else if (k == "--threads")
+        a.threads = static_cast<unsigned>(std::stoul(v));
+      else if (k == "--population")
+        a.population = std::stoul(v);
+      else
+        return usage();
     } catch (const std::exception&) {
       std::fprintf(stderr, "farm-load: bad value '%s' for %s\n", v.c_str(), k.c_str());
       return usage();
@@ -254,7 +263,8 @@ int main(int argc, char** argv) {
   std::vector<std::thread> threads;
   for (unsigned t = 0; t < a.threads; ++t) {
     const unsigned first = a.workers * t / a.threads, last = a.workers * (t + 1) / a.threads;
-    threads.emplace_back([&, t, first, last] { run_workers(ctx, ep, first, last - first, a.capacity, stop, counts[t]); });
+    threads.emplace_back(
+        [&, t, first, last] { run_workers(ctx, ep, first, last - first, a.capacity, stop, counts[t]); });
   }
   ServerReport rep;
   const bool got = ::read(report[0], &rep, sizeof rep) == static_cast<ssize_t>(sizeof rep);
@@ -286,7 +296,8 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(handed), static_cast<unsigned long long>(answered));
   std::printf("tasks/s          %.0f\n", static_cast<double>(rep.accepted) / rep.seconds);
   std::printf("server VmHWM     %.1f MiB (the evosun child process)\n", static_cast<double>(rep.vm_hwm_kib) / 1024);
-  std::printf("workers VmHWM    %.1f MiB (this process: all simulated workers)\n", static_cast<double>(vm_hwm_kib()) / 1024);
+  std::printf("workers VmHWM    %.1f MiB (this process: all simulated workers)\n",
+              static_cast<double>(vm_hwm_kib()) / 1024);
   std::printf("reissued         %llu, worker deaths %llu, malformed %llu, worker-side errors %llu\n",
               static_cast<unsigned long long>(rep.reissued), static_cast<unsigned long long>(rep.worker_deaths),
               static_cast<unsigned long long>(rep.malformed), static_cast<unsigned long long>(worker_errors));

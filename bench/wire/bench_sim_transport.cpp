@@ -2,13 +2,13 @@
 // against the same episodes driven over isee.sim (ZeroMQ tcp and ipc), with 1 episode per message
 // and with a batch of many. Prints ratios to the in-process rate; the goal for a batched TCP
 // connection is >= 0.9. Usage: bench_sim_transport [ticks] [batch]
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <thread>
-#include <unistd.h>
 
 #include "yars/core/episode.hpp"
 #include "yars/core/sine_gait.hpp"
@@ -82,8 +82,10 @@ int main(int argc, char** argv) {
   const std::uint64_t ticks = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 400;
   const std::size_t batch = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 32;
   auto model = yars::load_robot("aibo");
-  for (std::uint64_t k = 0; k < ticks * 4; ++k) g_gait.push_back(yars::sine_gait_commands(*model, 0.008 * static_cast<double>(k)));
-  const std::string ipc = "ipc://" + (std::filesystem::temp_directory_path() / ("bench-yars-" + std::to_string(::getpid()))).string();
+  for (std::uint64_t k = 0; k < ticks * 4; ++k)
+    g_gait.push_back(yars::sine_gait_commands(*model, 0.008 * static_cast<double>(k)));
+  const std::string ipc =
+      "ipc://" + (std::filesystem::temp_directory_path() / ("bench-yars-" + std::to_string(::getpid()))).string();
   std::printf("%-34s %12s %8s\n", "mode", "ticks/s", "ratio");
   for (std::size_t episodes : {std::size_t{1}, batch}) {
     const std::uint64_t t = episodes == 1 ? ticks * 4 : ticks;

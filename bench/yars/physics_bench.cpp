@@ -4,10 +4,10 @@
 // (goal >= 0.95) and the real-time factor per core (goal >= 150). Rounds alternate between the two
 // so that machine load affects both alike; the best round of each counts. Times are the thread's CPU
 // time (CLOCK_THREAD_CPUTIME_ID), i.e. per core, so a shared machine does not distort them much.
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 
 #include "raw_ode_loop.hpp"
@@ -30,10 +30,14 @@ int main(int argc, char** argv) {
   std::uint32_t ticks = 2500;
   int rounds = 5, substeps = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--robot")) robot = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--ticks")) ticks = static_cast<std::uint32_t>(std::atol(argv[i + 1]));
-    else if (!std::strcmp(argv[i], "--rounds")) rounds = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--substeps")) substeps = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--robot"))
+      robot = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--ticks"))
+      ticks = static_cast<std::uint32_t>(std::atol(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--rounds"))
+      rounds = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--substeps"))
+      substeps = std::atoi(argv[i + 1]);
     else {
       std::fprintf(stderr, "usage: bench_yars_physics [--robot NAME] [--ticks N] [--rounds R] [--substeps K]\n");
       return 2;
@@ -58,8 +62,9 @@ int main(int argc, char** argv) {
       best_raw = std::min(best_raw, cpu_seconds() - t0);
     }
     const double yars_rate = ticks / best_yars, raw_rate = ticks / best_raw;
-    std::printf("robot %s, %d substeps of %.2f ms (dWorldStep), %u ticks x %d rounds, best round each, thread CPU time\n",
-                model->name.c_str(), substeps, 1000.0 * model->control_period_s / substeps, ticks, rounds);
+    std::printf(
+        "robot %s, %d substeps of %.2f ms (dWorldStep), %u ticks x %d rounds, best round each, thread CPU time\n",
+        model->name.c_str(), substeps, 1000.0 * model->control_period_s / substeps, ticks, rounds);
     std::printf("yars Episode::step : %9.0f ticks/s  real-time factor %6.1f  (final x %.4f m)\n", yars_rate,
                 yars_rate * model->control_period_s, x_yars);
     std::printf("raw ODE loop       : %9.0f ticks/s  real-time factor %6.1f  (final x %.4f m)\n", raw_rate,

@@ -105,8 +105,10 @@ double run_raw_ode(const RobotModel& m, std::uint32_t ticks, int substeps) {
       const Dof& d = m.dofs[j.dof[a]];
       const int g = a == 0 ? 0 : dParamGroup2;
       auto set = [&](int p, double v) {
-        if (j.type == JointType::Hinge) dJointSetHingeParam(joint, p + g, v);
-        else dJointSetUniversalParam(joint, p + g, v);
+        if (j.type == JointType::Hinge)
+          dJointSetHingeParam(joint, p + g, v);
+        else
+          dJointSetUniversalParam(joint, p + g, v);
       };
       set(dParamHiStop, d.stop_upper);
       set(dParamLoStop, d.stop_lower);
@@ -147,8 +149,10 @@ double run_raw_ode(const RobotModel& m, std::uint32_t ticks, int substeps) {
         dJointID joint = r.joints[d.joint];
         const bool hinge = m.joints[d.joint].type == JointType::Hinge;
         const double v = std::clamp(rate[i] + gain * (target[i] - q[i]), -d.max_speed, d.max_speed);
-        if (hinge) dJointSetHingeParam(joint, dParamVel, v);
-        else dJointSetUniversalParam(joint, dParamVel + (d.axis == 0 ? 0 : dParamGroup2), v);
+        if (hinge)
+          dJointSetHingeParam(joint, dParamVel, v);
+        else
+          dJointSetUniversalParam(joint, dParamVel + (d.axis == 0 ? 0 : dParamGroup2), v);
       }
       dJointGroupEmpty(r.contacts);
       for (dGeomID g : r.geoms) {

@@ -17,7 +17,7 @@ std::vector<std::string> substitute_endpoint(const std::vector<std::string>& com
 class ChildProcess {
  public:
   explicit ChildProcess(const std::vector<std::string>& argv);  // searched in PATH like a shell
-  ~ChildProcess();  // SIGTERM, then SIGKILL if it does not exit within 2 s
+  ~ChildProcess();                                              // SIGTERM, then SIGKILL if it does not exit within 2 s
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 

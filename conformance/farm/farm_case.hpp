@@ -20,9 +20,9 @@ using conformance::require;
 
 template <typename Context>
 struct FarmCase {
-  std::string name;         // e.g. "hello.wrong_major"
+  std::string name;  // e.g. "hello.wrong_major"
   Level level;
-  std::string description;  // one line: what is sent and expected
+  std::string description;                   // one line: what is sent and expected
   std::function<std::string(Context&)> run;  // returns what was verified
 };
 

@@ -40,8 +40,8 @@ Ledger LedgerProbe::read() {
   req.send(zmq::buffer(q.SerializeAsString()), zmq::send_flags::none);
   zmq::pollitem_t item{req.handle(), 0, ZMQ_POLLIN, 0};
   if (zmq::poll(&item, 1, timeout_) == 0)
-    throw CaseFailure(fmt::format("the control endpoint {} did not answer STATUS within {} ms", endpoint_,
-                                  timeout_.count()));
+    throw CaseFailure(
+        fmt::format("the control endpoint {} did not answer STATUS within {} ms", endpoint_, timeout_.count()));
   zmq::message_t msg;
   (void)req.recv(msg, zmq::recv_flags::none);
   fpb::ControlReply reply;
@@ -49,8 +49,8 @@ Ledger LedgerProbe::read() {
     throw CaseFailure(fmt::format("the control endpoint {} refused STATUS: '{}'", endpoint_, reply.text()));
   const auto ledger = parse_ledger(reply.status_json());
   if (!ledger)
-    throw CaseFailure(fmt::format("the STATUS JSON of {} has no ledger with results, duplicates, stale, reissued",
-                                  endpoint_));
+    throw CaseFailure(
+        fmt::format("the STATUS JSON of {} has no ledger with results, duplicates, stale, reissued", endpoint_));
   return *ledger;
 }
 

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
   int timeout_ms = 0;
   std::string net_file;
   auto& app = program.app();
-  auto* server_opt = app.add_option("--server", server.endpoint, "Act as a worker against the evolution server at ENDPOINT");
+  auto* server_opt =
+      app.add_option("--server", server.endpoint, "Act as a worker against the evolution server at ENDPOINT");
   app.add_flag("--worker", worker_mode, "Act as a server against the worker COMMAND (after --)")->excludes(server_opt);
   app.add_option("--control", server.control, "--server: the server's isee.control endpoint, to check its ledger");
   app.add_option("--robot", server.robot, "--server: the robot this worker claims to drive")->capture_default_str();

@@ -87,8 +87,8 @@ std::string describe(const fpb::ServerMessage& m) {
 std::string describe(const fpb::WorkerMessage& m) {
   switch (m.body_case()) {
     case fpb::WorkerMessage::kHello:
-      return fmt::format("a Hello ({} {}.{}, worker '{}')", m.hello().protocol(), m.hello().major(),
-                         m.hello().minor(), m.hello().worker_id());
+      return fmt::format("a Hello ({} {}.{}, worker '{}')", m.hello().protocol(), m.hello().major(), m.hello().minor(),
+                         m.hello().worker_id());
     case fpb::WorkerMessage::kHeartbeat: return "a Heartbeat";
     case fpb::WorkerMessage::kResult:
       return fmt::format("a Result for task {} (attempt {}, status {})", m.result().task_id(), m.result().attempt(),

@@ -30,7 +30,8 @@ std::vector<C> select_from(const std::vector<C>& all, const std::vector<std::str
 template <typename C>
 std::string list(const std::vector<C>& cases) {
   std::string out;
-  for (const auto& c : cases) out += fmt::format("{} {}: {}\n", c.name, conformance::level_name(c.level), c.description);
+  for (const auto& c : cases)
+    out += fmt::format("{} {}: {}\n", c.name, conformance::level_name(c.level), c.description);
   return out;
 }
 
@@ -95,8 +96,8 @@ std::vector<CaseResult> run_cases(const std::vector<ServerCase>& cases, const Se
     if (!still_serving(options, zmq, why)) {
       auto& r = results.back();
       r.outcome = Outcome::Fail;
-      r.reason = fmt::format("{}{}the server no longer welcomes a new worker: {}", r.reason, r.reason.empty() ? "" : "; ",
-                             why);
+      r.reason = fmt::format("{}{}the server no longer welcomes a new worker: {}", r.reason,
+                             r.reason.empty() ? "" : "; ", why);
       gone_after = c.name;
     }
   }

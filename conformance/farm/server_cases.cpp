@@ -51,7 +51,8 @@ fpb::Task await_task(WorkerLink& l, std::uint64_t task_id, Ms wait, const std::s
     try {
       t = l.next_task(left);
     } catch (const CaseFailure&) {
-      throw CaseFailure(fmt::format("task {} {} did not reach another worker within {} ms", task_id, what, wait.count()));
+      throw CaseFailure(
+          fmt::format("task {} {} did not reach another worker within {} ms", task_id, what, wait.count()));
     }
     if (t.task_id() == task_id) return t;
     l.answer(t);
@@ -220,11 +221,13 @@ std::string result_accepted(ServerContext& ctx) {
   const auto before = read_ledger(ctx);
   l->answer(t, 0.25);
   expect_no_error(*l, kSettle, fmt::format("a Result for task {}", t.task_id()));
-  if (!before) return fmt::format("Result for task {} drew no error (give --control to check it was counted)", t.task_id());
+  if (!before)
+    return fmt::format("Result for task {} drew no error (give --control to check it was counted)", t.task_id());
   const auto after = *read_ledger(ctx);
   require(after.results == before->results + 1, "the ledger counts {} new results after one Result, expected 1",
           after.results - before->results);
-  return fmt::format("Result for task {} accepted: ledger results {} -> {}", t.task_id(), before->results, after.results);
+  return fmt::format("Result for task {} accepted: ledger results {} -> {}", t.task_id(), before->results,
+                     after.results);
 }
 
 std::string duplicate(ServerContext& ctx) {
@@ -295,8 +298,10 @@ std::string lease_kept(ServerContext& ctx) {
             "task {} was cancelled while its worker heartbeated", t.task_id());
   }
   l->answer(t);
-  expect_no_error(*l, kSettle, fmt::format("the Result for task {} after {} ms of heartbeats", t.task_id(), wait.count()));
-  if (!before) return fmt::format("heartbeats for {} ms kept the worker known; its late Result drew no error", wait.count());
+  expect_no_error(*l, kSettle,
+                  fmt::format("the Result for task {} after {} ms of heartbeats", t.task_id(), wait.count()));
+  if (!before)
+    return fmt::format("heartbeats for {} ms kept the worker known; its late Result drew no error", wait.count());
   const auto after = *read_ledger(ctx);
   require(after.reissued == before->reissued, "task {} was reissued while its worker heartbeated", t.task_id());
   require(after.results == before->results + 1, "the Result after {} ms of heartbeats was not counted", wait.count());
@@ -353,8 +358,10 @@ std::string reconnect(ServerContext& ctx) {
   const auto m = a->reply(ctx.options().timeout);
   require(m.has_value(), "the replaced connection's Heartbeat got no reply, expected Error{{NO_HELLO}}");
   expect_error(*m, fpb::NO_HELLO, "a Heartbeat on the replaced connection");
-  return fmt::format("a Hello from the same worker_id replaced the old connection; its task {} was reissued at once "
-                     "(attempt {}), the old connection got NO_HELLO", t.task_id(), again.attempt());
+  return fmt::format(
+      "a Hello from the same worker_id replaced the old connection; its task {} was reissued at once "
+      "(attempt {}), the old connection got NO_HELLO",
+      t.task_id(), again.attempt());
 }
 
 }  // namespace
@@ -363,7 +370,8 @@ std::vector<ServerCase> server_cases() {
   const auto R = Level::Required;
   const auto S = Level::Recommended;
   return {
-      {"hello", R, "Hello isee.farm 1.0 gets a Welcome with protocol, major 1, run_id, heartbeat_ms and liveness", hello},
+      {"hello", R, "Hello isee.farm 1.0 gets a Welcome with protocol, major 1, run_id, heartbeat_ms and liveness",
+       hello},
       {"hello.any_minor", R, "Hellos of minors 1, 999 and 4294967295 are welcomed", any_minor},
       {"hello.wrong_major", R, "Hellos of majors 2 and 0 get Error{VERSION_MISMATCH} and no task", wrong_major},
       {"hello.wrong_protocol", R, "a Hello for 'isee.sim' gets Error{VERSION_MISMATCH} and no task", wrong_protocol},
@@ -373,7 +381,8 @@ std::vector<ServerCase> server_cases() {
       {"hello.bad_fields", S, "a Hello with an empty worker_id or another robot gets Error{BAD_REQUEST}", bad_fields},
       {"hello.required_first", R, "Heartbeat, Result and Goodbye before Hello get Error{NO_HELLO}", no_hello},
       {"malformed.bytes", R, "an unparsable frame gets Error{MALFORMED}; the connection stays usable", malformed_bytes},
-      {"malformed.frames", R, "a message of two payload frames is not acted on (MALFORMED or dropped)", malformed_frames},
+      {"malformed.frames", R, "a message of two payload frames is not acted on (MALFORMED or dropped)",
+       malformed_frames},
       {"message.unknown_field", R, "a WorkerMessage with only an unknown field is ignored, without an error",
        unknown_field},
       {"task.after_hello", R, "a welcomed worker is sent a Task with id, attempt, lease, network and spec",
@@ -381,7 +390,8 @@ std::vector<ServerCase> server_cases() {
       {"task.within_capacity", R, "a worker of capacity 2 that answers nothing holds at most 2 tasks", within_capacity},
       {"result.accepted", R, "a Result for a leased task is accepted (ledger results +1 with --control)",
        result_accepted},
-      {"result.duplicate", R, "a second Result for the same task is dropped and counted, not accepted twice", duplicate},
+      {"result.duplicate", R, "a second Result for the same task is dropped and counted, not accepted twice",
+       duplicate},
       {"result.unknown_task", R, "a Result for an unknown task id is dropped; the worker stays known", unknown_task},
       {"heartbeat.server", R, "the server is never silent for heartbeat_ms x liveness", server_heartbeat},
       {"lease.heartbeat_keeps", R, "a worker that only heartbeats keeps its task and its late Result is accepted",

@@ -9,7 +9,8 @@ ServerContext::ServerContext(const ServerOptions& options, zmq::context_t& zmq, 
     : options_(options), zmq_(zmq), case_name_(std::move(case_name)), ledger_(zmq, options.control, options.timeout) {}
 
 std::unique_ptr<WorkerLink> ServerContext::link(const std::string& worker_id) {
-  const auto id = worker_id.empty() ? fmt::format("farm-conformance/{}/{}/{}", ::getpid(), case_name_, ++links_) : worker_id;
+  const auto id =
+      worker_id.empty() ? fmt::format("farm-conformance/{}/{}/{}", ::getpid(), case_name_, ++links_) : worker_id;
   return std::make_unique<WorkerLink>(zmq_, options_.endpoint, options_.timeout, id, options_.robot);
 }
 

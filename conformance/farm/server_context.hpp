@@ -13,10 +13,10 @@
 namespace farmconf {
 
 struct ServerOptions {
-  std::string endpoint;   // the server's ROUTER
-  std::string control;    // its isee.control endpoint, optional
+  std::string endpoint;  // the server's ROUTER
+  std::string control;   // its isee.control endpoint, optional
   std::string robot = "aibo";
-  Ms timeout{5000};       // longest wait for one reply
+  Ms timeout{5000};  // longest wait for one reply
 };
 
 class ServerContext {

@@ -26,7 +26,8 @@ Ms result_wait(const WorkerContext& ctx, unsigned factor = 1) { return ctx.optio
 void expect_ok(const fpb::Result& r, std::uint64_t task_id, std::uint32_t attempt) {
   require(r.status() == fpb::OK || r.status() == fpb::FELL, "task {} ended {} ('{}'), expected OK or FELL", task_id,
           fpb::EvalStatus_Name(r.status()), r.text());
-  require(r.attempt() == attempt, "the Result for task {} echoes attempt {}, expected {}", task_id, r.attempt(), attempt);
+  require(r.attempt() == attempt, "the Result for task {} echoes attempt {}, expected {}", task_id, r.attempt(),
+          attempt);
   require(std::isfinite(r.fitness()), "the Result for task {} has fitness {}", task_id, r.fitness());
   require(r.ticks() > 0, "the Result for task {} reports 0 ticks simulated", task_id);
 }
@@ -82,8 +83,10 @@ std::string unbound_channel(WorkerContext& ctx) {
   t.mutable_network()->mutable_neurons(0)->set_name("farm-conformance.no_such_channel");
   ctx.send(t);
   const auto r = ctx.await_result(121, result_wait(ctx));
-  require(r.status() == fpb::ERROR, "a network reading the channel 'farm-conformance.no_such_channel' ended {}, "
-          "expected ERROR", fpb::EvalStatus_Name(r.status()));
+  require(r.status() == fpb::ERROR,
+          "a network reading the channel 'farm-conformance.no_such_channel' ended {}, "
+          "expected ERROR",
+          fpb::EvalStatus_Name(r.status()));
   require(!r.text().empty(), "the ERROR result has no text");
   return fmt::format("unbound input channel answered ERROR: '{}'", r.text());
 }
@@ -130,7 +133,8 @@ std::string busy_heartbeat(WorkerContext& ctx) {
   }
   const auto took = std::chrono::duration_cast<Ms>(Clock::now() - start);
   const auto gap = longest_gap(heard, start, Clock::now());
-  if (took < Ms(300)) throw CaseSkipped(fmt::format("the {}-step task took only {} ms, too short to tell", steps, took.count()));
+  if (took < Ms(300))
+    throw CaseSkipped(fmt::format("the {}-step task took only {} ms, too short to tell", steps, took.count()));
   require(gap < Ms(300), "while evaluating for {} ms the worker was silent for {} ms; heartbeat 100 ms x liveness 3",
           took.count(), gap.count());
   return fmt::format("{} heartbeats during a {} ms evaluation, longest silence {} ms", heard.size(), took.count(),
@@ -145,8 +149,9 @@ std::string cancel_queued(WorkerContext& ctx) {
   const auto r = ctx.await_result(151, result_wait(ctx, kLongFactor));
   expect_ok(r, 151, 1);
   (void)ctx.collect(Ms(500));
-  const bool answered = std::any_of(ctx.results().begin(), ctx.results().end(),
-                                    [](const fpb::Result& x) { return x.task_id() == 152 && x.status() != fpb::ABORTED; });
+  const bool answered = std::any_of(ctx.results().begin(), ctx.results().end(), [](const fpb::Result& x) {
+    return x.task_id() == 152 && x.status() != fpb::ABORTED;
+  });
   require(!answered, "task 152, cancelled right after it was sent, was still evaluated and answered");
   return "a task cancelled before it started was not evaluated";
 }
@@ -160,8 +165,7 @@ std::string determinism(WorkerContext& ctx) {
   expect_ok(a, 161, 1);
   expect_ok(b, 162, 1);
   const double fa = a.fitness(), fb = b.fitness();
-  require(std::memcmp(&fa, &fb, sizeof(double)) == 0 && a.status() == b.status() &&
-              a.ticks() == b.ticks(),
+  require(std::memcmp(&fa, &fb, sizeof(double)) == 0 && a.status() == b.status() && a.ticks() == b.ticks(),
           "the same task (seed 7) evaluated twice gave fitness {:.17g} / {:.17g}, status {} / {}, ticks {} / {}",
           a.fitness(), b.fitness(), fpb::EvalStatus_Name(a.status()), fpb::EvalStatus_Name(b.status()), a.ticks(),
           b.ticks());
@@ -259,7 +263,8 @@ std::vector<WorkerCase> worker_cases() {
   const auto R = Level::Required;
   const auto S = Level::Recommended;
   return {
-      {"hello", R, "the worker's first message is a Hello isee.farm 1.x with worker_id, capacity >= 1 and robot", hello},
+      {"hello", R, "the worker's first message is a Hello isee.farm 1.x with worker_id, capacity >= 1 and robot",
+       hello},
       {"task.result", R, "a Task is answered with one Result echoing task_id and attempt, OK or FELL, finite fitness",
        task_result},
       {"result.terms", S, "the Result reports the spec's one term by name, equal to the fitness", result_terms},

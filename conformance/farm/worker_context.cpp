@@ -94,7 +94,8 @@ std::optional<Incoming> WorkerContext::receive(Ms wait) {
       frames.push_back(msg.to_string());
     } while (router_.get(zmq::sockopt::rcvmore));
     const auto at = Clock::now();
-    require(frames.size() == 2, "the worker sent a message of {} payload frames; isee.farm messages carry one (farm.md 2)",
+    require(frames.size() == 2,
+            "the worker sent a message of {} payload frames; isee.farm messages carry one (farm.md 2)",
             frames.size() - 1);
     Incoming in{{}, at};
     require(in.message.ParseFromString(frames[1]), "the worker sent {} bytes that are not a parsable WorkerMessage",
@@ -115,7 +116,8 @@ std::vector<Incoming> WorkerContext::collect(Ms duration) {
 
 fpb::Hello WorkerContext::expect_hello() {
   const auto m = receive(options_.timeout);
-  require(m.has_value(), "the worker sent nothing within {} ms of starting{}", options_.timeout.count(), worker_state());
+  require(m.has_value(), "the worker sent nothing within {} ms of starting{}", options_.timeout.count(),
+          worker_state());
   require(m->message.has_hello(), "the worker's first message was {}, expected a Hello", describe(m->message));
   return m->message.hello();
 }
@@ -174,7 +176,8 @@ fpb::Task WorkerContext::task(std::uint64_t id, std::uint64_t seed, unsigned ste
 
 fpb::Result WorkerContext::await_result(std::uint64_t task_id, Ms wait) {
   auto found = [&]() -> std::optional<fpb::Result> {
-    auto it = std::find_if(results_.begin(), results_.end(), [&](const fpb::Result& r) { return r.task_id() == task_id; });
+    auto it =
+        std::find_if(results_.begin(), results_.end(), [&](const fpb::Result& r) { return r.task_id() == task_id; });
     if (it == results_.end()) return std::nullopt;
     auto r = *it;
     results_.erase(it);

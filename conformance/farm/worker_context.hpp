@@ -18,12 +18,12 @@ namespace farmconf {
 using Ms = std::chrono::milliseconds;
 
 struct WorkerOptions {
-  std::vector<std::string> command;    // the worker's command line; "{endpoint}" is substituted
+  std::vector<std::string> command;  // the worker's command line; "{endpoint}" is substituted
   std::string bind = "tcp://127.0.0.1:*";
-  Ms timeout{10000};                   // longest wait for one message (the worker's start included)
-  isee::net::v1::Network network;      // the controller the tasks carry
-  std::string fitness_channel = "x";   // observable of the tasks' fitness term
-  unsigned steps = 50;                 // ticks per trial of an ordinary task
+  Ms timeout{10000};                  // longest wait for one message (the worker's start included)
+  isee::net::v1::Network network;     // the controller the tasks carry
+  std::string fitness_channel = "x";  // observable of the tasks' fitness term
+  unsigned steps = 50;                // ticks per trial of an ordinary task
 };
 
 // The built-in controller for the Aibo: a reflex of the right fore leg (rf1.angle -> rf1.cmd through

@@ -68,7 +68,8 @@ std::optional<fpb::ServerMessage> WorkerLink::receive(Ms wait) {
                                     frames.size()));
     fpb::ServerMessage m;
     if (!m.ParseFromString(frames[0]))
-      throw CaseFailure(fmt::format("the server sent {} bytes that are not a parsable ServerMessage", frames[0].size()));
+      throw CaseFailure(
+          fmt::format("the server sent {} bytes that are not a parsable ServerMessage", frames[0].size()));
     if (m.has_task()) tasks_.push_back(m.task());
     return m;
   }
@@ -115,8 +116,10 @@ fpb::Task WorkerLink::next_task(Ms wait) {
   const auto until = Clock::now() + wait;
   while (tasks_.empty()) {
     const auto now = Clock::now();
-    require(now < until, "no Task within {} ms of asking (is the server started with enough generations, see "
-            "farm-conformance.md?)", wait.count());
+    require(now < until,
+            "no Task within {} ms of asking (is the server started with enough generations, see "
+            "farm-conformance.md?)",
+            wait.count());
     auto m = receive(std::chrono::duration_cast<Ms>(until - now));
     if (m && m->has_error()) throw CaseFailure("waiting for a Task the server sent " + describe(*m));
   }
@@ -125,7 +128,9 @@ fpb::Task WorkerLink::next_task(Ms wait) {
   return t;
 }
 
-void WorkerLink::answer(const fpb::Task& task, double fitness) { send(result_message(task.task_id(), task.attempt(), fitness)); }
+void WorkerLink::answer(const fpb::Task& task, double fitness) {
+  send(result_message(task.task_id(), task.attempt(), fitness));
+}
 
 void WorkerLink::goodbye(const std::string& reason) {
   send(goodbye_message(reason));

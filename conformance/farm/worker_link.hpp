@@ -27,8 +27,8 @@ class WorkerLink {
 
   const std::string& worker_id() const { return worker_id_; }
   const fpb::Welcome& welcome() const { return welcome_; }
-  Ms heartbeat() const;                   // announced by the Welcome (1000 ms before it)
-  Ms dead_after() const;                  // heartbeat * liveness
+  Ms heartbeat() const;   // announced by the Welcome (1000 ms before it)
+  Ms dead_after() const;  // heartbeat * liveness
   Ms timeout() const { return timeout_; }
 
   void send(const fpb::WorkerMessage& m);

@@ -21,13 +21,13 @@ struct Budget {
 };
 
 struct Experiment {
-  std::string robot = "aibo";          // robot the simulators must describe
+  std::string robot = "aibo";  // robot the simulators must describe
   std::uint64_t seed = 1;
   Budget budget;
   EvolutionConfig evolution;
-  hinton::EvalSpec evaluation;         // trial_seeds come from each task
-  bool sum_trials = false;             // combine trials by sum instead of mean
-  unsigned workers = 2;                // default worker count of `isee run`
+  hinton::EvalSpec evaluation;  // trial_seeds come from each task
+  bool sum_trials = false;      // combine trials by sum instead of mean
+  unsigned workers = 2;         // default worker count of `isee run`
 };
 
 // Parses YAML text; `origin` names it in error messages (a file path). With load_networks false

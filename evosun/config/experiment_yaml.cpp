@@ -41,12 +41,16 @@ void read_fitness(const Reader& r, const YAML::Node& list, const std::string& pa
 }
 
 void read_environment(const Reader& r, const YAML::Node& n, const std::string& p, hinton::SimSettings& s) {
-  r.expect_map(n, p, {"terrain", "barrier_height_m", "barrier_depth_m", "barrier_spacing_m", "barrier_count",
-                      "barrier_first_x_m"});
+  r.expect_map(
+      n, p,
+      {"terrain", "barrier_height_m", "barrier_depth_m", "barrier_spacing_m", "barrier_count", "barrier_first_x_m"});
   if (auto t = r.optional<std::string>(n, p, "terrain")) {
-    if (*t == "flat") s.terrain = hinton::SimSettings::Terrain::Flat;
-    else if (*t == "barriers") s.terrain = hinton::SimSettings::Terrain::Barriers;
-    else r.fail(n["terrain"], p + ".terrain", "'" + *t + "' is not flat or barriers");
+    if (*t == "flat")
+      s.terrain = hinton::SimSettings::Terrain::Flat;
+    else if (*t == "barriers")
+      s.terrain = hinton::SimSettings::Terrain::Barriers;
+    else
+      r.fail(n["terrain"], p + ".terrain", "'" + *t + "' is not flat or barriers");
   }
   auto positive = [&](const char* key, std::optional<double>& out, double hi) {
     if (auto v = r.optional<double>(n, p, key)) {
@@ -65,8 +69,8 @@ void read_environment(const Reader& r, const YAML::Node& n, const std::string& p
 }
 
 void read_randomization(const Reader& r, const YAML::Node& n, const std::string& p, hinton::SimSettings& s) {
-  r.expect_map(n, p, {"body_mass", "motor_strength", "ground_friction", "start_position_m", "start_yaw_rad",
-                      "start_joint_rad"});
+  r.expect_map(
+      n, p, {"body_mass", "motor_strength", "ground_friction", "start_position_m", "start_yaw_rad", "start_joint_rad"});
   r.read(n, p, "body_mass", s.rand_body_mass, 0.0, 0.9);
   r.read(n, p, "motor_strength", s.rand_motor_strength, 0.0, 0.9);
   r.read(n, p, "ground_friction", s.rand_ground_friction, 0.0, 0.9);
@@ -90,8 +94,9 @@ void read_fall(const Reader& r, const YAML::Node& n, const std::string& p, hinto
 
 void read_evaluation(const Reader& r, const YAML::Node& n, Experiment& e) {
   const std::string p = "evaluation";
-  r.expect_map(n, p, {"steps", "warmup_steps", "trials", "seeding", "combine", "net_updates_per_tick", "fitness",
-                      "environment", "randomization", "sensor_noise", "contact_sensors", "substeps", "fall"});
+  r.expect_map(n, p,
+               {"steps", "warmup_steps", "trials", "seeding", "combine", "net_updates_per_tick", "fitness",
+                "environment", "randomization", "sensor_noise", "contact_sensors", "substeps", "fall"});
   auto& s = e.evaluation;
   r.read(n, p, "steps", s.steps, 1u, 10'000'000u);
   r.read(n, p, "warmup_steps", s.warmup_steps, 0u, 10'000'000u);
@@ -127,7 +132,8 @@ void read_evaluation(const Reader& r, const YAML::Node& n, Experiment& e) {
 std::vector<std::string> string_list(const Reader& r, const YAML::Node& n, const std::string& p) {
   if (!n.IsSequence()) r.fail(n, p, "must be a list of names");
   std::vector<std::string> out;
-  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(r.scalar<std::string>(n[i], p + "[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < n.size(); ++i)
+    out.push_back(r.scalar<std::string>(n[i], p + "[" + std::to_string(i) + "]"));
   return out;
 }
 
@@ -136,9 +142,11 @@ Genome empty_network(const Reader& r, const YAML::Node& n, const std::string& p)
   Genome g;
   std::uint32_t id = 0;
   if (n["inputs"])
-    for (auto& name : string_list(r, n["inputs"], p + ".inputs")) g.neurons.push_back({id++, hinton::Role::Input, 0.0, name, ""});
+    for (auto& name : string_list(r, n["inputs"], p + ".inputs"))
+      g.neurons.push_back({id++, hinton::Role::Input, 0.0, name, ""});
   if (!n["outputs"]) r.fail(n, p, "needs 'outputs'");
-  for (auto& name : string_list(r, n["outputs"], p + ".outputs")) g.neurons.push_back({id++, hinton::Role::Output, 0.0, name, ""});
+  for (auto& name : string_list(r, n["outputs"], p + ".outputs"))
+    g.neurons.push_back({id++, hinton::Role::Output, 0.0, name, ""});
   return g;
 }
 
@@ -166,7 +174,8 @@ void read_population(const Reader& r, const YAML::Node& n, const std::string& p,
   } else if (n["start"]) {
     const auto s = n["start"];
     if (s.IsSequence())
-      for (std::size_t i = 0; i < s.size(); ++i) pop.start.push_back(load_start(r, s[i], p + ".start[" + std::to_string(i) + "]", base));
+      for (std::size_t i = 0; i < s.size(); ++i)
+        pop.start.push_back(load_start(r, s[i], p + ".start[" + std::to_string(i) + "]", base));
     else
       pop.start.push_back(load_start(r, s, p + ".start", base));
   } else if (n["empty"]) {
@@ -213,7 +222,8 @@ void read_blueprint(const Reader& r, const YAML::Node& n, const std::vector<Popu
       names += (names.empty() ? "" : ", ") + pop.name;
     }
     if (!known)
-      r.fail(n[i]["population"], p + ".population", "unknown population '" + inst.population + "' (populations: " + names + ")");
+      r.fail(n[i]["population"], p + ".population",
+             "unknown population '" + inst.population + "' (populations: " + names + ")");
     if (!instances.insert(inst.name).second)
       r.fail(n[i]["instance"], p + ".instance", "instance name '" + inst.name + "' is used twice");
     if (const auto subs = n[i]["substitutions"]) {

@@ -91,8 +91,8 @@ class Reader {
   void read(const YAML::Node& map, const std::string& path, const char* key, T& out, T lo, T hi) const {
     if (auto v = optional<T>(map, path, key)) {
       if (*v < lo || *v > hi)
-        fail(map[key], join(path, key), "= " + std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " +
-                                            std::to_string(hi) + "]");
+        fail(map[key], join(path, key),
+             "= " + std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
       out = *v;
     }
   }
@@ -102,10 +102,14 @@ class Reader {
  private:
   template <class T>
   static const char* type_name() {
-    if constexpr (std::is_same_v<T, bool>) return "true or false";
-    else if constexpr (std::is_integral_v<T>) return "a whole number";
-    else if constexpr (std::is_floating_point_v<T>) return "a number";
-    else return "a string";
+    if constexpr (std::is_same_v<T, bool>)
+      return "true or false";
+    else if constexpr (std::is_integral_v<T>)
+      return "a whole number";
+    else if constexpr (std::is_floating_point_v<T>)
+      return "a number";
+    else
+      return "a string";
   }
   std::string origin_;
 };

@@ -36,15 +36,15 @@ std::vector<std::string> blueprint_errors(const Blueprint& blueprint,
   for (std::size_t i = 0; i < blueprint.instances.size(); ++i) {
     const auto& inst = blueprint.instances[i];
     const std::string where = "instance #" + std::to_string(i) + " '" + inst.name + "'";
-    if (inst.name.empty()) errors.push_back(where + ": empty instance name");
-    else if (!names.insert(inst.name).second) errors.push_back(where + ": duplicate instance name");
-    if (std::find(population_names.begin(), population_names.end(), inst.population) ==
-        population_names.end())
+    if (inst.name.empty())
+      errors.push_back(where + ": empty instance name");
+    else if (!names.insert(inst.name).second)
+      errors.push_back(where + ": duplicate instance name");
+    if (std::find(population_names.begin(), population_names.end(), inst.population) == population_names.end())
       errors.push_back(where + ": unknown population '" + inst.population + "'");
     used.insert(inst.population);
     for (const auto& [key, value] : inst.substitutions)
-      if (!valid_key(key))
-        errors.push_back(where + ": substitution key '" + key + "' must be non-empty [A-Za-z0-9_]");
+      if (!valid_key(key)) errors.push_back(where + ": substitution key '" + key + "' must be non-empty [A-Za-z0-9_]");
   }
   for (const auto& p : population_names)
     if (!used.contains(p)) errors.push_back("population '" + p + "' has no instance in the blueprint");
@@ -79,11 +79,9 @@ std::string substitute(std::string_view text, const std::map<std::string, std::s
     // Longest key matching here, so keys "leg" and "leg1" can coexist.
     const std::pair<const std::string, std::string>* match = nullptr;
     for (const auto& entry : substitutions)
-      if (rest.starts_with(entry.first) && (!match || entry.first.size() > match->first.size()))
-        match = &entry;
+      if (rest.starts_with(entry.first) && (!match || entry.first.size() > match->first.size())) match = &entry;
     if (!match)
-      throw AssemblyError("name '" + std::string(text) + "': no substitution matches at '$" +
-                          std::string(rest) + "'");
+      throw AssemblyError("name '" + std::string(text) + "': no substitution matches at '$" + std::string(rest) + "'");
     out += match->second;
     i += 1 + match->first.size();
   }
@@ -107,8 +105,8 @@ Genome assemble(const Blueprint& blueprint, const GenomesByPopulation& genomes) 
   for (std::size_t k = 0; k < instances.size(); ++k) {
     const auto it = genomes.find(instances[k].population);
     if (it == genomes.end() || !it->second)
-      throw AssemblyError("instance '" + instances[k].name + "': no genome for population '" +
-                          instances[k].population + "'");
+      throw AssemblyError("instance '" + instances[k].name + "': no genome for population '" + instances[k].population +
+                          "'");
     genome_of[k] = it->second;
   }
   // Pass 1: substituted names, assembled ids for everything but input ports, port sources.
@@ -116,7 +114,7 @@ Genome assemble(const Blueprint& blueprint, const GenomesByPopulation& genomes) 
   std::vector<std::unordered_map<std::uint32_t, std::uint32_t>> id_map(instances.size());
   std::vector<std::vector<Placed>> aliases(instances.size());
   std::map<std::string, std::pair<std::size_t, std::uint32_t>> port_source;  // name -> (instance, id)
-  std::map<std::string, std::string> input_owner, output_owner;               // channel -> instance
+  std::map<std::string, std::string> input_owner, output_owner;              // channel -> instance
   for (std::size_t k = 0; k < instances.size(); ++k) {
     const auto& inst = instances[k];
     for (const auto& n : genome_of[k]->neurons) {
@@ -138,18 +136,18 @@ Genome assemble(const Blueprint& blueprint, const GenomesByPopulation& genomes) 
       if (is_port_name(name)) {
         const auto [it, fresh] = port_source.emplace(name, std::pair{k, id});
         if (!fresh)
-          throw AssemblyError("port '" + name + "' has two sources: instance '" +
-                              instances[it->second.first].name + "' and instance '" + inst.name + "'");
+          throw AssemblyError("port '" + name + "' has two sources: instance '" + instances[it->second.first].name +
+                              "' and instance '" + inst.name + "'");
       } else if (n.role != Role::Hidden) {
         auto& owner = n.role == Role::Input ? input_owner : output_owner;
         const std::string role(hinton::role_name(n.role));
         if (name.empty())
-          throw AssemblyError("instance '" + inst.name + "': " + role + " neuron " +
-                              std::to_string(n.id) + " has no channel name");
+          throw AssemblyError("instance '" + inst.name + "': " + role + " neuron " + std::to_string(n.id) +
+                              " has no channel name");
         const auto [it, fresh] = owner.emplace(name, inst.name);
         if (!fresh)
-          throw AssemblyError("duplicate " + role + " channel '" + name + "' in instances '" +
-                              it->second + "' and '" + inst.name + "'");
+          throw AssemblyError("duplicate " + role + " channel '" + name + "' in instances '" + it->second + "' and '" +
+                              inst.name + "'");
       }
       out.neurons.push_back({.id = id, .role = n.role, .bias = n.bias, .name = name, .module = inst.name});
     }
@@ -178,10 +176,9 @@ Genome assemble(const Blueprint& blueprint, const GenomesByPopulation& genomes) 
       const auto source = ids.find(s.source);
       const auto target = ids.find(s.target);
       if (source == ids.end() || target == ids.end())
-        throw AssemblyError("instance '" + instances[k].name + "': synapse " + std::to_string(s.source) +
-                            " -> " + std::to_string(s.target) + " has an unknown endpoint");
-      if (std::any_of(aliases[k].begin(), aliases[k].end(),
-                      [&](const Placed& a) { return a.local_id == s.target; }))
+        throw AssemblyError("instance '" + instances[k].name + "': synapse " + std::to_string(s.source) + " -> " +
+                            std::to_string(s.target) + " has an unknown endpoint");
+      if (std::any_of(aliases[k].begin(), aliases[k].end(), [&](const Placed& a) { return a.local_id == s.target; }))
         throw AssemblyError("instance '" + instances[k].name + "': synapse into input port " +
                             std::to_string(s.target));
       out.synapses.push_back({source->second, target->second, s.weight});

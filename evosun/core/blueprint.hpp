@@ -21,8 +21,8 @@
 namespace evosun {
 
 struct Instance {
-  std::string population;  // which population supplies the genome
-  std::string name;        // unique; becomes the `module` of the instance's neurons
+  std::string population;                            // which population supplies the genome
+  std::string name;                                  // unique; becomes the `module` of the instance's neurons
   std::map<std::string, std::string> substitutions;  // key -> value for "$key" in neuron names
   bool operator==(const Instance&) const = default;
 };
@@ -39,8 +39,7 @@ Blueprint one_instance_per_population(const std::vector<std::string>& population
 // Problems of the blueprint itself against the population names (empty = fine): at least one
 // instance, instance names non-empty and unique, known populations, every population used,
 // substitution keys made of [A-Za-z0-9_] and non-empty.
-std::vector<std::string> blueprint_errors(const Blueprint& blueprint,
-                                          const std::vector<std::string>& population_names);
+std::vector<std::string> blueprint_errors(const Blueprint& blueprint, const std::vector<std::string>& population_names);
 
 // Thrown by substitute() and assemble() for anything that keeps the controller from being built.
 struct AssemblyError : std::invalid_argument {

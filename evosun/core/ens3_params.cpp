@@ -55,20 +55,20 @@ std::vector<std::string> validation_errors(const Ens3Params& p) {
   // Removing the last offspring of an individual also removes the parent (size drops by 2), and
   // giving a first offspring to a non-surviving best adds 2, so the bounds need a gap of one.
   if (p.max_size < p.min_size + 1)
-    errors.push_back(field("max_size", p.max_size) + ": must be >= min_size + 1 = " +
-                     std::to_string(p.min_size + 1));
+    errors.push_back(field("max_size", p.max_size) + ": must be >= min_size + 1 = " + std::to_string(p.min_size + 1));
   // N offspring need room next to at least one parent, and a lower bound above N + 1 would
   // force extra offspring every generation.
   if (p.target_size + 1 > p.max_size)
-    errors.push_back(field("max_size", p.max_size) + ": must be >= target_size + 1 = " +
-                     std::to_string(p.target_size + 1));
+    errors.push_back(field("max_size", p.max_size) +
+                     ": must be >= target_size + 1 = " + std::to_string(p.target_size + 1));
   if (p.min_size > p.target_size + 1)
-    errors.push_back(field("min_size", p.min_size) + ": must be <= target_size + 1 = " +
-                     std::to_string(p.target_size + 1));
+    errors.push_back(field("min_size", p.min_size) +
+                     ": must be <= target_size + 1 = " + std::to_string(p.target_size + 1));
   if (2 * p.keep_best > p.max_size)
     errors.push_back(field("keep_best", p.keep_best) +
                      ": each kept individual needs 2 places (itself + one offspring), "
-                     "so 2 * keep_best must be <= max_size = " + std::to_string(p.max_size));
+                     "so 2 * keep_best must be <= max_size = " +
+                     std::to_string(p.max_size));
   check_probability(errors, "p_insert_neuron", p.p_insert_neuron);
   check_probability(errors, "connectivity", p.connectivity);
   check_probability(errors, "p_insert_synapse", p.p_insert_synapse);
@@ -83,8 +83,7 @@ std::vector<std::string> validation_errors(const Ens3Params& p) {
   check_non_negative(errors, "cost_neuron", p.cost_neuron);
   check_non_negative(errors, "cost_synapse", p.cost_synapse);
   if (freeze_name(p.freeze) == "?")
-    errors.push_back("freeze = " + std::to_string(static_cast<int>(p.freeze)) +
-                     ": must be none, structure or full");
+    errors.push_back("freeze = " + std::to_string(static_cast<int>(p.freeze)) + ": must be none, structure or full");
   return errors;
 }
 

@@ -17,8 +17,8 @@ namespace evosun {
 //              serve as partners of the other populations (e.g. a hand-designed CPG module).
 enum class Freeze : std::uint8_t { None, Structure, Full };
 
-std::string_view freeze_name(Freeze freeze);                  // "none", "structure", "full"
-std::optional<Freeze> parse_freeze(std::string_view name);    // inverse of freeze_name
+std::string_view freeze_name(Freeze freeze);                // "none", "structure", "full"
+std::optional<Freeze> parse_freeze(std::string_view name);  // inverse of freeze_name
 
 struct Ens3Params {
   // Selection (eq. for b_i in docs/ens3.md).
@@ -28,16 +28,16 @@ struct Ens3Params {
   // theirs alone): one unlucky trial cannot throw out a controller that has worked for
   // generations. 0 = this generation only (ISEE). In [0, 1).
   double fitness_memory = 0.0;
-  std::size_t keep_best = 1;     // the best `keep_best` always get >= 1 offspring (ISEE saveNBest)
-  std::size_t min_size = 2;      // bounds on parents + offspring of the next generation
+  std::size_t keep_best = 1;  // the best `keep_best` always get >= 1 offspring (ISEE saveNBest)
+  std::size_t min_size = 2;   // bounds on parents + offspring of the next generation
   std::size_t max_size = 200;
   // Structure variation, each a per-element probability.
-  double p_insert_neuron = 0.2;   // per existing neuron
-  double connectivity = 0.5;      // per candidate synapse of a new neuron
-  double p_insert_synapse = 0.3;  // per ordered neuron pair without a synapse
-  double p_delete_neuron = 0.4;   // per hidden neuron
-  double p_delete_synapse = 0.6;  // per synapse
-  std::size_t max_hidden = 100;   // limit on hidden neurons
+  double p_insert_neuron = 0.2;     // per existing neuron
+  double connectivity = 0.5;        // per candidate synapse of a new neuron
+  double p_insert_synapse = 0.3;    // per ordered neuron pair without a synapse
+  double p_delete_neuron = 0.4;     // per hidden neuron
+  double p_delete_synapse = 0.6;    // per synapse
+  std::size_t max_hidden = 100;     // limit on hidden neurons
   std::size_t max_synapses = 2000;  // limit on synapses
   // Parameter variation: per element probability, Gaussian step sigma, bound |value| <= limit.
   double p_bias = 0.4;

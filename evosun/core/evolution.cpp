@@ -43,8 +43,8 @@ Evolution::Evolution(EvolutionState state) : state_(std::move(state)) {
   regroup();
   if (state_.results.size() != groups_.size() * state_.trials)
     throw ConfigError("state has " + std::to_string(state_.results.size()) + " result slots, but its " +
-                      std::to_string(groups_.size()) + " groups x " + std::to_string(state_.trials) +
-                      " trials need " + std::to_string(groups_.size() * state_.trials));
+                      std::to_string(groups_.size()) + " groups x " + std::to_string(state_.trials) + " trials need " +
+                      std::to_string(groups_.size() * state_.trials));
 }
 
 void Evolution::regroup() {
@@ -91,15 +91,15 @@ EvalTask Evolution::task(TaskId id) const {
     for (const auto& ind : pop.members)
       if (ind.id == m.id) genome = &ind.genome;
     if (!genome && state_.partners[m.population].id == m.id) genome = &state_.partners[m.population].genome;
-    if (!genome) throw std::logic_error("task: individual " + std::to_string(m.id) + " of '" + pop.name + "' not found");
+    if (!genome)
+      throw std::logic_error("task: individual " + std::to_string(m.id) + " of '" + pop.name + "' not found");
     genomes.emplace(pop.name, genome);
     members += (members.empty() ? "" : " ") + pop.name + ":" + std::to_string(m.id);
   }
   t.network = assemble(state_.blueprint, genomes);
   t.network.name = "generation " + std::to_string(t.generation) + " task " + std::to_string(id);
-  t.network.metadata = {{"generation", std::to_string(t.generation)},
-                        {"members", members},
-                        {"trial", std::to_string(t.trial)}};
+  t.network.metadata = {
+      {"generation", std::to_string(t.generation)}, {"members", members}, {"trial", std::to_string(t.trial)}};
   return t;
 }
 
@@ -113,9 +113,8 @@ std::vector<EvalTask> Evolution::tasks() const {
 bool Evolution::submit(const EvalResult& result) {
   if (result.task < state_.first_task_id || result.task - state_.first_task_id >= task_count())
     throw std::out_of_range("result for unknown task " + std::to_string(result.task) + " (generation " +
-                            std::to_string(state_.generation) + " has tasks " +
-                            std::to_string(state_.first_task_id) + ".." +
-                            std::to_string(state_.first_task_id + task_count() - 1) + ")");
+                            std::to_string(state_.generation) + " has tasks " + std::to_string(state_.first_task_id) +
+                            ".." + std::to_string(state_.first_task_id + task_count() - 1) + ")");
   if (!std::isfinite(result.fitness))
     throw std::invalid_argument("result for task " + std::to_string(result.task) + ": fitness is not finite");
   auto& slot = state_.results[result.task - state_.first_task_id];
@@ -139,9 +138,8 @@ std::vector<TaskId> Evolution::missing_tasks() const {
 
 GenerationStats Evolution::advance() {
   if (const auto missing = missing_tasks(); !missing.empty())
-    throw std::logic_error("advance: " + std::to_string(missing.size()) + " of " +
-                           std::to_string(task_count()) + " results missing, first task " +
-                           std::to_string(missing.front()));
+    throw std::logic_error("advance: " + std::to_string(missing.size()) + " of " + std::to_string(task_count()) +
+                           " results missing, first task " + std::to_string(missing.front()));
   const std::size_t n_pop = state_.populations.size();
   // Credited fitness, summed in task order so arrival order cannot change the rounding.
   std::vector<std::vector<double>> sum(n_pop);

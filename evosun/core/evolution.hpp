@@ -13,8 +13,8 @@
 // generation), then select over parents and offspring together, then reproduce and vary.
 // Results are attached by task id, so the outcome does not depend on arrival order or worker
 // count. The whole state is the plain value state(); Evolution(state) resumes bit-identically.
-#include <optional>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <vector>
 

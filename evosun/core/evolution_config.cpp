@@ -21,8 +21,7 @@ std::optional<TrialSeeding> parse_seeding(std::string_view name) {
 
 namespace {
 
-void add_prefixed(std::vector<std::string>& errors, const std::string& prefix,
-                  const std::vector<std::string>& more) {
+void add_prefixed(std::vector<std::string>& errors, const std::string& prefix, const std::vector<std::string>& more) {
   for (const auto& e : more) errors.push_back(prefix + e);
 }
 
@@ -43,8 +42,10 @@ std::vector<std::string> config_errors(const EvolutionConfig& config) {
   for (std::size_t p = 0; p < config.populations.size(); ++p) {
     const auto& pop = config.populations[p];
     const std::string prefix = "population #" + std::to_string(p) + " '" + pop.name + "': ";
-    if (pop.name.empty()) errors.push_back(prefix + "empty name");
-    else if (!names.insert(pop.name).second) errors.push_back(prefix + "duplicate name");
+    if (pop.name.empty())
+      errors.push_back(prefix + "empty name");
+    else if (!names.insert(pop.name).second)
+      errors.push_back(prefix + "duplicate name");
     name_list.push_back(pop.name);
     add_prefixed(errors, prefix, validation_errors(pop.params));
     if (pop.start.empty()) errors.push_back(prefix + "no start network");

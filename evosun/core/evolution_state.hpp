@@ -21,8 +21,8 @@ namespace evosun {
 //             group (with Best pairing: each individual) meets its own conditions.
 enum class TrialSeeding : std::uint8_t { Shared, PerGroup };
 
-std::string_view seeding_name(TrialSeeding seeding);                // "shared", "per_group"
-std::optional<TrialSeeding> parse_seeding(std::string_view name);   // inverse
+std::string_view seeding_name(TrialSeeding seeding);               // "shared", "per_group"
+std::optional<TrialSeeding> parse_seeding(std::string_view name);  // inverse
 
 // Thrown for an invalid configuration or state; the message lists every problem, one per line.
 struct ConfigError : std::invalid_argument {
@@ -30,16 +30,16 @@ struct ConfigError : std::invalid_argument {
 };
 
 struct PopulationSetup {
-  std::string name;            // unique, non-empty
+  std::string name;  // unique, non-empty
   Ens3Params params;
-  std::vector<Genome> start;   // >= 1: the empty network (inputs + outputs only) or start networks
+  std::vector<Genome> start;  // >= 1: the empty network (inputs + outputs only) or start networks
 };
 
 struct EvolutionConfig {
   std::vector<PopulationSetup> populations;
-  Blueprint blueprint;         // no instances = one_instance_per_population
+  Blueprint blueprint;  // no instances = one_instance_per_population
   PairingPolicy pairing = PairingPolicy::Best;
-  std::size_t trials = 1;      // evaluations of every group per generation (>= 1)
+  std::size_t trials = 1;  // evaluations of every group per generation (>= 1)
   TrialSeeding seeding = TrialSeeding::Shared;
 };
 
@@ -60,8 +60,8 @@ struct EvolutionState {
   // Per population: the best individual of the previous generation (generation 0: the first
   // member), the partner of PairingPolicy::Best. Kept as a copy since it may have died since.
   std::vector<Individual> partners;
-  TaskId first_task_id = 0;                   // task ids of this generation: first_task_id + k
-  std::vector<std::optional<double>> results; // fitness by k = task id - first_task_id
+  TaskId first_task_id = 0;                    // task ids of this generation: first_task_id + k
+  std::vector<std::optional<double>> results;  // fitness by k = task id - first_task_id
   bool operator==(const EvolutionState&) const = default;
 };
 
@@ -88,20 +88,20 @@ struct EvalResult {
 
 struct PopulationStats {
   std::string name;
-  std::size_t size = 0;               // members evaluated in this generation
-  Individual best;                    // highest system fitness, ties: lowest id
+  std::size_t size = 0;  // members evaluated in this generation
+  Individual best;       // highest system fitness, ties: lowest id
   double mean_fitness = 0.0;
   double mean_system_fitness = 0.0;
-  std::size_t best_hidden = 0;        // hidden neurons of the best
-  std::size_t best_synapses = 0;      // synapses of the best
-  std::size_t next_size = 0;          // members of the next generation
+  std::size_t best_hidden = 0;    // hidden neurons of the best
+  std::size_t best_synapses = 0;  // synapses of the best
+  std::size_t next_size = 0;      // members of the next generation
   bool operator==(const PopulationStats&) const = default;
 };
 
 struct GenerationStats {
-  std::uint64_t generation = 0;             // the generation just evaluated
+  std::uint64_t generation = 0;  // the generation just evaluated
   std::vector<PopulationStats> populations;
-  std::vector<Population> evaluated;        // every member with its fitness, for logs/stores
+  std::vector<Population> evaluated;  // every member with its fitness, for logs/stores
   bool operator==(const GenerationStats&) const = default;
 };
 

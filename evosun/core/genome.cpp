@@ -56,12 +56,14 @@ std::vector<std::string> genome_errors(const Genome& genome) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
   for (std::size_t i = 0; i < genome.synapses.size(); ++i) {
     const auto& s = genome.synapses[i];
-    const std::string where = "synapse #" + std::to_string(i) + " (" + std::to_string(s.source) +
-                              " -> " + std::to_string(s.target) + ")";
+    const std::string where =
+        "synapse #" + std::to_string(i) + " (" + std::to_string(s.source) + " -> " + std::to_string(s.target) + ")";
     if (!role_of.contains(s.source)) errors.push_back(where + ": unknown source id");
     const auto target = role_of.find(s.target);
-    if (target == role_of.end()) errors.push_back(where + ": unknown target id");
-    else if (target->second == Role::Input) errors.push_back(where + ": target is an INPUT neuron");
+    if (target == role_of.end())
+      errors.push_back(where + ": unknown target id");
+    else if (target->second == Role::Input)
+      errors.push_back(where + ": target is an INPUT neuron");
     if (!pairs.emplace(s.source, s.target).second) errors.push_back(where + ": duplicate synapse");
     if (!std::isfinite(s.weight)) errors.push_back(where + ": weight is not finite");
   }
@@ -72,15 +74,15 @@ std::vector<std::string> start_genome_errors(const Genome& genome, const Ens3Par
   auto errors = genome_errors(genome);
   const std::size_t hidden = count_hidden(genome);
   if (hidden > params.max_hidden)
-    errors.push_back(std::to_string(hidden) + " hidden neurons exceed max_hidden = " +
-                     std::to_string(params.max_hidden));
+    errors.push_back(std::to_string(hidden) +
+                     " hidden neurons exceed max_hidden = " + std::to_string(params.max_hidden));
   if (genome.synapses.size() > params.max_synapses)
-    errors.push_back(std::to_string(genome.synapses.size()) + " synapses exceed max_synapses = " +
-                     std::to_string(params.max_synapses));
+    errors.push_back(std::to_string(genome.synapses.size()) +
+                     " synapses exceed max_synapses = " + std::to_string(params.max_synapses));
   for (const auto& n : genome.neurons)
     if (std::abs(n.bias) > params.limit_bias)
-      errors.push_back("neuron id " + std::to_string(n.id) + ": |bias| exceeds limit_bias = " +
-                       std::to_string(params.limit_bias));
+      errors.push_back("neuron id " + std::to_string(n.id) +
+                       ": |bias| exceeds limit_bias = " + std::to_string(params.limit_bias));
   for (const auto& s : genome.synapses)
     if (std::abs(s.weight) > params.limit_weight)
       errors.push_back("synapse " + std::to_string(s.source) + " -> " + std::to_string(s.target) +

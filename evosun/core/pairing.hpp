@@ -24,13 +24,13 @@ namespace evosun {
 //        placed in several groups gets the mean of their fitness values.
 enum class PairingPolicy : std::uint8_t { Best, Index, Alternating };
 
-std::string_view pairing_name(PairingPolicy policy);                  // "best", "index", "alternating"
-std::optional<PairingPolicy> parse_pairing(std::string_view name);    // inverse
+std::string_view pairing_name(PairingPolicy policy);                // "best", "index", "alternating"
+std::optional<PairingPolicy> parse_pairing(std::string_view name);  // inverse
 
 struct GroupMember {
   std::size_t population = 0;  // index into the populations
   IndividualId id = 0;
-  bool credited = false;       // receives the group's fitness
+  bool credited = false;  // receives the group's fitness
   bool operator==(const GroupMember&) const = default;
 };
 

@@ -8,8 +8,8 @@
 
 namespace evosun {
 
-Population reproduce(const Population& population, std::span<const std::size_t> counts,
-                     std::uint64_t run_seed, std::uint64_t generation, std::uint64_t population_index) {
+Population reproduce(const Population& population, std::span<const std::size_t> counts, std::uint64_t run_seed,
+                     std::uint64_t generation, std::uint64_t population_index) {
   if (counts.size() != population.members.size())
     throw std::logic_error("reproduce: one offspring count per member required");
   Population next{population.name, population.params, {}, population.next_id};
@@ -27,8 +27,8 @@ Population reproduce(const Population& population, std::span<const std::size_t> 
       child.genome = parent.genome;
       child.parent = parent.id;
       child.born = generation;
-      isee::Rng rng(isee::derive_seed(run_seed, {static_cast<std::uint64_t>(isee::Stream::Variation),
-                                                 generation, population_index, child.id}));
+      isee::Rng rng(isee::derive_seed(
+          run_seed, {static_cast<std::uint64_t>(isee::Stream::Variation), generation, population_index, child.id}));
       vary(child.genome, population.params, rng);
       next.members.push_back(std::move(child));
     }
@@ -36,9 +36,8 @@ Population reproduce(const Population& population, std::span<const std::size_t> 
   return next;
 }
 
-Population make_start_population(std::string name, const Ens3Params& params,
-                                 const std::vector<Genome>& start, std::uint64_t run_seed,
-                                 std::uint64_t population_index) {
+Population make_start_population(std::string name, const Ens3Params& params, const std::vector<Genome>& start,
+                                 std::uint64_t run_seed, std::uint64_t population_index) {
   if (start.empty()) throw std::logic_error("make_start_population: no start network");
   Population seeds{std::move(name), params, {}, 1};
   for (const auto& genome : start) {

@@ -80,15 +80,14 @@ void enforce_size_bounds(std::span<const Candidate> candidates, std::vector<std:
   }
 }
 
-std::vector<std::size_t> select_offspring_counts(std::span<const Candidate> candidates,
-                                                 const Ens3Params& params, std::uint64_t run_seed,
-                                                 std::uint64_t generation,
+std::vector<std::size_t> select_offspring_counts(std::span<const Candidate> candidates, const Ens3Params& params,
+                                                 std::uint64_t run_seed, std::uint64_t generation,
                                                  std::uint64_t population_index) {
   const auto rates = birth_rates(candidates, params);
   std::vector<std::size_t> counts(candidates.size());
   for (std::size_t i = 0; i < candidates.size(); ++i) {
-    isee::Rng rng(isee::derive_seed(run_seed, {static_cast<std::uint64_t>(isee::Stream::Selection),
-                                               generation, population_index, candidates[i].id}));
+    isee::Rng rng(isee::derive_seed(run_seed, {static_cast<std::uint64_t>(isee::Stream::Selection), generation,
+                                               population_index, candidates[i].id}));
     counts[i] = static_cast<std::size_t>(rng.poisson(rates[i]));
   }
   const auto order = best_first(candidates);

@@ -42,9 +42,8 @@ void enforce_size_bounds(std::span<const Candidate> candidates, std::vector<std:
 // The complete selection of one population in one generation: count_i ~ Poisson(b_i) from the
 // stream derive_seed(run_seed, {Selection, generation, population_index, id_i}), then the
 // keep_best best get at least 1, then enforce_size_bounds.
-std::vector<std::size_t> select_offspring_counts(std::span<const Candidate> candidates,
-                                                 const Ens3Params& params, std::uint64_t run_seed,
-                                                 std::uint64_t generation,
+std::vector<std::size_t> select_offspring_counts(std::span<const Candidate> candidates, const Ens3Params& params,
+                                                 std::uint64_t run_seed, std::uint64_t generation,
                                                  std::uint64_t population_index);
 
 }  // namespace evosun

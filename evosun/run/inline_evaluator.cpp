@@ -67,7 +67,8 @@ std::vector<EvalResult> InlineEvaluator::evaluate(std::span<const EvalTask> task
     if (r.status == hinton::EvalStatus::Aborted) throw EvaluationCancelled();
   std::vector<EvalResult> out;
   out.reserve(tasks.size());
-  for (std::size_t i = 0; i < tasks.size(); ++i) out.push_back(to_evosun_result(tasks[i], last_results_[i], sum_trials_, trials_));
+  for (std::size_t i = 0; i < tasks.size(); ++i)
+    out.push_back(to_evosun_result(tasks[i], last_results_[i], sum_trials_, trials_));
   return out;
 }
 

@@ -31,7 +31,8 @@ RunEnd run_generations(Evolution& evo, RunEvaluator& evaluator, RunStore& store,
     store.save_generation(stats, records, evo.state(), wall);
     evaluations += tasks.size();
     if (hooks.on_generation)
-      hooks.on_generation(RunProgress{stats, evaluations, wall, wall > 0 ? static_cast<double>(tasks.size()) / wall : 0});
+      hooks.on_generation(
+          RunProgress{stats, evaluations, wall, wall > 0 ? static_cast<double>(tasks.size()) / wall : 0});
   }
 }
 

@@ -16,14 +16,14 @@ struct RunProgress {
   const GenerationStats& stats;
   std::uint64_t evaluations_total = 0;  // tasks evaluated by the run, all sessions
   double generation_wall_s = 0;
-  double evaluations_per_s = 0;         // of this generation
+  double evaluations_per_s = 0;  // of this generation
 };
 
 enum class RunEnd { Budget, Stopped };
 
 struct RunHooks {
-  std::function<double()> clock;                  // seconds, monotonic
-  std::function<bool()> stop_requested;           // polled between ticks
+  std::function<double()> clock;         // seconds, monotonic
+  std::function<bool()> stop_requested;  // polled between ticks
   std::function<void(const RunProgress&)> on_generation;
 };
 

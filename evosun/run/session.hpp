@@ -14,7 +14,7 @@
 namespace evosun {
 
 struct NewRunArgs {
-  std::string config;    // experiment file
+  std::string config;  // experiment file
   std::string run_dir;
   std::optional<std::uint64_t> seed, generations;
   std::optional<unsigned> workers;
@@ -49,14 +49,14 @@ ResumePreview preview_resume(const std::string& dir, std::optional<std::uint64_t
 
 // Extra hooks of a session, e.g. an operator control endpoint.
 struct SessionHooks {
-  std::function<void()> poll;                              // often: during evaluation and between generations
-  std::function<void()> at_boundary;                       // before each generation starts
-  std::function<void(const RunProgress&)> on_generation;   // after each generation is saved
+  std::function<void()> poll;                             // often: during evaluation and between generations
+  std::function<void()> at_boundary;                      // before each generation starts
+  std::function<void(const RunProgress&)> on_generation;  // after each generation is saved
 };
 
 // Runs generations until the budget or until `interrupts` becomes non-zero, logging a progress
 // line per generation to the log (stderr). Returns the exit code (0).
-int drive_session(Session& session, RunEvaluator& evaluator, const std::atomic<int>& interrupts,
-                  const std::string& who, const SessionHooks& extra = {});
+int drive_session(Session& session, RunEvaluator& evaluator, const std::atomic<int>& interrupts, const std::string& who,
+                  const SessionHooks& extra = {});
 
 }  // namespace evosun

@@ -44,7 +44,8 @@ Individual decode(const pb::Individual& in, const std::string& where) {
   if (in.has_system_fitness()) out.system_fitness = in.system_fitness();
   if (in.has_remembered_fitness()) {
     if (!std::isfinite(in.remembered_fitness()))
-      throw isee::InputError(where + ": individual " + std::to_string(in.id()) + " has a non-finite remembered fitness");
+      throw isee::InputError(where + ": individual " + std::to_string(in.id()) +
+                             " has a non-finite remembered fitness");
     out.remembered_fitness = in.remembered_fitness();
   }
   return out;
@@ -70,8 +71,10 @@ std::string encode_checkpoint(const EvolutionState& s) {
     p->set_name(pop.name);
     for_each_param(pop.params, [&](const char* key, const auto& field) {
       using T = std::decay_t<decltype(field)>;
-      if constexpr (std::is_same_v<T, Freeze>) p->set_freeze(std::string(freeze_name(field)));
-      else (*p->mutable_params())[key] = static_cast<double>(field);
+      if constexpr (std::is_same_v<T, Freeze>)
+        p->set_freeze(std::string(freeze_name(field)));
+      else
+        (*p->mutable_params())[key] = static_cast<double>(field);
     });
     for (const auto& m : pop.members) encode(m, *p->add_members());
     p->set_next_id(pop.next_id);
@@ -126,7 +129,8 @@ EvolutionState decode_checkpoint(const std::string& bytes) {
   }
   for (const auto& ind : c.partners()) s.partners.push_back(decode(ind, "checkpoint partner"));
   s.first_task_id = c.first_task_id();
-  for (const auto& r : c.results()) s.results.push_back(r.present() ? std::optional<double>(r.fitness()) : std::nullopt);
+  for (const auto& r : c.results())
+    s.results.push_back(r.present() ? std::optional<double>(r.fitness()) : std::nullopt);
   return s;
 }
 

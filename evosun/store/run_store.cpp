@@ -223,7 +223,8 @@ std::vector<GenerationRow> RunStore::generations() {
   std::vector<GenerationRow> rows;
   sql::Statement g(db_, "SELECT generation, evaluations, wall_time_s FROM generations ORDER BY generation");
   while (g.step())
-    rows.push_back(GenerationRow{static_cast<std::uint64_t>(g.int64(0)), {}, g.real(2), static_cast<std::uint64_t>(g.int64(1))});
+    rows.push_back(
+        GenerationRow{static_cast<std::uint64_t>(g.int64(0)), {}, g.real(2), static_cast<std::uint64_t>(g.int64(1))});
   sql::Statement p(db_,
                    "SELECT generation, population, size, best, best_system, mean, mean_system, best_id, best_hidden, "
                    "best_synapses, next_size FROM population_stats ORDER BY generation, rowid");
@@ -232,11 +233,10 @@ std::vector<GenerationRow> RunStore::generations() {
     const auto gen = static_cast<std::uint64_t>(p.int64(0));
     while (k < rows.size() && rows[k].index < gen) ++k;
     if (k == rows.size() || rows[k].index != gen) continue;
-    rows[k].populations.push_back(PopulationRow{p.text(1), static_cast<std::uint64_t>(p.int64(2)), p.real(3), p.real(4),
-                                                p.real(5), p.real(6), static_cast<std::uint64_t>(p.int64(7)),
-                                                static_cast<std::uint64_t>(p.int64(8)),
-                                                static_cast<std::uint64_t>(p.int64(9)),
-                                                static_cast<std::uint64_t>(p.int64(10))});
+    rows[k].populations.push_back(
+        PopulationRow{p.text(1), static_cast<std::uint64_t>(p.int64(2)), p.real(3), p.real(4), p.real(5), p.real(6),
+                      static_cast<std::uint64_t>(p.int64(7)), static_cast<std::uint64_t>(p.int64(8)),
+                      static_cast<std::uint64_t>(p.int64(9)), static_cast<std::uint64_t>(p.int64(10))});
   }
   return rows;
 }
@@ -256,7 +256,8 @@ std::map<std::string, std::uint64_t> RunStore::event_counts() {
 
 std::vector<EventRow> RunStore::events(std::size_t limit) {
   std::vector<EventRow> out;
-  sql::Statement s(db_, "SELECT time, generation, kind, text FROM (SELECT * FROM events ORDER BY id DESC LIMIT ?1) ORDER BY id");
+  sql::Statement s(
+      db_, "SELECT time, generation, kind, text FROM (SELECT * FROM events ORDER BY id DESC LIMIT ?1) ORDER BY id");
   s.bind(1, static_cast<std::int64_t>(limit));
   while (s.step()) out.push_back({s.text(0), static_cast<std::uint64_t>(s.int64(1)), s.text(2), s.text(3)});
   return out;
@@ -264,7 +265,9 @@ std::vector<EventRow> RunStore::events(std::size_t limit) {
 
 std::map<std::uint64_t, std::map<std::string, std::vector<double>>> RunStore::member_fitness() {
   std::map<std::uint64_t, std::map<std::string, std::vector<double>>> out;
-  sql::Statement s(db_, "SELECT generation, population, fitness FROM evaluations WHERE fitness IS NOT NULL ORDER BY generation, population, id");
+  sql::Statement s(db_,
+                   "SELECT generation, population, fitness FROM evaluations WHERE fitness IS NOT NULL ORDER BY "
+                   "generation, population, id");
   while (s.step()) out[static_cast<std::uint64_t>(s.int64(0))][s.text(1)].push_back(s.real(2));
   return out;
 }
@@ -285,8 +288,9 @@ std::vector<std::pair<std::uint64_t, std::string>> RunStore::config_changes() {
 
 std::vector<TaskRecord> RunStore::tasks(std::uint64_t generation) {
   std::vector<TaskRecord> out;
-  sql::Statement s(db_, "SELECT task_id, members, trial, seed, fitness, status, terms, ticks, worker FROM tasks "
-                        "WHERE generation = ? ORDER BY task_id");
+  sql::Statement s(db_,
+                   "SELECT task_id, members, trial, seed, fitness, status, terms, ticks, worker FROM tasks "
+                   "WHERE generation = ? ORDER BY task_id");
   s.bind(1, static_cast<std::int64_t>(generation));
   while (s.step())
     out.push_back(TaskRecord{static_cast<std::uint64_t>(s.int64(0)), s.text(1), static_cast<std::uint32_t>(s.int64(2)),

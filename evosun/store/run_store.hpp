@@ -24,20 +24,20 @@ struct RunRecord {
   std::optional<std::uint64_t> generations;  // budgets in force (overrides included)
   std::optional<std::uint64_t> evaluations;
   std::optional<double> time_s;
-  std::string command_line;     // the command that created the run
+  std::string command_line;  // the command that created the run
   bool operator==(const RunRecord&) const = default;
 };
 
 struct TaskRecord {
   std::uint64_t task_id = 0;
-  std::string members;   // "population:id,..." of the group
+  std::string members;  // "population:id,..." of the group
   std::uint32_t trial = 0;
   std::uint64_t seed = 0;
   double fitness = 0.0;
-  std::string status;    // ok, fell, aborted, error
+  std::string status;  // ok, fell, aborted, error
   std::string terms_json;
   std::uint64_t ticks = 0;
-  std::string worker;    // who evaluated it ("inline" in process)
+  std::string worker;  // who evaluated it ("inline" in process)
 };
 
 // One row of the events table (docs/rundb.md): what happened to the run, in order.
@@ -57,7 +57,7 @@ struct PopulationRow {
 struct GenerationRow {
   std::uint64_t index = 0;
   std::vector<PopulationRow> populations;
-  double wall_time_s = 0;       // not deterministic: kept apart from the statistics
+  double wall_time_s = 0;  // not deterministic: kept apart from the statistics
   std::uint64_t evaluations = 0;
 };
 
@@ -75,8 +75,8 @@ class RunStore {
   void add_config_change(std::uint64_t generation, const std::string& what);
 
   // The generation `stats.generation` is done; `next` is the state that continues the run.
-  void save_generation(const GenerationStats& stats, const std::vector<TaskRecord>& tasks,
-                       const EvolutionState& next, double wall_time_s);
+  void save_generation(const GenerationStats& stats, const std::vector<TaskRecord>& tasks, const EvolutionState& next,
+                       double wall_time_s);
 
   // The state to continue from: the latest checkpoint, or nullopt before the first generation.
   std::optional<EvolutionState> load_checkpoint();

@@ -79,8 +79,7 @@ bool Statement::step() {
 }
 
 void Statement::run() {
-  while (step()) {
-  }
+  while (step()) {}
   reset();
 }
 
@@ -97,8 +96,9 @@ std::optional<double> Statement::optional_real(int c) const {
 }
 std::string Statement::text(int c) const {
   const auto* p = sqlite3_column_text(stmt_, c);
-  return p != nullptr ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, c)))
-                      : std::string();
+  return p != nullptr
+             ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, c)))
+             : std::string();
 }
 std::string Statement::blob(int c) const {
   const auto* p = static_cast<const char*>(sqlite3_column_blob(stmt_, c));

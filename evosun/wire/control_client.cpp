@@ -14,8 +14,12 @@ struct ControlClient::Impl {
   zmq::context_t context{1};
 };
 
-ControlClient::ControlClient(std::string endpoint, isee::curve::ClientSecurity security, std::chrono::milliseconds timeout)
-    : endpoint_(std::move(endpoint)), security_(std::move(security)), timeout_(timeout), impl_(std::make_unique<Impl>()) {}
+ControlClient::ControlClient(std::string endpoint, isee::curve::ClientSecurity security,
+                             std::chrono::milliseconds timeout)
+    : endpoint_(std::move(endpoint)),
+      security_(std::move(security)),
+      timeout_(timeout),
+      impl_(std::make_unique<Impl>()) {}
 
 ControlClient::~ControlClient() = default;
 
@@ -35,7 +39,8 @@ fpb::ControlReply ControlClient::ask(fpb::ControlRequest::Command command) {
   int ready = 0;
   const auto deadline = std::chrono::steady_clock::now() + timeout_;
   while (ready == 0) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) break;
     try {
       ready = zmq::poll(&item, 1, left);

@@ -22,9 +22,9 @@ enum class Slot : std::uint8_t { Pending, Leased, Done };
 
 struct Entry {
   Slot slot = Slot::Pending;
-  std::uint32_t attempt = 0;      // attempts issued so far
-  std::uint32_t failures = 0;     // ERROR results
-  std::string worker;             // lease holder
+  std::uint32_t attempt = 0;   // attempts issued so far
+  std::uint32_t failures = 0;  // ERROR results
+  std::string worker;          // lease holder
   Clock::time_point deadline;
   hinton::EvalResult result;
   std::string result_worker;
@@ -32,9 +32,9 @@ struct Entry {
 
 struct Worker {
   std::string routing;
-  std::string host;               // the peer's address as ZeroMQ reports it (TCP), else "local"
+  std::string host;  // the peer's address as ZeroMQ reports it (TCP), else "local"
   unsigned capacity = 1;
-  std::set<std::size_t> leased;   // entry indices
+  std::set<std::size_t> leased;  // entry indices
   Clock::time_point last_heard, last_sent;
   std::uint64_t results = 0;
 };
@@ -50,7 +50,7 @@ struct FarmEvaluator::Impl {
   std::unique_ptr<isee::curve::CurveGuard> guard;  // outlives the router (see curve_guard.hpp)
   zmq::socket_t router{context, zmq::socket_type::router};
   std::string endpoint;
-  std::map<std::string, Worker> workers;                 // by worker id
+  std::map<std::string, Worker> workers;                    // by worker id
   std::unordered_map<std::string, std::string> by_routing;  // routing id -> worker id
   // Connections of workers declared dead or replaced by a reconnect (routing id -> worker id):
   // results still arriving on them are judged by the ledger. Bounded: oldest forgotten first.
@@ -99,8 +99,7 @@ struct FarmEvaluator::Impl {
     try {
       router.send(zmq::buffer(routing), zmq::send_flags::sndmore);
       router.send(zmq::buffer(m.SerializeAsString()), zmq::send_flags::dontwait);
-    } catch (const zmq::error_t&) {
-    }
+    } catch (const zmq::error_t&) {}
   }
 
   void requeue(std::size_t i, const std::string& why) {
@@ -109,7 +108,8 @@ struct FarmEvaluator::Impl {
     e.slot = Slot::Pending;
     pending.push_front(i);
     ++counters.reissued;
-    event("task_reissued", "task " + std::to_string(tasks[i].id) + " (attempt " + std::to_string(e.attempt) + ") " + why);
+    event("task_reissued",
+          "task " + std::to_string(tasks[i].id) + " (attempt " + std::to_string(e.attempt) + ") " + why);
   }
 
   // `id` by value: callers pass the worker id held by by_routing, which the erase below frees
@@ -196,8 +196,8 @@ struct FarmEvaluator::Impl {
       if (res.status == hinton::EvalStatus::Error && ++e.failures >= options.max_attempts)
         throw std::runtime_error("task " + std::to_string(tasks[i].id) + " failed " + std::to_string(e.failures) +
                                  " times, last on worker " + worker_id + ": " + res.error);
-      if (e.slot == Slot::Leased && e.worker == worker_id) requeue(i, std::string("after status ") +
-                                                                   std::string(hinton::eval_status_name(res.status)) + ": " + res.error);
+      if (e.slot == Slot::Leased && e.worker == worker_id)
+        requeue(i, std::string("after status ") + std::string(hinton::eval_status_name(res.status)) + ": " + res.error);
       return;
     }
     e.slot = Slot::Done;
@@ -218,8 +218,9 @@ struct FarmEvaluator::Impl {
     fpb::WorkerMessage m;
     if (!m.ParseFromArray(payload.data(), static_cast<int>(payload.size()))) {
       ++counters.malformed;
-      return send_error(routing, fpb::MALFORMED, "message of " + std::to_string(payload.size()) +
-                                                     " bytes is not a parsable isee.farm.v1.WorkerMessage");
+      return send_error(
+          routing, fpb::MALFORMED,
+          "message of " + std::to_string(payload.size()) + " bytes is not a parsable isee.farm.v1.WorkerMessage");
     }
     if (m.has_hello()) return on_hello(routing, m.hello(), peer_address(payload));
     const auto wid = by_routing.find(routing);
@@ -318,7 +319,8 @@ struct FarmEvaluator::Impl {
     const auto now = Clock::now();
     std::vector<std::string> dead;
     for (auto& [id, w] : workers) {
-      if (now - w.last_heard > options.heartbeat * options.liveness) dead.push_back(id);
+      if (now - w.last_heard > options.heartbeat * options.liveness)
+        dead.push_back(id);
       else if (now - w.last_sent >= options.heartbeat) {
         fpb::ServerMessage hb;
         hb.mutable_heartbeat();
@@ -350,7 +352,8 @@ FarmEvaluator::FarmEvaluator(FarmOptions options, hinton::EvalSpec spec, bool su
   s.router.set(zmq::sockopt::maxmsgsize, s.options.max_message_bytes);
   s.router.set(zmq::sockopt::heartbeat_ivl, 1000);
   s.router.set(zmq::sockopt::heartbeat_timeout, 3000);
-  isee::curve::check_message_limit(s.options.max_message_bytes, s.options.security.enabled(), "the farm's message limit");
+  isee::curve::check_message_limit(s.options.max_message_bytes, s.options.security.enabled(),
+                                   "the farm's message limit");
   if (s.options.security.enabled())
     s.guard = std::make_unique<isee::curve::CurveGuard>(s.context, s.router, s.options.security, "farm");
   s.router.bind(s.options.bind);
@@ -369,8 +372,8 @@ std::vector<WorkerInfo> FarmEvaluator::workers() const {
   std::vector<WorkerInfo> out;
   const auto now = Clock::now();
   for (const auto& [id, w] : impl_->workers)
-    out.push_back(WorkerInfo{id, w.host, w.capacity, w.leased.size(), std::chrono::duration<double>(now - w.last_heard).count(),
-                             w.results});
+    out.push_back(WorkerInfo{id, w.host, w.capacity, w.leased.size(),
+                             std::chrono::duration<double>(now - w.last_heard).count(), w.results});
   return out;
 }
 
@@ -416,7 +419,7 @@ std::vector<EvalResult> FarmEvaluator::evaluate(std::span<const EvalTask> tasks)
 void FarmEvaluator::load_offline(std::span<const EvalTask> tasks) { impl_->load(tasks); }
 
 std::vector<std::pair<std::string, std::string>> FarmEvaluator::handle_offline(const std::string& routing,
-                                                                                const std::vector<std::string>& frames) {
+                                                                               const std::vector<std::string>& frames) {
   Impl& s = *impl_;
   std::vector<std::pair<std::string, std::string>> out;
   s.outbox = &out;
@@ -437,7 +440,8 @@ std::size_t FarmEvaluator::done_offline() const { return impl_->done; }
 std::vector<TaskRecord> FarmEvaluator::records(const std::vector<Population>& populations) const {
   std::vector<TaskRecord> out;
   for (std::size_t i = 0; i < impl_->tasks.size(); ++i)
-    out.push_back(evaluation_record(impl_->tasks[i], impl_->entries[i].result, populations, impl_->entries[i].result_worker));
+    out.push_back(
+        evaluation_record(impl_->tasks[i], impl_->entries[i].result, populations, impl_->entries[i].result_worker));
   return out;
 }
 

@@ -16,13 +16,13 @@ namespace evosun {
 struct FarmOptions {
   std::string bind = "tcp://127.0.0.1:*";
   std::string run_id;
-  std::string robot = "aibo";                     // workers must drive this robot
+  std::string robot = "aibo";  // workers must drive this robot
   std::chrono::milliseconds heartbeat{1000};
-  unsigned liveness = 3;                          // silent for heartbeat * liveness = dead
-  std::chrono::milliseconds lease{600000};        // a leased task is reissued after this
-  unsigned max_attempts = 5;                      // a task failing this often stops the run
-  std::int64_t max_message_bytes = 64 << 20;      // larger messages make ZeroMQ drop the worker
-  isee::curve::ServerSecurity security;           // CURVE + allowlist when enabled, else plaintext
+  unsigned liveness = 3;                      // silent for heartbeat * liveness = dead
+  std::chrono::milliseconds lease{600000};    // a leased task is reissued after this
+  unsigned max_attempts = 5;                  // a task failing this often stops the run
+  std::int64_t max_message_bytes = 64 << 20;  // larger messages make ZeroMQ drop the worker
+  isee::curve::ServerSecurity security;       // CURVE + allowlist when enabled, else plaintext
 };
 
 struct WorkerInfo {

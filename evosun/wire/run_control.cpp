@@ -57,25 +57,26 @@ const std::string& RunControl::endpoint() const { return impl_->endpoint; }
 
 std::string RunControl::status_json() const {
   const Impl& s = *impl_;
-  std::string out = "{\"run_id\": " + isee::json_string(s.session.store.record().run_id) +
-                    ", \"run_dir\": " + isee::json_string(std::filesystem::absolute(s.session.dir).string()) +
-                    ", \"generation\": " + std::to_string(s.session.evolution->generation()) +
-                    ", \"paused\": " + (s.farm.paused() ? "true" : "false") +
-                    ", \"evaluations\": " + std::to_string(s.evaluations) +
-                    ", \"evaluations_per_s\": " + isee::json_number(s.evals_per_s) +
-                    ", \"best_so_far\": " + (s.have_best ? isee::json_number(s.best_so_far) : "null") + ", \"workers\": [";
+  std::string out =
+      "{\"run_id\": " + isee::json_string(s.session.store.record().run_id) +
+      ", \"run_dir\": " + isee::json_string(std::filesystem::absolute(s.session.dir).string()) +
+      ", \"generation\": " + std::to_string(s.session.evolution->generation()) +
+      ", \"paused\": " + (s.farm.paused() ? "true" : "false") + ", \"evaluations\": " + std::to_string(s.evaluations) +
+      ", \"evaluations_per_s\": " + isee::json_number(s.evals_per_s) +
+      ", \"best_so_far\": " + (s.have_best ? isee::json_number(s.best_so_far) : "null") + ", \"workers\": [";
   const auto workers = s.farm.workers();
   for (std::size_t i = 0; i < workers.size(); ++i) {
     const auto& w = workers[i];
-    out += (i ? ", " : "") + std::string("{\"id\": ") + isee::json_string(w.id) + ", \"host\": " + isee::json_string(w.host) +
-           ", \"capacity\": " + std::to_string(w.capacity) +
+    out += (i ? ", " : "") + std::string("{\"id\": ") + isee::json_string(w.id) +
+           ", \"host\": " + isee::json_string(w.host) + ", \"capacity\": " + std::to_string(w.capacity) +
            ", \"leased\": " + std::to_string(w.leased) + ", \"silent_s\": " + isee::json_number(w.silent_s) +
            ", \"results\": " + std::to_string(w.results) + "}";
   }
   const auto& c = s.farm.counters();
-  out += "], \"ledger\": {\"results\": " + std::to_string(c.results) + ", \"duplicates\": " + std::to_string(c.duplicates) +
-         ", \"stale\": " + std::to_string(c.stale) + ", \"reissued\": " + std::to_string(c.reissued) +
-         ", \"worker_deaths\": " + std::to_string(c.worker_deaths) + "}, \"populations\": " + s.last_stats_json + "}";
+  out += "], \"ledger\": {\"results\": " + std::to_string(c.results) +
+         ", \"duplicates\": " + std::to_string(c.duplicates) + ", \"stale\": " + std::to_string(c.stale) +
+         ", \"reissued\": " + std::to_string(c.reissued) + ", \"worker_deaths\": " + std::to_string(c.worker_deaths) +
+         "}, \"populations\": " + s.last_stats_json + "}";
   return out;
 }
 
@@ -87,8 +88,9 @@ void RunControl::on_generation(const RunProgress& p) {
   for (std::size_t i = 0; i < p.stats.populations.size(); ++i) {
     const auto& pop = p.stats.populations[i];
     const double best = pop.best.fitness.value_or(0);
-    j += (i ? ", " : "") + std::string("{\"name\": ") + isee::json_string(pop.name) + ", \"size\": " + std::to_string(pop.size) +
-         ", \"best\": " + isee::json_number(best) + ", \"mean\": " + isee::json_number(pop.mean_fitness) + "}";
+    j += (i ? ", " : "") + std::string("{\"name\": ") + isee::json_string(pop.name) +
+         ", \"size\": " + std::to_string(pop.size) + ", \"best\": " + isee::json_number(best) +
+         ", \"mean\": " + isee::json_number(pop.mean_fitness) + "}";
     if (!s.have_best || best > s.best_so_far) {
       s.best_so_far = best;
       s.have_best = true;
@@ -107,8 +109,8 @@ std::string RunControl::reload() {
   text << in.rdbuf();
   auto fresh = parse_experiment(text.str(), path, std::filesystem::path(path).parent_path(), false);
   if (fresh.robot != s.session.experiment.robot)
-    throw isee::InputError("reload: the robot cannot change in a running run ('" + s.session.experiment.robot + "' -> '" +
-                           fresh.robot + "')");
+    throw isee::InputError("reload: the robot cannot change in a running run ('" + s.session.experiment.robot +
+                           "' -> '" + fresh.robot + "')");
   std::vector<std::string> changed;
   auto& evo = *s.session.evolution;
   for (const auto& pop : fresh.evolution.populations) {
@@ -178,9 +180,7 @@ std::string RunControl::answer(std::string_view request) {
         s.interrupts.fetch_add(1);
         reply.set_text("stopping at the last checkpoint");
         break;
-      default:
-        reply.set_ok(false);
-        reply.set_text("unknown command");
+      default: reply.set_ok(false); reply.set_text("unknown command");
     }
   }
   return reply.SerializeAsString();

@@ -26,11 +26,11 @@ class RunControl {
 
   const std::string& endpoint() const;
 
-  void poll();                    // answers waiting requests, never blocks
+  void poll();  // answers waiting requests, never blocks
   // One request frame -> the serialised ControlReply that poll() sends back (every input gets a
   // reply; fuzz/control_fuzz.cpp feeds it arbitrary bytes).
   std::string answer(std::string_view request);
-  void at_boundary();             // applies a pending reload; holds while paused
+  void at_boundary();  // applies a pending reload; holds while paused
   void on_generation(const RunProgress& progress);
   void request_reload() { reload_requested_.store(true); }
 

@@ -30,11 +30,11 @@ int net_dot(const NetDotOptions& options) {
 
 void add_net_dot_command(isee::Program& program) {
   auto options = std::make_shared<NetDotOptions>();
-  CLI::App* cmd = program.add_command(
-      "net-dot",
-      "Print a network as Graphviz DOT (thesis Fig. 2.2 colours: inputs red, hidden blue, outputs "
-      "green; excitatory synapses red, inhibitory blue)",
-      [options] { return net_dot(*options); });
+  CLI::App* cmd =
+      program.add_command("net-dot",
+                          "Print a network as Graphviz DOT (thesis Fig. 2.2 colours: inputs red, hidden blue, outputs "
+                          "green; excitatory synapses red, inhibitory blue)",
+                          [options] { return net_dot(*options); });
   cmd->add_option("--net", options->net, "Network JSON file")->required();
   cmd->add_option("--svg", options->svg, "Also render to this SVG file with Graphviz dot -Tsvg");
 }

@@ -38,12 +38,12 @@ int run_net(const RunNetOptions& options) {
   if (!options.inputs.empty()) {
     rows = load_input_rows(isee::resolve_data_file(options.inputs), net.n_input());
     if (rows.size() > n_steps) {
-      spdlog::warn("{}: {} input rows for {} steps; rows after step {} are ignored", options.inputs,
-                   rows.size(), n_steps, n_steps);
+      spdlog::warn("{}: {} input rows for {} steps; rows after step {} are ignored", options.inputs, rows.size(),
+                   n_steps, n_steps);
     }
   }
-  spdlog::debug("{}: {} neurons ({}/{}/{}), {} synapses, {} weights", net_path.string(),
-                net.n_neuron(), net.n_input(), net.n_hidden(), net.n_output(), net.n_synapse(),
+  spdlog::debug("{}: {} neurons ({}/{}/{}), {} synapses, {} weights", net_path.string(), net.n_neuron(), net.n_input(),
+                net.n_hidden(), net.n_output(), net.n_synapse(),
                 net.representation() == Representation::Sparse ? "sparse" : "dense");
 
   std::string line = "step";
@@ -54,8 +54,7 @@ int run_net(const RunNetOptions& options) {
   const std::vector<double> zeros(net.n_input(), 0.0);  // missing rows mean all inputs 0
   char cell[32];
   for (std::size_t t = 0; t < n_steps; ++t) {
-    step(net, state,
-         t < rows.size() ? std::span<const double>(rows[t]) : std::span<const double>(zeros));
+    step(net, state, t < rows.size() ? std::span<const double>(rows[t]) : std::span<const double>(zeros));
     line = std::to_string(t + 1);
     for (std::size_t p : net.positions_by_id()) {
       std::snprintf(cell, sizeof cell, ",%.17g", state.outputs()[static_cast<Eigen::Index>(p)]);
@@ -72,13 +71,12 @@ int run_net(const RunNetOptions& options) {
 
 void add_run_net_command(isee::Program& program) {
   auto options = std::make_shared<RunNetOptions>();
-  CLI::App* cmd = program.add_command(
-      "run-net",
-      "Step a network N times from the zero state and print, per step, the output of every neuron "
-      "(CSV: step,<ids ascending>)",
-      [options] { return run_net(*options); });
-  cmd->add_option("--net", options->net, "Network JSON file (docs/protocols/network.md)")
-      ->required();
+  CLI::App* cmd =
+      program.add_command("run-net",
+                          "Step a network N times from the zero state and print, per step, the output of every neuron "
+                          "(CSV: step,<ids ascending>)",
+                          [options] { return run_net(*options); });
+  cmd->add_option("--net", options->net, "Network JSON file (docs/protocols/network.md)")->required();
   cmd->add_option("--steps", options->steps, "Number of updates N")
       ->required()
       ->check(CLI::Range(0LL, 1'000'000'000LL));

@@ -25,8 +25,8 @@ int validate(const std::string& file) {
   }
   std::size_t count[3] = {0, 0, 0};
   for (const Neuron& n : spec.neurons) ++count[static_cast<int>(n.role)];
-  std::printf("ok: %zu neurons (%zu/%zu/%zu), %zu synapses\n", spec.neurons.size(), count[0],
-              count[1], count[2], spec.synapses.size());
+  std::printf("ok: %zu neurons (%zu/%zu/%zu), %zu synapses\n", spec.neurons.size(), count[0], count[1], count[2],
+              spec.synapses.size());
   return std::fflush(stdout) == 0 ? isee::kExitOk : isee::kExitFailure;
 }
 
@@ -35,8 +35,7 @@ int validate(const std::string& file) {
 void add_validate_command(isee::Program& program) {
   auto file = std::make_shared<std::string>();
   CLI::App* cmd = program.add_command(
-      "validate",
-      "Check a network file; prints \"ok: N neurons (inputs/hidden/outputs), M synapses\"",
+      "validate", "Check a network file; prints \"ok: N neurons (inputs/hidden/outputs), M synapses\"",
       [file] { return validate(*file); });
   cmd->add_option("--net", *file, "Network JSON file")->required();
 }

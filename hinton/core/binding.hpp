@@ -14,9 +14,8 @@ namespace hinton {
 
 struct ChannelBinding {
   std::vector<std::size_t> input_sensor;  // (n_input) INPUT neuron k (input order) -> sensor index
-  std::vector<std::size_t>
-      output_motor;          // (n_output) OUTPUT neuron k (output order) -> motor index
-  std::size_t n_sensor = 0;  // channel counts the binding was made for
+  std::vector<std::size_t> output_motor;  // (n_output) OUTPUT neuron k (output order) -> motor index
+  std::size_t n_sensor = 0;               // channel counts the binding was made for
   std::size_t n_motor = 0;
   bool operator==(const ChannelBinding&) const = default;
 };
@@ -24,8 +23,7 @@ struct ChannelBinding {
 // Every reason `net` cannot bind to these channels, e.g.
 //   "input neuron 4 'rf1.angle' binds to no sensor channel; available: rf1.angle, rf2.angle".
 // Duplicate channel names in either list are errors too (a name must mean one channel).
-std::vector<std::string> binding_errors(const CompiledNet& net,
-                                        std::span<const std::string> sensors,
+std::vector<std::string> binding_errors(const CompiledNet& net, std::span<const std::string> sensors,
                                         std::span<const std::string> motors);
 
 // The binding; throws std::invalid_argument listing every binding_errors() message.
@@ -33,8 +31,7 @@ ChannelBinding bind_channels(const CompiledNet& net, std::span<const std::string
                              std::span<const std::string> motors);
 
 // sensor_values (n_sensor) -> net_inputs (n_input), ready for step(). No allocation.
-void gather_inputs(const ChannelBinding& binding, std::span<const double> sensor_values,
-                   std::span<double> net_inputs);
+void gather_inputs(const ChannelBinding& binding, std::span<const double> sensor_values, std::span<double> net_inputs);
 
 // Outputs of the OUTPUT neurons -> motor_values (n_motor); motors no neuron drives keep their
 // value. No allocation.

@@ -12,8 +12,8 @@ namespace {
 int role_rank(Role role) { return role == Role::Input ? 0 : role == Role::Hidden ? 1 : 2; }
 
 [[noreturn]] void throw_invalid(const std::vector<std::string>& errors) {
-  std::string message = "invalid network (" + std::to_string(errors.size()) + " problem" +
-                        (errors.size() == 1 ? "" : "s") + "):";
+  std::string message =
+      "invalid network (" + std::to_string(errors.size()) + " problem" + (errors.size() == 1 ? "" : "s") + "):";
   for (const auto& e : errors) message += "\n  " + e;
   throw std::invalid_argument(message);
 }
@@ -22,15 +22,13 @@ int role_rank(Role role) { return role == Role::Input ? 0 : role == Role::Hidden
 
 std::optional<std::size_t> CompiledNet::position_of(std::uint32_t id) const {
   // positions_by_id_ is sorted by id: binary search keeps the lookup allocation-free.
-  const auto it =
-      std::lower_bound(positions_by_id_.begin(), positions_by_id_.end(), id,
-                       [this](std::size_t p, std::uint32_t v) { return neuron_id_[p] < v; });
+  const auto it = std::lower_bound(positions_by_id_.begin(), positions_by_id_.end(), id,
+                                   [this](std::size_t p, std::uint32_t v) { return neuron_id_[p] < v; });
   if (it == positions_by_id_.end() || neuron_id_[*it] != id) return std::nullopt;
   return *it;
 }
 
-Representation choose_representation(std::size_t n_neuron, std::size_t n_non_input,
-                                     std::size_t n_synapse) {
+Representation choose_representation(std::size_t n_neuron, std::size_t n_non_input, std::size_t n_synapse) {
   const double cells = static_cast<double>(n_neuron) * static_cast<double>(n_non_input);
   if (cells == 0) return Representation::Dense;  // nothing to multiply
   const double density = static_cast<double>(n_synapse) / cells;
@@ -86,9 +84,8 @@ CompiledNet compile(const NetSpec& spec, const CompileOptions& options) {
   const double cells = static_cast<double>(rows) * static_cast<double>(n);
   net.density_ = cells > 0 ? static_cast<double>(net.n_synapse_) / cells : 0.0;
 
-  net.representation_ = options.representation == Representation::Auto
-                            ? choose_representation(n, rows, net.n_synapse_)
-                            : options.representation;
+  net.representation_ = options.representation == Representation::Auto ? choose_representation(n, rows, net.n_synapse_)
+                                                                       : options.representation;
   const auto r = static_cast<Eigen::Index>(rows), c = static_cast<Eigen::Index>(n);
   if (net.representation_ == Representation::Sparse) {
     net.sparse_weights_.resize(r, c);

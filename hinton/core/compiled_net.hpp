@@ -86,7 +86,6 @@ class CompiledNet {
 CompiledNet compile(const NetSpec& spec, const CompileOptions& options = {});
 
 // The representation Auto resolves to for a net of this shape (Dense if there is no weight).
-Representation choose_representation(std::size_t n_neuron, std::size_t n_non_input,
-                                     std::size_t n_synapse);
+Representation choose_representation(std::size_t n_neuron, std::size_t n_non_input, std::size_t n_synapse);
 
 }  // namespace hinton

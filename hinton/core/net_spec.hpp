@@ -24,9 +24,9 @@ constexpr std::string_view role_name(Role role) {
 struct Neuron {
   std::uint32_t id = 0;  // unique within the network
   Role role = Role::Hidden;
-  double bias = 0.0;     // theta_i (always 0 for inputs)
-  std::string name;      // channel an Input/Output binds to; free for Hidden
-  std::string module;    // optional module tag (co-evolution)
+  double bias = 0.0;   // theta_i (always 0 for inputs)
+  std::string name;    // channel an Input/Output binds to; free for Hidden
+  std::string module;  // optional module tag (co-evolution)
   bool operator==(const Neuron&) const = default;
 };
 

@@ -9,8 +9,7 @@ namespace {
 std::size_t checked_position(const CompiledNet& net, const NetState& state, std::uint32_t id) {
   if (state.n_neuron() != net.n_neuron()) {
     throw std::invalid_argument("NetState has " + std::to_string(state.n_neuron()) +
-                                " neurons but the CompiledNet has " +
-                                std::to_string(net.n_neuron()));
+                                " neurons but the CompiledNet has " + std::to_string(net.n_neuron()));
   }
   const auto position = net.position_of(id);
   if (!position) throw std::out_of_range("the network has no neuron with id " + std::to_string(id));
@@ -41,11 +40,9 @@ double activation_of(const CompiledNet& net, const NetState& state, std::uint32_
 
 std::span<const double> output_neuron_values(const CompiledNet& net, const NetState& state) {
   if (state.n_neuron() != net.n_neuron()) {
-    throw std::invalid_argument(
-        "NetState does not belong to this CompiledNet (neuron count differs)");
+    throw std::invalid_argument("NetState does not belong to this CompiledNet (neuron count differs)");
   }
-  return std::span<const double>(state.outputs().data(), state.n_neuron())
-      .subspan(net.output_begin(), net.n_output());
+  return std::span<const double>(state.outputs().data(), state.n_neuron()).subspan(net.output_begin(), net.n_output());
 }
 
 }  // namespace hinton

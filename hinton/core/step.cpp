@@ -8,12 +8,10 @@ namespace hinton {
 
 void step(const CompiledNet& net, NetState& state, std::span<const double> inputs) {
   if (inputs.size() != net.n_input()) {
-    throw std::invalid_argument("step: got " + std::to_string(inputs.size()) +
-                                " input values for a network with " +
+    throw std::invalid_argument("step: got " + std::to_string(inputs.size()) + " input values for a network with " +
                                 std::to_string(net.n_input()) + " INPUT neurons");
   }
-  if (state.n_neuron() != net.n_neuron() ||
-      static_cast<std::size_t>(state.next_.size()) != net.n_non_input()) {
+  if (state.n_neuron() != net.n_neuron() || static_cast<std::size_t>(state.next_.size()) != net.n_non_input()) {
     throw std::invalid_argument("step: NetState does not belong to this CompiledNet");
   }
   Eigen::VectorXd& a = state.activation_;

@@ -16,13 +16,11 @@ std::string format_number(double value) {
 }
 
 std::string describe_synapse(const Synapse& s, std::size_t position) {
-  return "synapse #" + std::to_string(position) + " (" + std::to_string(s.source) + " -> " +
-         std::to_string(s.target) + ")";
+  return "synapse #" + std::to_string(position) + " (" + std::to_string(s.source) + " -> " + std::to_string(s.target) +
+         ")";
 }
 
-bool is_known_role(Role role) {
-  return role == Role::Input || role == Role::Hidden || role == Role::Output;
-}
+bool is_known_role(Role role) { return role == Role::Input || role == Role::Hidden || role == Role::Output; }
 
 void check_neurons(const NetSpec& spec, std::unordered_map<std::uint32_t, std::size_t>& first_by_id,
                    std::vector<std::string>& errors) {
@@ -33,8 +31,8 @@ void check_neurons(const NetSpec& spec, std::unordered_map<std::uint32_t, std::s
     const std::string what = describe_neuron(spec, i);
     const auto [it, inserted] = first_by_id.emplace(n.id, i);
     if (!inserted) {
-      errors.push_back(what + ": duplicate id " + std::to_string(n.id) +
-                       " (first used by neuron #" + std::to_string(it->second) + ")");
+      errors.push_back(what + ": duplicate id " + std::to_string(n.id) + " (first used by neuron #" +
+                       std::to_string(it->second) + ")");
     }
     if (!is_known_role(n.role)) {
       errors.push_back(what + ": role is not INPUT, HIDDEN or OUTPUT (value " +
@@ -44,8 +42,7 @@ void check_neurons(const NetSpec& spec, std::unordered_map<std::uint32_t, std::s
     if (!std::isfinite(n.bias)) {
       errors.push_back(what + ": bias is not finite (" + format_number(n.bias) + ")");
     } else if (n.role == Role::Input && n.bias != 0.0) {
-      errors.push_back(what + ": an INPUT neuron is a buffer and must have bias 0 (got " +
-                       format_number(n.bias) + ")");
+      errors.push_back(what + ": an INPUT neuron is a buffer and must have bias 0 (got " + format_number(n.bias) + ")");
     }
     if (n.role == Role::Hidden) continue;
     if (n.name.empty()) {
@@ -55,14 +52,13 @@ void check_neurons(const NetSpec& spec, std::unordered_map<std::uint32_t, std::s
     }
     const auto [ch, fresh] = first_by_channel.emplace(std::make_pair(n.role, n.name), i);
     if (!fresh) {
-      errors.push_back(what + ": duplicate " + std::string(role_name(n.role)) + " channel name '" +
-                       n.name + "' (also " + describe_neuron(spec, ch->second) + ")");
+      errors.push_back(what + ": duplicate " + std::string(role_name(n.role)) + " channel name '" + n.name +
+                       "' (also " + describe_neuron(spec, ch->second) + ")");
     }
   }
 }
 
-void check_synapses(const NetSpec& spec,
-                    const std::unordered_map<std::uint32_t, std::size_t>& first_by_id,
+void check_synapses(const NetSpec& spec, const std::unordered_map<std::uint32_t, std::size_t>& first_by_id,
                     std::vector<std::string>& errors) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> first_by_pair;
   for (std::size_t k = 0; k < spec.synapses.size(); ++k) {
@@ -93,8 +89,8 @@ void check_synapses(const NetSpec& spec,
 
 std::string describe_neuron(const NetSpec& spec, std::size_t position) {
   const Neuron& n = spec.neurons.at(position);
-  std::string text = "neuron #" + std::to_string(position) + " (id " + std::to_string(n.id) + ", " +
-                     std::string(role_name(n.role));
+  std::string text =
+      "neuron #" + std::to_string(position) + " (id " + std::to_string(n.id) + ", " + std::string(role_name(n.role));
   if (!n.name.empty()) text += " '" + n.name + "'";
   return text + ")";
 }

@@ -53,7 +53,8 @@ void compute_motors(const Prepared& p, Running& r, std::uint32_t updates) {
 
 void fill_trace_outputs(const Prepared& p, Running& r) {
   const auto& order = p.net->positions_by_id();
-  for (std::size_t i = 0; i < order.size(); ++i) r.outputs_by_id[i] = r.state.outputs()[static_cast<Eigen::Index>(order[i])];
+  for (std::size_t i = 0; i < order.size(); ++i)
+    r.outputs_by_id[i] = r.state.outputs()[static_cast<Eigen::Index>(order[i])];
 }
 
 }  // namespace
@@ -162,10 +163,15 @@ std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks, SimPort& port,
       pending.pop_front();
       const Prepared& p = prepared[ti];
       const auto& spec = tasks[ti].spec;
-      auto r = std::unique_ptr<Running>(new Running{ti, trial, port.new_episode_id(), NetState(*p.net),
-                                                    TrialFitness(p.terms), std::vector<double>(p.net->n_input()),
+      auto r = std::unique_ptr<Running>(new Running{ti,
+                                                    trial,
+                                                    port.new_episode_id(),
+                                                    NetState(*p.net),
+                                                    TrialFitness(p.terms),
+                                                    std::vector<double>(p.net->n_input()),
                                                     std::vector<double>(layout.motors.size(), 0.0),
-                                                    std::vector<double>(p.net->n_neuron()), {}});
+                                                    std::vector<double>(p.net->n_neuron()),
+                                                    {}});
       resets.push_back(SimReset{r->episode_id, spec.trial_seeds[trial], spec.steps, &spec.sim});
       active.push_back(std::move(r));
     }
@@ -190,8 +196,10 @@ std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks, SimPort& port,
     to_close.clear();
     std::vector<std::unique_ptr<Running>> still;
     for (auto& r : active) {
-      if (r->obs.status == SimStatus::Error || r->obs.done) finish(*r, r->obs.status != SimStatus::Error);
-      else still.push_back(std::move(r));
+      if (r->obs.status == SimStatus::Error || r->obs.done)
+        finish(*r, r->obs.status != SimStatus::Error);
+      else
+        still.push_back(std::move(r));
     }
     active.swap(still);
     if (!to_close.empty()) port.close(to_close);

@@ -21,11 +21,11 @@ namespace hinton {
 enum class Combine : std::uint8_t { Mean, Sum };
 
 struct EvalSpec {
-  std::uint32_t steps = 1250;         // ticks per trial (10 s at 125 Hz)
-  std::uint32_t warmup_steps = 0;     // first ticks not counted
+  std::uint32_t steps = 1250;                 // ticks per trial (10 s at 125 Hz)
+  std::uint32_t warmup_steps = 0;             // first ticks not counted
   std::vector<std::uint64_t> trial_seeds{0};  // one trial per seed
   Combine combine = Combine::Mean;
-  std::vector<FitnessTerm> terms;     // empty = eq. 3.1 on "x"
+  std::vector<FitnessTerm> terms;  // empty = eq. 3.1 on "x"
   SimSettings sim;
   std::uint32_t net_updates_per_tick = 1;
   bool operator==(const EvalSpec&) const = default;
@@ -57,9 +57,9 @@ struct EvalResult {
   double fitness = 0.0;
   std::vector<TermResult> terms;
   EvalStatus status = EvalStatus::Ok;
-  std::uint64_t ticks = 0;     // ticks simulated over all trials
-  double wall_time_s = 0.0;    // only if EvaluateOptions::clock is given
-  std::string error;           // status Error: why
+  std::uint64_t ticks = 0;   // ticks simulated over all trials
+  double wall_time_s = 0.0;  // only if EvaluateOptions::clock is given
+  std::string error;         // status Error: why
   std::vector<double> trial_fitness;
 };
 
@@ -69,21 +69,20 @@ struct TraceTick {
   std::uint64_t task_id;
   std::size_t trial;
   const SimObservation& observation;
-  std::span<const double> motors;          // commands that produced this observation
+  std::span<const double> motors;  // commands that produced this observation
   std::span<const std::uint32_t> neuron_ids;
   std::span<const double> neuron_outputs;  // same order as neuron_ids
 };
 
 struct EvaluateOptions {
-  std::size_t max_concurrent_episodes = 256;       // episodes in flight on the port
-  std::function<double()> clock;                   // seconds; for wall_time_s (cores read no clock)
-  std::function<void(const TraceTick&)> trace;     // called for every tick of every episode
-  std::function<bool()> cancelled;                 // polled every tick; true = stop, status Aborted
+  std::size_t max_concurrent_episodes = 256;    // episodes in flight on the port
+  std::function<double()> clock;                // seconds; for wall_time_s (cores read no clock)
+  std::function<void(const TraceTick&)> trace;  // called for every tick of every episode
+  std::function<bool()> cancelled;              // polled every tick; true = stop, status Aborted
 };
 
 // Evaluates every task; results in task order. Never throws for a bad task (its result has status
 // Error); rethrows transport failures of the port.
-std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks, SimPort& port,
-                                 const EvaluateOptions& options = {});
+std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks, SimPort& port, const EvaluateOptions& options = {});
 
 }  // namespace hinton

@@ -74,9 +74,8 @@ std::vector<BoundTerm> bind_terms(std::span<const FitnessTerm> terms, const Chan
     if (b.channels.empty()) b = {term, ChannelSource::Motor, matches(term.channel, channels.motors)};
     if (b.channels.empty()) b = {term, ChannelSource::Sensor, matches(term.channel, channels.sensors)};
     if (b.channels.empty())
-      throw std::invalid_argument("fitness term #" + std::to_string(i) + " '" + term_label(term) +
-                                  "': channel '" + term.channel +
-                                  "' matches no observable, motor or sensor of the simulator");
+      throw std::invalid_argument("fitness term #" + std::to_string(i) + " '" + term_label(term) + "': channel '" +
+                                  term.channel + "' matches no observable, motor or sensor of the simulator");
     out.push_back(std::move(b));
   }
   return out;
@@ -111,7 +110,8 @@ void TrialFitness::add_tick(std::span<const double> observables, std::span<const
           // slow movements count and sensor-noise jitter does not.
           if (ticks_ == 0) {
             a.prev[c] = v;
-          } else if (const double d = v - a.prev[c]; std::abs(d) > b.term.deadband || (b.term.deadband == 0 && d != 0)) {
+          } else if (const double d = v - a.prev[c];
+                     std::abs(d) > b.term.deadband || (b.term.deadband == 0 && d != 0)) {
             const int sign = d > 0 ? 1 : -1;
             if (a.prev_sign[c] != 0 && sign != a.prev_sign[c]) ++a.changes;
             a.prev_sign[c] = sign;

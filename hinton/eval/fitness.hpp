@@ -66,8 +66,7 @@ class TrialFitness {
 
   // One counted tick: the observation's observables and sensors, and the motor commands that
   // led to it.
-  void add_tick(std::span<const double> observables, std::span<const double> motors,
-                std::span<const double> sensors);
+  void add_tick(std::span<const double> observables, std::span<const double> motors, std::span<const double> sensors);
 
   // Weighted value of each term, and their sum (the trial's fitness).
   std::vector<double> term_values() const;
@@ -78,8 +77,8 @@ class TrialFitness {
   struct Acc {
     double sum = 0.0;
     double last = 0.0;
-    std::vector<double> prev;     // DirectionChanges: previous value per channel
-    std::vector<int> prev_sign;   // sign of the previous non-deadband difference (0 = none yet)
+    std::vector<double> prev;    // DirectionChanges: previous value per channel
+    std::vector<int> prev_sign;  // sign of the previous non-deadband difference (0 = none yet)
     std::uint64_t changes = 0;
   };
   const std::vector<BoundTerm>* terms_;

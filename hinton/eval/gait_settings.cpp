@@ -47,8 +47,7 @@ GaitSettings read_gait_settings(const NetSpec& net) {
     double v = NAN;
     try {
       v = std::stod(it->second, &used);
-    } catch (const std::exception&) {
-    }
+    } catch (const std::exception&) {}
     if (used != it->second.size() || !(v >= 0.0 && v <= 1.0)) bad(kNoise, it->second, "must be a number in [0, 1]");
     g.sensor_noise = v;
   }
@@ -63,8 +62,10 @@ GaitSettings read_gait_settings(const NetSpec& net) {
 
 void write_gait_settings(const GaitSettings& g, NetSpec& net) {
   auto put = [&](const char* key, const std::optional<std::string>& v) {
-    if (v) net.metadata[key] = *v;
-    else net.metadata.erase(key);
+    if (v)
+      net.metadata[key] = *v;
+    else
+      net.metadata.erase(key);
   };
   put(kRobot, g.robot);
   put(kNoise, g.sensor_noise ? std::optional(number_text(*g.sensor_noise)) : std::nullopt);

@@ -10,9 +10,7 @@
 namespace hinton {
 
 // rows[step - 1][input]; throws isee::InputError naming source, 1-based row and column.
-std::vector<std::vector<double>> read_input_rows(std::istream& in, std::size_t n_columns,
-                                                 const std::string& source);
-std::vector<std::vector<double>> load_input_rows(const std::filesystem::path& path,
-                                                 std::size_t n_columns);
+std::vector<std::vector<double>> read_input_rows(std::istream& in, std::size_t n_columns, const std::string& source);
+std::vector<std::vector<double>> load_input_rows(const std::filesystem::path& path, std::size_t n_columns);
 
 }  // namespace hinton

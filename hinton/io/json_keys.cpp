@@ -57,8 +57,8 @@ std::vector<std::string> duplicate_key_errors(std::string_view json) {
       Frame& object = stack.back();
       object.expect_key = false;
       if (!object.keys.insert(text).second) {
-        errors.push_back((object.path.empty() ? std::string("top level") : object.path) +
-                         ": duplicate key '" + text + "'");
+        errors.push_back((object.path.empty() ? std::string("top level") : object.path) + ": duplicate key '" + text +
+                         "'");
       }
       object.key = std::move(text);
     }

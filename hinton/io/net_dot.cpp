@@ -15,12 +15,9 @@ constexpr const char* kZeroColor = "gray";
 
 const char* fill_color(Role role) {
   switch (role) {
-    case Role::Input:
-      return kInputColor;
-    case Role::Hidden:
-      return kHiddenColor;
-    case Role::Output:
-      return kOutputColor;
+    case Role::Input: return kInputColor;
+    case Role::Hidden: return kHiddenColor;
+    case Role::Output: return kOutputColor;
   }
   return "white";
 }
@@ -85,12 +82,9 @@ std::string net_to_dot(const NetSpec& spec) {
   }
 
   for (const Synapse& s : spec.synapses) {
-    const char* color = s.weight > 0   ? kExcitatoryColor
-                        : s.weight < 0 ? kInhibitoryColor
-                                       : kZeroColor;
-    dot += "  n" + std::to_string(s.source) + " -> n" + std::to_string(s.target) +
-           " [color=" + color + ", fontcolor=" + color +
-           ", label=" + dot_string(compact(s.weight)) + "];\n";
+    const char* color = s.weight > 0 ? kExcitatoryColor : s.weight < 0 ? kInhibitoryColor : kZeroColor;
+    dot += "  n" + std::to_string(s.source) + " -> n" + std::to_string(s.target) + " [color=" + color +
+           ", fontcolor=" + color + ", label=" + dot_string(compact(s.weight)) + "];\n";
   }
   dot += "}\n";
   return dot;

@@ -18,8 +18,7 @@ namespace hinton {
 namespace {
 
 bool ends_number(char c) {
-  return !(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' ||
-           c == '+' || c == '-');
+  return !(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-');
 }
 
 // protobuf 3.21 prints -0.0 as the JSON number -0, which its parser reads back as +0.0 (it takes
@@ -41,8 +40,7 @@ std::string keep_negative_zero(const std::string& json) {
     if (c == '"') {
       in_string = true;
     } else if (c == '-' && i + 1 < json.size() && json[i + 1] == '0' &&
-               (i + 2 == json.size() || ends_number(json[i + 2])) &&
-               (i == 0 || ends_number(json[i - 1]))) {
+               (i + 2 == json.size() || ends_number(json[i + 2])) && (i == 0 || ends_number(json[i - 1]))) {
       out += "0.0";
       ++i;
     }
@@ -71,13 +69,13 @@ std::string net_to_json(const NetSpec& spec) {
   options.preserve_proto_field_names = true;
   options.always_print_primitive_fields = true;  // explicit files: ids 0, biases 0, empty names
   static const std::unique_ptr<google::protobuf::util::TypeResolver> resolver(
-      google::protobuf::util::NewTypeResolverForDescriptorPool(
-          "type.googleapis.com", google::protobuf::DescriptorPool::generated_pool()));
+      google::protobuf::util::NewTypeResolverForDescriptorPool("type.googleapis.com",
+                                                               google::protobuf::DescriptorPool::generated_pool()));
   const pb::Network message = to_proto(spec);
   std::string json;
   const auto status = google::protobuf::util::BinaryToJsonString(
-      resolver.get(), "type.googleapis.com/" + message.GetDescriptor()->full_name(),
-      deterministic_binary(message), &json, options);
+      resolver.get(), "type.googleapis.com/" + message.GetDescriptor()->full_name(), deterministic_binary(message),
+      &json, options);
   if (!status.ok()) throw std::runtime_error("cannot print network as JSON: " + status.ToString());
   return keep_negative_zero(json);
 }

@@ -8,12 +8,9 @@ namespace {
 
 pb::Neuron::Role to_proto(Role role) {
   switch (role) {
-    case Role::Input:
-      return pb::Neuron::INPUT;
-    case Role::Hidden:
-      return pb::Neuron::HIDDEN;
-    case Role::Output:
-      return pb::Neuron::OUTPUT;
+    case Role::Input: return pb::Neuron::INPUT;
+    case Role::Hidden: return pb::Neuron::HIDDEN;
+    case Role::Output: return pb::Neuron::OUTPUT;
   }
   return pb::Neuron::ROLE_UNSPECIFIED;
 }
@@ -54,23 +51,16 @@ NetSpec to_spec(const pb::Network& message, const std::string& source) {
     n.name = in.name();
     n.module = in.module();
     switch (in.role()) {
-      case pb::Neuron::INPUT:
-        n.role = Role::Input;
-        break;
-      case pb::Neuron::HIDDEN:
-        n.role = Role::Hidden;
-        break;
-      case pb::Neuron::OUTPUT:
-        n.role = Role::Output;
-        break;
+      case pb::Neuron::INPUT: n.role = Role::Input; break;
+      case pb::Neuron::HIDDEN: n.role = Role::Hidden; break;
+      case pb::Neuron::OUTPUT: n.role = Role::Output; break;
       default:
         // Checked as HIDDEN below so its other problems are reported too.
-        problems.push_back(
-            "neuron #" + std::to_string(i) + " (id " + std::to_string(in.id()) + "): role " +
-            (in.role() == pb::Neuron::ROLE_UNSPECIFIED
-                 ? std::string("unspecified")
-                 : "value " + std::to_string(static_cast<int>(in.role())) + " unknown") +
-            "; must be INPUT, HIDDEN or OUTPUT");
+        problems.push_back("neuron #" + std::to_string(i) + " (id " + std::to_string(in.id()) + "): role " +
+                           (in.role() == pb::Neuron::ROLE_UNSPECIFIED
+                                ? std::string("unspecified")
+                                : "value " + std::to_string(static_cast<int>(in.role())) + " unknown") +
+                           "; must be INPUT, HIDDEN or OUTPUT");
         n.role = Role::Hidden;
     }
     spec.neurons.push_back(std::move(n));

@@ -12,8 +12,6 @@ std::string join_problems(const std::string& source, const std::vector<std::stri
 }  // namespace
 
 NetworkError::NetworkError(const std::string& source, std::vector<std::string> problems)
-    : isee::InputError(join_problems(source, problems)),
-      source_(source),
-      problems_(std::move(problems)) {}
+    : isee::InputError(join_problems(source, problems)), source_(source), problems_(std::move(problems)) {}
 
 }  // namespace hinton

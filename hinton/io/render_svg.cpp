@@ -35,13 +35,11 @@ std::filesystem::path find_in_path(const std::string& name) {
 void render_svg(const std::string& dot, const std::filesystem::path& svg_path) {
   const std::filesystem::path dot_exe = find_in_path("dot");
   if (dot_exe.empty()) {
-    throw isee::InputError(
-        "cannot render " + svg_path.string() +
-        ": Graphviz 'dot' is not installed (not found in PATH; Debian package graphviz)");
+    throw isee::InputError("cannot render " + svg_path.string() +
+                           ": Graphviz 'dot' is not installed (not found in PATH; Debian package graphviz)");
   }
   int pipe_fds[2];
-  if (::pipe(pipe_fds) != 0)
-    throw isee::InputError(std::string("pipe failed: ") + std::strerror(errno));
+  if (::pipe(pipe_fds) != 0) throw isee::InputError(std::string("pipe failed: ") + std::strerror(errno));
   const pid_t pid = ::fork();
   if (pid < 0) throw isee::InputError(std::string("fork failed: ") + std::strerror(errno));
   if (pid == 0) {
@@ -68,11 +66,9 @@ void render_svg(const std::string& dot, const std::filesystem::path& svg_path) {
   ::close(pipe_fds[1]);
   ::sigaction(SIGPIPE, &previous, nullptr);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || written < dot.size()) {
-    throw isee::InputError("Graphviz 'dot' failed to render " + svg_path.string() +
-                           " (exit status " +
+    throw isee::InputError("Graphviz 'dot' failed to render " + svg_path.string() + " (exit status " +
                            std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
   }
 }

@@ -134,11 +134,15 @@ void add_eval_command(isee::Program& program) {
     if (auto errors = validation_errors(spec); !errors.empty()) throw isee::InputError(errors.front());
 
     std::unique_ptr<SimPort> port;
-    if (a->sim.empty()) port = std::make_unique<LocalSimPort>(yars::load_robot(gait_robot(gait, a->robot)), 1);
-    else port = std::make_unique<RemoteSimPort>(a->sim, std::chrono::seconds(10), "hinton eval");
+    if (a->sim.empty())
+      port = std::make_unique<LocalSimPort>(yars::load_robot(gait_robot(gait, a->robot)), 1);
+    else
+      port = std::make_unique<RemoteSimPort>(a->sim, std::chrono::seconds(10), "hinton eval");
     std::unique_ptr<TraceWriter> trace;
     EvaluateOptions opt;
-    opt.clock = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
+    opt.clock = [] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    };
     if (!a->trace.empty()) {
       trace = std::make_unique<TraceWriter>(a->trace, port->layout());
       opt.trace = [&](const TraceTick& t) { trace->write(t); };
@@ -147,18 +151,22 @@ void add_eval_command(isee::Program& program) {
     const auto r = evaluate(tasks, *port, opt).at(0);
     if (r.status == EvalStatus::Error) throw isee::InputError(r.error);
     if (a->json) {
-      std::string out = "{\"fitness\": " + isee::json_number(r.fitness) + ", \"status\": " + isee::json_string(std::string(eval_status_name(r.status))) +
-                        ", \"ticks\": " + std::to_string(r.ticks) + ", \"wall_time_s\": " + isee::json_number(r.wall_time_s) +
+      std::string out = "{\"fitness\": " + isee::json_number(r.fitness) +
+                        ", \"status\": " + isee::json_string(std::string(eval_status_name(r.status))) +
+                        ", \"ticks\": " + std::to_string(r.ticks) +
+                        ", \"wall_time_s\": " + isee::json_number(r.wall_time_s) +
                         ", \"robot\": " + isee::json_string(port->layout().robot) + ", \"terms\": {";
       for (std::size_t i = 0; i < r.terms.size(); ++i)
         out += (i ? ", " : "") + isee::json_string(r.terms[i].name) + ": " + isee::json_number(r.terms[i].value);
       out += "}, \"trials\": [";
-      for (std::size_t i = 0; i < r.trial_fitness.size(); ++i) out += (i ? ", " : "") + isee::json_number(r.trial_fitness[i]);
+      for (std::size_t i = 0; i < r.trial_fitness.size(); ++i)
+        out += (i ? ", " : "") + isee::json_number(r.trial_fitness[i]);
       out += "]}\n";
       std::fputs(out.c_str(), stdout);
     } else {
       std::printf("fitness %.10g  status %s  ticks %llu  wall %.3f s\n", r.fitness,
-                  std::string(eval_status_name(r.status)).c_str(), static_cast<unsigned long long>(r.ticks), r.wall_time_s);
+                  std::string(eval_status_name(r.status)).c_str(), static_cast<unsigned long long>(r.ticks),
+                  r.wall_time_s);
       for (const auto& t : r.terms) std::printf("  %-32s %.10g\n", t.name.c_str(), t.value);
     }
     return isee::kExitOk;
@@ -169,16 +177,24 @@ void add_eval_command(isee::Program& program) {
   cmd->add_option("--steps", a->steps, "Ticks per trial")->check(CLI::Range(1u, 100000000u))->capture_default_str();
   cmd->add_option("--warmup", a->warmup, "Ticks not counted by the fitness")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the first trial (trial k uses seed + k)")->capture_default_str();
-  cmd->add_option("--trials", a->trials, "Trials, combined by their mean")->check(CLI::Range(1u, 10000u))->capture_default_str();
+  cmd->add_option("--trials", a->trials, "Trials, combined by their mean")
+      ->check(CLI::Range(1u, 10000u))
+      ->capture_default_str();
   cmd->add_option("--fitness", a->fitness, "Terms kind:channel[:weight[:deadband]],... (default signed_square_sum:x)");
-  cmd->add_option("--updates-per-tick", a->updates, "Network updates per tick (default: the file's, else 1)")->check(CLI::Range(1u, 100u));
+  cmd->add_option("--updates-per-tick", a->updates, "Network updates per tick (default: the file's, else 1)")
+      ->check(CLI::Range(1u, 100u));
   cmd->add_option("--env", a->env, "Environment")->check(CLI::IsMember({"flat", "barriers"}))->capture_default_str();
-  cmd->add_option("--noise", a->noise, "Sensor noise sigma (default: the file's metadata, else the robot's)")->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--contact", a->contact, "Foot contact sensors on or off (default: the file's, else the robot's)")->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--substeps", a->substeps, "Physics steps per tick (default: the file's, else the robot's)")->check(CLI::Range(1u, 1000u));
+  cmd->add_option("--noise", a->noise, "Sensor noise sigma (default: the file's metadata, else the robot's)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--contact", a->contact, "Foot contact sensors on or off (default: the file's, else the robot's)")
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--substeps", a->substeps, "Physics steps per tick (default: the file's, else the robot's)")
+      ->check(CLI::Range(1u, 1000u));
   cmd->add_option("--mass", a->mass, "Randomise body masses by +-this fraction")->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--strength", a->strength, "Randomise motor strength by +-this fraction")->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--friction", a->friction, "Randomise ground friction by +-this fraction")->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--strength", a->strength, "Randomise motor strength by +-this fraction")
+      ->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--friction", a->friction, "Randomise ground friction by +-this fraction")
+      ->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--trace", a->trace, "Write one CSV row per tick to this file");
   cmd->add_flag("--json", a->json, "Print the result as JSON");
 }

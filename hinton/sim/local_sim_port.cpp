@@ -40,7 +40,8 @@ yars::EpisodeSpec to_episode_spec(const SimReset& r) {
   spec.max_steps = r.max_steps;
   if (r.settings == nullptr) return spec;
   const SimSettings& s = *r.settings;
-  spec.environment.terrain = s.terrain == SimSettings::Terrain::Barriers ? yars::Terrain::Barriers : yars::Terrain::Flat;
+  spec.environment.terrain =
+      s.terrain == SimSettings::Terrain::Barriers ? yars::Terrain::Barriers : yars::Terrain::Flat;
   auto& b = spec.environment.barriers;
   if (s.barrier_height_m) b.height_m = *s.barrier_height_m;
   if (s.barrier_depth_m) b.depth_m = *s.barrier_depth_m;

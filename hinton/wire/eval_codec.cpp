@@ -91,15 +91,17 @@ EvalSpec decode(const fpb::EvalSpec& w) {
                                 std::to_string(w.trial_seeds_size()) + " trial seeds");
   for (int i = 0; i < w.terms_size(); ++i) {
     const auto& t = w.terms(i);
-    s.terms.push_back(FitnessTerm{from_wire(t.kind(), i), t.channel(), finite(t.weight(), "spec.terms.weight"), t.name(),
-                                  finite(t.deadband(), "spec.terms.deadband")});
+    s.terms.push_back(FitnessTerm{from_wire(t.kind(), i), t.channel(), finite(t.weight(), "spec.terms.weight"),
+                                  t.name(), finite(t.deadband(), "spec.terms.deadband")});
   }
   auto& sim = s.sim;
   const auto& env = w.environment();
-  if (env.terrain() == spb::Environment::BARRIERS) sim.terrain = SimSettings::Terrain::Barriers;
+  if (env.terrain() == spb::Environment::BARRIERS)
+    sim.terrain = SimSettings::Terrain::Barriers;
   else if (env.terrain() == spb::Environment::FLAT || env.terrain() == spb::Environment::TERRAIN_UNSPECIFIED)
     sim.terrain = SimSettings::Terrain::Flat;
-  else throw std::invalid_argument("spec.environment.terrain is unknown");
+  else
+    throw std::invalid_argument("spec.environment.terrain is unknown");
   if (env.has_barrier_height_m()) sim.barrier_height_m = finite(env.barrier_height_m(), "barrier_height_m");
   if (env.has_barrier_depth_m()) sim.barrier_depth_m = finite(env.barrier_depth_m(), "barrier_depth_m");
   if (env.has_barrier_spacing_m()) sim.barrier_spacing_m = finite(env.barrier_spacing_m(), "barrier_spacing_m");

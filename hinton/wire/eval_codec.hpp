@@ -23,7 +23,7 @@ void encode(const EvalTask& task, fpb::Task& out);  // task_id, network, spec
 EvalTask decode(const fpb::Task& task);             // throws for a bad network or spec
 
 void encode(const EvalResult& result, fpb::Result& out);
-EvalResult decode(const fpb::Result& result);       // throws for non-finite fitness, bad status
+EvalResult decode(const fpb::Result& result);  // throws for non-finite fitness, bad status
 
 fpb::Hello make_farm_hello(const std::string& worker_id, unsigned capacity, const std::string& robot);
 

@@ -108,8 +108,7 @@ void FarmWorker::run(const std::function<bool()>& stop) {
   w.connect();
   while (!stop()) {
     w.receive_one(std::min(w.view.heartbeat, std::chrono::milliseconds(100)));
-    while (w.receive_one(std::chrono::milliseconds(0))) {
-    }
+    while (w.receive_one(std::chrono::milliseconds(0))) {}
     if (w.server_silent()) {
       spdlog::warn("server {} silent for {} ms; reconnecting in {} ms", w.options.server,
                    (w.view.heartbeat * w.view.liveness).count(), backoff.count());
@@ -153,8 +152,7 @@ void FarmWorker::run(const std::function<bool()>& stop) {
     // Polled every tick: keeps the heartbeat going and queues tasks that arrive meanwhile.
     opt.cancelled = [&] {
       w.heartbeat_if_due();
-      while (w.receive_one(std::chrono::milliseconds(0))) {
-      }
+      while (w.receive_one(std::chrono::milliseconds(0))) {}
       w.rejoin_if_needed();
       return stop();
     };

@@ -15,15 +15,15 @@
 namespace hinton::wire {
 
 struct WorkerOptions {
-  std::string server;                              // endpoint of evosun's ROUTER
-  std::string worker_id;                           // stable across reconnects
-  unsigned capacity = 32;                          // tasks evaluated at once
-  std::chrono::milliseconds heartbeat{1000};       // until the server's Welcome says otherwise
+  std::string server;                         // endpoint of evosun's ROUTER
+  std::string worker_id;                      // stable across reconnects
+  unsigned capacity = 32;                     // tasks evaluated at once
+  std::chrono::milliseconds heartbeat{1000};  // until the server's Welcome says otherwise
   unsigned liveness = 3;
   std::chrono::milliseconds max_backoff{32000};
   std::size_t max_concurrent_episodes = 256;
   std::int64_t max_message_bytes = std::int64_t{256} << 20;  // larger server messages drop the connection
-  isee::curve::ClientSecurity security;            // CURVE to the server when enabled
+  isee::curve::ClientSecurity security;                      // CURVE to the server when enabled
 };
 
 struct WorkerStats {

@@ -19,7 +19,8 @@ FrameOutcome apply_server_frame(std::string_view frame, ServerView& view) {
       view.hello_needed = false;
       // Clamped to what evosun can be configured with, so heartbeat * liveness cannot overflow.
       if (m.welcome().heartbeat_ms() > 0)
-        view.heartbeat = std::chrono::milliseconds(std::min<std::uint32_t>(m.welcome().heartbeat_ms(), kMaxHeartbeatMs));
+        view.heartbeat =
+            std::chrono::milliseconds(std::min<std::uint32_t>(m.welcome().heartbeat_ms(), kMaxHeartbeatMs));
       if (m.welcome().liveness() > 0) view.liveness = std::min<std::uint32_t>(m.welcome().liveness(), kMaxLiveness);
       spdlog::info("joined run {} (heartbeat {} ms)", m.welcome().run_id(), view.heartbeat.count());
       break;

@@ -38,46 +38,51 @@ std::string default_worker_id() {
 
 void add_worker_command(isee::Program& program) {
   auto args = std::make_shared<WorkerArgs>();
-  auto* cmd = program.add_command("worker", "Evaluate tasks of an evolution server (isee.farm) against a simulator", [args] {
-    std::signal(SIGINT, on_stop);
-    std::signal(SIGTERM, on_stop);
-    if (args->options.worker_id.empty()) args->options.worker_id = default_worker_id();
-    if (!args->curve_secret.empty() && args->server_key.empty() && args->sim_key.empty())
-      throw isee::InputError("--curve-secret is used with --server-key (evosun's public key) or --sim-key (yars's)");
-    args->options.security = isee::curve::load_client_security(args->server_key, args->curve_secret);
-    args->sim_security = isee::curve::load_client_security(args->sim_key, args->curve_secret, "--sim-key");
-    if (!args->sim_key.empty() && args->sim.empty()) throw isee::InputError("--sim-key needs --sim (a remote simulator)");
-    auto backoff = std::chrono::milliseconds(500);
-    while (!g_stop.load()) {
-      try {
-        std::unique_ptr<SimPort> port;
-        if (args->sim.empty()) {
-          port = std::make_unique<LocalSimPort>(yars::load_robot(args->robot), args->threads);
-          spdlog::info("worker {}: yars in process ({}), {} thread(s)", args->options.worker_id, args->robot, args->threads);
-        } else {
-          auto remote = std::make_unique<RemoteSimPort>(args->sim, std::chrono::seconds(10), "hinton " + args->options.worker_id,
-                                                        args->sim_security);
-          remote->set_interrupt([] { return g_stop.load(); });
-          port = std::move(remote);
-          spdlog::info("worker {}: simulator {} ({})", args->options.worker_id, args->sim, port->layout().robot);
+  auto* cmd =
+      program.add_command("worker", "Evaluate tasks of an evolution server (isee.farm) against a simulator", [args] {
+        std::signal(SIGINT, on_stop);
+        std::signal(SIGTERM, on_stop);
+        if (args->options.worker_id.empty()) args->options.worker_id = default_worker_id();
+        if (!args->curve_secret.empty() && args->server_key.empty() && args->sim_key.empty())
+          throw isee::InputError(
+              "--curve-secret is used with --server-key (evosun's public key) or --sim-key (yars's)");
+        args->options.security = isee::curve::load_client_security(args->server_key, args->curve_secret);
+        args->sim_security = isee::curve::load_client_security(args->sim_key, args->curve_secret, "--sim-key");
+        if (!args->sim_key.empty() && args->sim.empty())
+          throw isee::InputError("--sim-key needs --sim (a remote simulator)");
+        auto backoff = std::chrono::milliseconds(500);
+        while (!g_stop.load()) {
+          try {
+            std::unique_ptr<SimPort> port;
+            if (args->sim.empty()) {
+              port = std::make_unique<LocalSimPort>(yars::load_robot(args->robot), args->threads);
+              spdlog::info("worker {}: yars in process ({}), {} thread(s)", args->options.worker_id, args->robot,
+                           args->threads);
+            } else {
+              auto remote = std::make_unique<RemoteSimPort>(args->sim, std::chrono::seconds(10),
+                                                            "hinton " + args->options.worker_id, args->sim_security);
+              remote->set_interrupt([] { return g_stop.load(); });
+              port = std::move(remote);
+              spdlog::info("worker {}: simulator {} ({})", args->options.worker_id, args->sim, port->layout().robot);
+            }
+            FarmWorker worker(args->options, *port);
+            worker.run([] { return g_stop.load(); });
+            spdlog::info("worker {} stopped after {} tasks", args->options.worker_id, worker.stats().tasks);
+            return isee::kExitOk;
+          } catch (const yars::wire::SimClientError& e) {
+            if (g_stop.load()) break;
+            spdlog::warn("simulator {}: {}; retrying in {} ms", args->sim, e.what(), backoff.count());
+          } catch (const std::runtime_error& e) {
+            if (std::string(e.what()).find("refused this worker") != std::string::npos) throw;
+            if (g_stop.load()) break;
+            spdlog::warn("{}; restarting in {} ms", e.what(), backoff.count());
+          }
+          for (int i = 0; i < backoff.count() / 50 && !g_stop.load(); ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+          backoff = std::min(backoff * 2, std::chrono::milliseconds(8000));
         }
-        FarmWorker worker(args->options, *port);
-        worker.run([] { return g_stop.load(); });
-        spdlog::info("worker {} stopped after {} tasks", args->options.worker_id, worker.stats().tasks);
         return isee::kExitOk;
-      } catch (const yars::wire::SimClientError& e) {
-        if (g_stop.load()) break;
-        spdlog::warn("simulator {}: {}; retrying in {} ms", args->sim, e.what(), backoff.count());
-      } catch (const std::runtime_error& e) {
-        if (std::string(e.what()).find("refused this worker") != std::string::npos) throw;
-        if (g_stop.load()) break;
-        spdlog::warn("{}; restarting in {} ms", e.what(), backoff.count());
-      }
-      for (int i = 0; i < backoff.count() / 50 && !g_stop.load(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      backoff = std::min(backoff * 2, std::chrono::milliseconds(8000));
-    }
-    return isee::kExitOk;
-  });
+      });
   cmd->add_option("--server", args->options.server, "Endpoint of the evolution server (evosun)")->required();
   cmd->add_option("--sim", args->sim, "Endpoint of a simulator speaking isee.sim (default: yars in process)");
   cmd->add_option("--robot", args->robot, "Robot of the in-process simulator")->capture_default_str();
@@ -85,8 +90,9 @@ void add_worker_command(isee::Program& program) {
       ->check(CLI::Range(1u, 4096u))
       ->capture_default_str();
   cmd->add_option("--id", args->options.worker_id, "Worker id, stable across restarts (default host/pid)");
-  cmd->add_option("--curve-secret", args->curve_secret,
-                  "This worker's CURVE secret key file (isee keygen); its public key must be in the servers' allowlists");
+  cmd->add_option(
+      "--curve-secret", args->curve_secret,
+      "This worker's CURVE secret key file (isee keygen); its public key must be in the servers' allowlists");
   cmd->add_option("--server-key", args->server_key, "evosun's CURVE public key file: connect to --server with CURVE");
   cmd->add_option("--sim-key", args->sim_key, "The simulator's CURVE public key file: connect to --sim with CURVE");
   cmd->add_option("--threads", args->threads, "Stepping threads of the in-process simulator")

@@ -34,7 +34,8 @@ std::string export_c_header(const hinton::NetSpec& spec, const ExportTarget& t, 
   const std::size_t n = net.n_neuron(), ni = net.n_input(), nn = net.n_non_input();
   std::vector<double> weights;  // row-major (non-input rows x all columns)
   for (std::size_t r = 0; r < nn; ++r)
-    for (std::size_t c = 0; c < n; ++c) weights.push_back(net.dense_weights()(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)));
+    for (std::size_t c = 0; c < n; ++c)
+      weights.push_back(net.dense_weights()(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)));
   std::vector<double> bias(net.bias().data(), net.bias().data() + nn);
   // Per sensor and motor channel: its joint range (0/0 = not a joint: passed through unchanged).
   auto range_of = [&](const std::string& name, bool sensor) {
@@ -95,15 +96,16 @@ std::string export_c_header(const hinton::NetSpec& spec, const ExportTarget& t, 
     << "  return v < -1.0 ? -1.0 : (v > 1.0 ? 1.0 : v);\n}\n\n"
     << "static void " << p << "_step(const double* sensors, double* motors) {\n  int i, j;\n"
     << "  for (i = 0; i < " << P << "_N_INPUT; ++i) {\n    const int s = " << p << "_input_sensor[i];\n"
-    << "    " << p << "_output[i] = " << p << "_to_unit(sensors[s], " << p << "_sensor_min[s], " << p << "_sensor_max[s]);\n  }\n"
+    << "    " << p << "_output[i] = " << p << "_to_unit(sensors[s], " << p << "_sensor_min[s], " << p
+    << "_sensor_max[s]);\n  }\n"
     << "  for (i = " << P << "_N_INPUT; i < " << P << "_N_NEURON; ++i) {\n    double a = " << p << "_bias[i - " << P
-    << "_N_INPUT];\n    for (j = 0; j < " << P << "_N_NEURON; ++j) a += " << p << "_weight[(i - " << P << "_N_INPUT) * " << P
-    << "_N_NEURON + j] * " << p << "_output[j];\n    " << p << "_next[i] = tanh(a);\n  }\n"
+    << "_N_INPUT];\n    for (j = 0; j < " << P << "_N_NEURON; ++j) a += " << p << "_weight[(i - " << P << "_N_INPUT) * "
+    << P << "_N_NEURON + j] * " << p << "_output[j];\n    " << p << "_next[i] = tanh(a);\n  }\n"
     << "  for (i = " << P << "_N_INPUT; i < " << P << "_N_NEURON; ++i) " << p << "_output[i] = " << p << "_next[i];\n"
     << "  for (i = 0; i < " << P << "_N_MOTOR; ++i) {\n    const int k = " << p << "_motor_neuron[i];\n"
     << "    const double u = k < 0 ? 0.0 : " << p << "_output[k];\n"
-    << "    motors[i] = (" << p << "_motor_min[i] == 0.0 && " << p << "_motor_max[i] == 0.0) ? u : (u < 0.0 ? -u * " << p
-    << "_motor_min[i] : u * " << p << "_motor_max[i]);\n  }\n}\n\n#endif\n";
+    << "    motors[i] = (" << p << "_motor_min[i] == 0.0 && " << p << "_motor_max[i] == 0.0) ? u : (u < 0.0 ? -u * "
+    << p << "_motor_min[i] : u * " << p << "_motor_max[i]);\n  }\n}\n\n#endif\n";
   return o.str();
 }
 

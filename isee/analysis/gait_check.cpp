@@ -73,12 +73,16 @@ GaitReport check_gait(const std::vector<GaitSample>& s, double stride_hz, const 
   r.tilt_ok = r.max_abs_roll_rad <= lim.max_tilt_rad && r.max_abs_pitch_rad <= lim.max_tilt_rad;
   r.liftoff_ok = min_liftoff >= lim.min_liftoff;
   r.slip_ok = r.slip_ratio <= lim.max_slip_ratio;
-  if (!r.height_ok) r.problems.push_back(fmt("trunk height fell to %.3f m (limit %.3f m)", r.min_height_m, lim.min_height_m));
+  if (!r.height_ok)
+    r.problems.push_back(fmt("trunk height fell to %.3f m (limit %.3f m)", r.min_height_m, lim.min_height_m));
   if (!r.tilt_ok)
     r.problems.push_back(fmt("trunk tilted to roll %.2f / pitch %.2f rad", r.max_abs_roll_rad, r.max_abs_pitch_rad) +
                          fmt(" (limit %.2f rad)", lim.max_tilt_rad, 0));
-  if (!r.liftoff_ok) r.problems.push_back(fmt("a paw lifted off in only %.0f%% of the stride cycles (limit %.0f%%)", 100 * min_liftoff, 100 * lim.min_liftoff));
-  if (!r.slip_ok) r.problems.push_back(fmt("stance slip is %.2f of the trunk speed (limit %.2f)", r.slip_ratio, lim.max_slip_ratio));
+  if (!r.liftoff_ok)
+    r.problems.push_back(fmt("a paw lifted off in only %.0f%% of the stride cycles (limit %.0f%%)", 100 * min_liftoff,
+                             100 * lim.min_liftoff));
+  if (!r.slip_ok)
+    r.problems.push_back(fmt("stance slip is %.2f of the trunk speed (limit %.2f)", r.slip_ratio, lim.max_slip_ratio));
   return r;
 }
 

@@ -6,7 +6,6 @@
 namespace isee::analysis {
 namespace {
 
-
 hinton::NetSpec without(const hinton::NetSpec& net, const std::set<std::uint32_t>& ids) {
   auto out = net;
   std::erase_if(out.neurons, [&](const hinton::Neuron& n) { return ids.count(n.id) > 0; });
@@ -55,9 +54,12 @@ hinton::NetSpec shorten_paths(const hinton::NetSpec& net, const std::map<std::ui
     std::vector<hinton::Synapse> in, out;
     bool self = false;
     for (const auto& s : cur.synapses) {
-      if (s.source == n.id && s.target == n.id) self = true;
-      else if (s.target == n.id) in.push_back(s);
-      else if (s.source == n.id) out.push_back(s);
+      if (s.source == n.id && s.target == n.id)
+        self = true;
+      else if (s.target == n.id)
+        in.push_back(s);
+      else if (s.source == n.id)
+        out.push_back(s);
     }
     if (self || in.size() != 1 || out.size() != 1) continue;
     const auto a = in[0].source, b = out[0].target;
@@ -66,8 +68,10 @@ hinton::NetSpec shorten_paths(const hinton::NetSpec& net, const std::map<std::ui
     cur = without(cur, {n.id});
     auto existing = std::find_if(cur.synapses.begin(), cur.synapses.end(),
                                  [&](const hinton::Synapse& s) { return s.source == a && s.target == b; });
-    if (existing != cur.synapses.end()) existing->weight += w;
-    else cur.synapses.push_back({a, b, w});
+    if (existing != cur.synapses.end())
+      existing->weight += w;
+    else
+      cur.synapses.push_back({a, b, w});
     ++replaced;
   }
   return cur;

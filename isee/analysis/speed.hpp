@@ -18,11 +18,11 @@ struct CourseSpec {
 };
 
 struct CourseResult {
-  bool reached = false;       // covered distance_m before the trajectory ended
-  double time_s = 0;          // time for distance_m (or the time walked, if not reached)
-  double speed_cm_s = 0;      // distance / time; if not reached: x progress / time walked
-  double drift_deg_per_m = 0; // |change of heading| per metre along x
-  double lateral_m = 0;       // sideways displacement over the course
+  bool reached = false;        // covered distance_m before the trajectory ended
+  double time_s = 0;           // time for distance_m (or the time walked, if not reached)
+  double speed_cm_s = 0;       // distance / time; if not reached: x progress / time walked
+  double drift_deg_per_m = 0;  // |change of heading| per metre along x
+  double lateral_m = 0;        // sideways displacement over the course
 };
 
 // Throws std::invalid_argument if the trajectory ends before the flying start.

@@ -73,7 +73,8 @@ void add_best_command(Program& program) {
     controller.name = std::filesystem::path(*experiment_file).stem().string() + "-start";
     controller.description = "Start controller of " + *experiment_file + " (first start network of every population)";
     write_controller(controller, e, *aout);
-    std::printf("%zu neurons, %zu synapses -> %s\n", controller.neurons.size(), controller.synapses.size(), aout->c_str());
+    std::printf("%zu neurons, %zu synapses -> %s\n", controller.neurons.size(), controller.synapses.size(),
+                aout->c_str());
     return kExitOk;
   });
   as->add_option("experiment", *experiment_file, "Experiment file (YAML)")->required();

@@ -17,10 +17,10 @@ namespace isee::cli {
 
 struct BestController {
   std::uint64_t generation = 0;
-  hinton::NetSpec controller;                   // assembled, with gait settings and evolved.* metadata
+  hinton::NetSpec controller;                      // assembled, with gait settings and evolved.* metadata
   std::map<std::string, hinton::NetSpec> genomes;  // each population's member, as stored
-  std::string members;                          // "population:id,..."
-  double fitness = 0;                           // mean over its trials
+  std::string members;                             // "population:id,..."
+  double fitness = 0;                              // mean over its trials
   unsigned trials = 0;
 };
 

@@ -21,8 +21,10 @@ struct Target {
 void add_target_options(CLI::App* cmd, Target& t) {
   cmd->add_option("--server", t.server, "evosun's control endpoint")->required();
   cmd->add_option("--timeout-ms", t.timeout_ms, "How long to wait for an answer")->capture_default_str();
-  cmd->add_option("--server-key", t.server_key, "evosun's CURVE public key file (endpoint secured with --control-allow)");
-  cmd->add_option("--curve-secret", t.curve_secret, "The operator's CURVE secret key file (its public key in --control-allow)");
+  cmd->add_option("--server-key", t.server_key,
+                  "evosun's CURVE public key file (endpoint secured with --control-allow)");
+  cmd->add_option("--curve-secret", t.curve_secret,
+                  "The operator's CURVE secret key file (its public key in --control-allow)");
 }
 
 fpb::ControlReply ask(const Target& t, fpb::ControlRequest::Command command) {

@@ -36,7 +36,8 @@ hinton::EvalTask course_task(const hinton::NetSpec& net, const hinton::GaitSetti
   t.network = net;
   t.spec.steps = steps;
   t.spec.trial_seeds = {o.seed + run};
-  t.spec.sim.terrain = o.env == "barriers" ? hinton::SimSettings::Terrain::Barriers : hinton::SimSettings::Terrain::Flat;
+  t.spec.sim.terrain =
+      o.env == "barriers" ? hinton::SimSettings::Terrain::Barriers : hinton::SimSettings::Terrain::Flat;
   t.spec.sim.sensor_noise = o.noise;
   t.spec.sim.rand_body_mass = o.mass;
   t.spec.sim.rand_motor_strength = o.strength;
@@ -95,18 +96,23 @@ std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, 
 void add_episode_options(CLI::App* cmd, CourseOptions& o) {
   cmd->add_option("--robot", o.robot, "Robot (default: the file's metadata, else aibo)");
   cmd->add_option("--env", o.env, "Environment")->check(CLI::IsMember({"flat", "barriers"}))->capture_default_str();
-  cmd->add_option("--noise", o.noise, "Sensor noise sigma (default: the file's metadata, else the robot's, 1%)")->check(CLI::Range(0.0, 1.0));
-  cmd->add_option_function<std::string>("--contact", [&o](const std::string& v) { o.contact = v == "on"; },
-                                         "Foot contact sensors on or off (default: the file's, else the robot's)")
+  cmd->add_option("--noise", o.noise, "Sensor noise sigma (default: the file's metadata, else the robot's, 1%)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option_function<std::string>(
+         "--contact", [&o](const std::string& v) { o.contact = v == "on"; },
+         "Foot contact sensors on or off (default: the file's, else the robot's)")
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--mass", o.mass, "Randomise body masses by +-this fraction")->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--strength", o.strength, "Randomise motor strength by +-this fraction")->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--substeps", o.substeps, "Physics steps per tick (default: the file's, else the robot's)")->check(CLI::Range(1u, 1000u));
+  cmd->add_option("--substeps", o.substeps, "Physics steps per tick (default: the file's, else the robot's)")
+      ->check(CLI::Range(1u, 1000u));
 }
 
 void add_course_options(CLI::App* cmd, CourseOptions& o) {
   add_episode_options(cmd, o);
-  cmd->add_option("--runs", o.runs, "Runs (seeds seed, seed+1, ...)")->check(CLI::Range(1u, 1000u))->capture_default_str();
+  cmd->add_option("--runs", o.runs, "Runs (seeds seed, seed+1, ...)")
+      ->check(CLI::Range(1u, 1000u))
+      ->capture_default_str();
   cmd->add_option("--seed", o.seed, "Seed of the first run")->capture_default_str();
   cmd->add_option("--flying-start-s", o.flying_start_s, "Seconds walked before the clock starts")
       ->check(CLI::Range(0.0, 600.0))
@@ -114,7 +120,9 @@ void add_course_options(CLI::App* cmd, CourseOptions& o) {
   cmd->add_option("--max-s", o.max_s, "Give up a run after this many seconds on the course")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
-  cmd->add_option("--distance", o.distance_m, "Course length along x (m)")->check(CLI::Range(0.01, 100.0))->capture_default_str();
+  cmd->add_option("--distance", o.distance_m, "Course length along x (m)")
+      ->check(CLI::Range(0.01, 100.0))
+      ->capture_default_str();
 }
 
 }  // namespace isee::cli

@@ -46,8 +46,7 @@ std::pair<std::string, int> parse_http(const std::string& text) {
   int port = -1;
   try {
     if (colon != std::string::npos) port = std::stoi(text.substr(colon + 1));
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   if (colon == std::string::npos || colon == 0 || port < 0 || port > 65535)
     throw InputError("--http '" + text + "' is not HOST:PORT (e.g. 127.0.0.1:8080; port 0 picks a free one)");
   return {text.substr(0, colon), port};
@@ -60,7 +59,8 @@ bool is_loopback(const std::string& host) { return host == "localhost" || host =
 class LiveState {
  public:
   LiveState(const DashboardArgs& a)
-      : args_(a), client_(a.server, curve::load_client_security(a.server_key, a.curve_secret), std::chrono::milliseconds(3000)) {}
+      : args_(a),
+        client_(a.server, curve::load_client_security(a.server_key, a.curve_secret), std::chrono::milliseconds(3000)) {}
 
   void poll() {
     json status = nullptr, history = nullptr;
@@ -85,8 +85,13 @@ class LiveState {
     }
     std::lock_guard lock(mutex_);
     ++polls_;
-    state_ = {{"polls", polls_}, {"server", args_.server}, {"run_dir", dir}, {"status", status}, {"status_error", status_error},
-              {"history", history}, {"history_error", history_error}};
+    state_ = {{"polls", polls_},
+              {"server", args_.server},
+              {"run_dir", dir},
+              {"status", status},
+              {"status_error", status_error},
+              {"history", history},
+              {"history_error", history_error}};
     run_dir_ = dir;
   }
 
@@ -109,8 +114,9 @@ class LiveState {
     std::lock_guard lock(replay_mutex_);
     if (replay_generation_ != best.generation || replay_page_.empty()) {
       ReplaySettings settings;
-      replay_page_ = view::replay_page(
-          make_replay(best.controller, "best of generation " + std::to_string(best.generation) + " of " + store.record().run_id, settings));
+      replay_page_ = view::replay_page(make_replay(
+          best.controller, "best of generation " + std::to_string(best.generation) + " of " + store.record().run_id,
+          settings));
       replay_generation_ = best.generation;
     }
     return replay_page_;
@@ -151,7 +157,8 @@ class LiveState {
 std::string dashboard_page() {
   return view::fill_template(std::string(view::asset("dashboard.html")),
                              {{"TITLE", "isee dashboard"},
-                              {"CSS", "<style>\n" + std::string(view::asset("viewer.css")) + std::string(view::asset("report.css")) + "</style>"},
+                              {"CSS", "<style>\n" + std::string(view::asset("viewer.css")) +
+                                          std::string(view::asset("report.css")) + "</style>"},
                               {"ERRORS", "<script>\n" + std::string(view::asset("errors.js")) + "</script>"},
                               {"LIBS", view::library_scripts()},
                               {"APP", view::app_script({"replay.js", "report.js", "dashboard.js"})}});
@@ -164,11 +171,15 @@ void add_dashboard_command(Program& program) {
   auto* cmd = program.add_command("dashboard", "Serve a live page of a running farm (read-only)", [a] {
     const auto [host, port] = parse_http(a->http);
     if (!is_loopback(host))
-      spdlog::warn("--http {}: the dashboard is reachable from other hosts; it shows the run read-only, without authentication", a->http);
+      spdlog::warn(
+          "--http {}: the dashboard is reachable from other hosts; it shows the run read-only, without authentication",
+          a->http);
     const std::string page = dashboard_page();  // fails early when a library is missing
     LiveState live(*a);
     httplib::Server http;
-    http.Get("/", [&](const httplib::Request&, httplib::Response& res) { res.set_content(page, "text/html; charset=utf-8"); });
+    http.Get("/", [&](const httplib::Request&, httplib::Response& res) {
+      res.set_content(page, "text/html; charset=utf-8");
+    });
     http.Get("/api/state", [&](const httplib::Request&, httplib::Response& res) {
       res.set_header("Cache-Control", "no-store");
       res.set_content(live.state_text(), "application/json");
@@ -182,30 +193,38 @@ void add_dashboard_command(Program& program) {
       }
     });
     const int bound = port == 0 ? http.bind_to_any_port(host) : (http.bind_to_port(host, port) ? port : -1);
-    if (bound < 0) throw InputError("--http " + a->http + ": cannot listen there (in use, or not an address of this host?)");
+    if (bound < 0)
+      throw InputError("--http " + a->http + ": cannot listen there (in use, or not an address of this host?)");
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
     live.poll();
     std::thread server([&] { http.listen_after_bind(); });
-    const std::string url = "http://" + (host.find(':') != std::string::npos ? "[" + host + "]" : host) + ":" + std::to_string(bound) + "/";
+    const std::string url =
+        "http://" + (host.find(':') != std::string::npos ? "[" + host + "]" : host) + ":" + std::to_string(bound) + "/";
     std::printf("dashboard %s\n", url.c_str());
     std::fflush(stdout);
     spdlog::info("dashboard of {} at {} (Ctrl-C stops it)", a->server, url);
     auto next = std::chrono::steady_clock::now();
     while (!g_stop.load()) {
       next += std::chrono::milliseconds(a->poll_ms);
-      while (!g_stop.load() && std::chrono::steady_clock::now() < next) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      while (!g_stop.load() && std::chrono::steady_clock::now() < next)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (!g_stop.load()) live.poll();
     }
     http.stop();
     server.join();
     return kExitOk;
   });
-  cmd->add_option("--server", a->server, "evosun's control endpoint (isee run logs it: 'watch it live: ...')")->required();
+  cmd->add_option("--server", a->server, "evosun's control endpoint (isee run logs it: 'watch it live: ...')")
+      ->required();
   cmd->add_option("--run-dir", a->run_dir, "The run's directory (default: the one evosun reports)");
-  cmd->add_option("--http", a->http, "HOST:PORT to serve the page on (loopback by default; port 0 picks one)")->capture_default_str();
-  cmd->add_option("--poll-ms", a->poll_ms, "How often to ask evosun and read run.db")->check(CLI::Range(100u, 600000u))->capture_default_str();
-  cmd->add_option("--server-key", a->server_key, "evosun's CURVE public key file (control endpoint secured with --control-allow)");
+  cmd->add_option("--http", a->http, "HOST:PORT to serve the page on (loopback by default; port 0 picks one)")
+      ->capture_default_str();
+  cmd->add_option("--poll-ms", a->poll_ms, "How often to ask evosun and read run.db")
+      ->check(CLI::Range(100u, 600000u))
+      ->capture_default_str();
+  cmd->add_option("--server-key", a->server_key,
+                  "evosun's CURVE public key file (control endpoint secured with --control-allow)");
   cmd->add_option("--curve-secret", a->curve_secret, "The operator's CURVE secret key file");
 }
 

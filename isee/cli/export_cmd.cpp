@@ -22,7 +22,8 @@ analysis::ExportTarget export_target(const std::string& robot) {
   for (const auto& m : d.motors) {
     t.motors.push_back(m.name);
     std::string sensor = m.name;
-    if (sensor.size() > 4 && sensor.compare(sensor.size() - 4, 4, ".cmd") == 0) sensor.replace(sensor.size() - 4, 4, ".angle");
+    if (sensor.size() > 4 && sensor.compare(sensor.size() - 4, 4, ".cmd") == 0)
+      sensor.replace(sensor.size() - 4, 4, ".angle");
     t.joints.push_back({sensor, m.name, m.min_rad, m.max_rad});
   }
   return t;
@@ -53,7 +54,8 @@ void add_export_command(Program& program) {
   });
   cmd->add_option("--net", *net, "Controller network (JSON)")->required();
   cmd->add_option("--out", *out, "Header file to write")->required();
-  cmd->add_option("--robot", *robot, "Robot whose channels and joint ranges the header uses (default: the file's, else aibo)");
+  cmd->add_option("--robot", *robot,
+                  "Robot whose channels and joint ranges the header uses (default: the file's, else aibo)");
   cmd->add_option("--prefix", *prefix, "Prefix of the generated C symbols")->capture_default_str();
 }
 

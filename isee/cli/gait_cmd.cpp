@@ -23,17 +23,20 @@ struct GaitArgs {
 std::string run_json(std::uint64_t seed, const std::string& status, const analysis::GaitReport& r) {
   std::string paws;
   for (std::size_t p = 0; p < r.paws.size(); ++p)
-    paws += std::string(p ? ", " : "") + "{\"paw\": " + json_string(kLegs[p]) + ", \"liftoff_fraction\": " +
-            json_number(r.paws[p].liftoff_fraction) + ", \"duty\": " + json_number(r.paws[p].duty) + ", \"slip_m_s\": " +
-            json_number(r.paws[p].slip_m_s) + "}";
+    paws += std::string(p ? ", " : "") + "{\"paw\": " + json_string(kLegs[p]) +
+            ", \"liftoff_fraction\": " + json_number(r.paws[p].liftoff_fraction) +
+            ", \"duty\": " + json_number(r.paws[p].duty) + ", \"slip_m_s\": " + json_number(r.paws[p].slip_m_s) + "}";
   std::string problems;
-  for (std::size_t i = 0; i < r.problems.size(); ++i) problems += std::string(i ? ", " : "") + json_string(r.problems[i]);
-  return "{\"seed\": " + std::to_string(seed) + ", \"status\": " + json_string(status) + ", \"stride_hz\": " +
-         json_number(r.stride_hz) + ", \"cycles\": " + std::to_string(r.cycles) + ", \"trunk_speed_cm_s\": " +
-         json_number(100 * r.trunk_speed_m_s) + ", \"min_height_m\": " + json_number(r.min_height_m) +
-         ", \"mean_height_m\": " + json_number(r.mean_height_m) + ", \"max_abs_roll_rad\": " + json_number(r.max_abs_roll_rad) +
-         ", \"max_abs_pitch_rad\": " + json_number(r.max_abs_pitch_rad) + ", \"slip_ratio\": " + json_number(r.slip_ratio) +
-         ", \"paws\": [" + paws + "], \"problems\": [" + problems + "]}";
+  for (std::size_t i = 0; i < r.problems.size(); ++i)
+    problems += std::string(i ? ", " : "") + json_string(r.problems[i]);
+  return "{\"seed\": " + std::to_string(seed) + ", \"status\": " + json_string(status) +
+         ", \"stride_hz\": " + json_number(r.stride_hz) + ", \"cycles\": " + std::to_string(r.cycles) +
+         ", \"trunk_speed_cm_s\": " + json_number(100 * r.trunk_speed_m_s) +
+         ", \"min_height_m\": " + json_number(r.min_height_m) + ", \"mean_height_m\": " + json_number(r.mean_height_m) +
+         ", \"max_abs_roll_rad\": " + json_number(r.max_abs_roll_rad) +
+         ", \"max_abs_pitch_rad\": " + json_number(r.max_abs_pitch_rad) +
+         ", \"slip_ratio\": " + json_number(r.slip_ratio) + ", \"paws\": [" + paws + "], \"problems\": [" + problems +
+         "]}";
 }
 
 }  // namespace
@@ -50,10 +53,11 @@ void add_gait_command(Program& program) {
       const auto& r = run.report;
       runs_json += std::string(k ? ", " : "") + run_json(run.seed, run.status, r);
       if (!a->json) {
-        std::printf("run %zu seed %llu: %s  stride %.2f Hz over %u cycles, trunk %.1f cm/s, height %.3f-%.3f m, "
-                    "|roll| <= %.2f, |pitch| <= %.2f rad\n", k, static_cast<unsigned long long>(run.seed),
-                    r.ok() ? "ok  " : "FAIL", r.stride_hz, r.cycles, 100 * r.trunk_speed_m_s, r.min_height_m,
-                    r.mean_height_m, r.max_abs_roll_rad, r.max_abs_pitch_rad);
+        std::printf(
+            "run %zu seed %llu: %s  stride %.2f Hz over %u cycles, trunk %.1f cm/s, height %.3f-%.3f m, "
+            "|roll| <= %.2f, |pitch| <= %.2f rad\n",
+            k, static_cast<unsigned long long>(run.seed), r.ok() ? "ok  " : "FAIL", r.stride_hz, r.cycles,
+            100 * r.trunk_speed_m_s, r.min_height_m, r.mean_height_m, r.max_abs_roll_rad, r.max_abs_pitch_rad);
         for (std::size_t p = 0; p < r.paws.size(); ++p)
           std::printf("    %s: lifts off in %3.0f%% of cycles, duty %.2f, stance slip %.3f m/s\n", kLegs[p],
                       100 * r.paws[p].liftoff_fraction, r.paws[p].duty, r.paws[p].slip_m_s);
@@ -62,11 +66,12 @@ void add_gait_command(Program& program) {
       }
     }
     if (a->json) {
-      std::printf("{\"net\": %s, \"runs\": [%s], \"step\": {\"substeps\": %u, \"speed_cm_s\": %s, \"halved_substeps\": %u, "
-                  "\"halved_speed_cm_s\": %s, \"change\": %s, \"ok\": %s}, \"pass\": %s}\n",
-                  json_string(a->net).c_str(), runs_json.c_str(), v.substeps, json_number(v.speed_cm_s).c_str(), 2 * v.substeps,
-                  json_number(v.halved_speed_cm_s).c_str(), json_number(v.change).c_str(), v.step_ok ? "true" : "false",
-                  v.pass ? "true" : "false");
+      std::printf(
+          "{\"net\": %s, \"runs\": [%s], \"step\": {\"substeps\": %u, \"speed_cm_s\": %s, \"halved_substeps\": %u, "
+          "\"halved_speed_cm_s\": %s, \"change\": %s, \"ok\": %s}, \"pass\": %s}\n",
+          json_string(a->net).c_str(), runs_json.c_str(), v.substeps, json_number(v.speed_cm_s).c_str(), 2 * v.substeps,
+          json_number(v.halved_speed_cm_s).c_str(), json_number(v.change).c_str(), v.step_ok ? "true" : "false",
+          v.pass ? "true" : "false");
     } else {
       std::printf("physics step halved (%u -> %u substeps): %.2f -> %.2f cm/s (%+.1f%%, limit 5%%) %s\n", v.substeps,
                   2 * v.substeps, v.speed_cm_s, v.halved_speed_cm_s, 100 * v.change, v.step_ok ? "ok" : "FAIL");
@@ -75,15 +80,24 @@ void add_gait_command(Program& program) {
     return v.pass ? kExitOk : kExitFailure;
   });
   cmd->add_option("--net", a->net, "Controller network (JSON)")->required();
-  cmd->add_option("--runs", a->course.runs, "Runs (seeds seed, seed+1, ...)")->check(CLI::Range(1u, 100u))->capture_default_str();
+  cmd->add_option("--runs", a->course.runs, "Runs (seeds seed, seed+1, ...)")
+      ->check(CLI::Range(1u, 100u))
+      ->capture_default_str();
   cmd->add_option("--seed", a->course.seed, "Seed of the first run")->capture_default_str();
-  cmd->add_option("--seconds", a->seconds, "Seconds analysed after the flying start")->check(CLI::Range(1.0, 600.0))->capture_default_str();
-  cmd->add_option("--flying-start-s", a->course.flying_start_s, "Seconds walked before the analysis")->check(CLI::Range(0.0, 600.0))->capture_default_str();
+  cmd->add_option("--seconds", a->seconds, "Seconds analysed after the flying start")
+      ->check(CLI::Range(1.0, 600.0))
+      ->capture_default_str();
+  cmd->add_option("--flying-start-s", a->course.flying_start_s, "Seconds walked before the analysis")
+      ->check(CLI::Range(0.0, 600.0))
+      ->capture_default_str();
   cmd->add_option("--robot", a->course.robot, "Robot (default: the file's metadata, else aibo)");
-  cmd->add_option("--noise", a->course.noise, "Sensor noise sigma (default: the file's, else the robot's)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--noise", a->course.noise, "Sensor noise sigma (default: the file's, else the robot's)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--mass", a->course.mass, "Randomise body masses by +-this fraction")->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--strength", a->course.strength, "Randomise motor strength by +-this fraction")->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--substeps", a->course.substeps, "Physics steps per tick (default: the file's, else the robot's)")->check(CLI::Range(1u, 500u));
+  cmd->add_option("--strength", a->course.strength, "Randomise motor strength by +-this fraction")
+      ->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--substeps", a->course.substeps, "Physics steps per tick (default: the file's, else the robot's)")
+      ->check(CLI::Range(1u, 500u));
   cmd->add_flag("--json", a->json, "Print JSON");
 }
 

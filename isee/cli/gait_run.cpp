@@ -24,8 +24,10 @@ GaitVerdict check_controller_gait(const hinton::NetSpec& net, const CourseOption
   hinton::LocalSimPort port(model, 2);
   const auto& layout = port.layout();
   const std::size_t ix = observable_index(layout.observables, "x"), iy = observable_index(layout.observables, "y"),
-                    iz = observable_index(layout.observables, "z"), iroll = observable_index(layout.observables, "roll"),
-                    ipitch = observable_index(layout.observables, "pitch"), iswing = observable_index(layout.observables, "rf1.q");
+                    iz = observable_index(layout.observables, "z"),
+                    iroll = observable_index(layout.observables, "roll"),
+                    ipitch = observable_index(layout.observables, "pitch"),
+                    iswing = observable_index(layout.observables, "rf1.q");
   std::vector<std::size_t> iforce, ipaw;
   for (const char* leg : kLegs) {
     iforce.push_back(observable_index(layout.observables, std::string(leg) + ".paw_force"));
@@ -57,7 +59,8 @@ GaitVerdict check_controller_gait(const hinton::NetSpec& net, const CourseOption
     run.status = std::string(hinton::eval_status_name(results[k].status));
     try {
       if (rec[k].swing.size() < 8) throw std::invalid_argument("too few samples");
-      run.report = analysis::check_gait(rec[k].samples, analysis::dominant_tone(rec[k].swing, 1.0 / period).frequency_hz);
+      run.report =
+          analysis::check_gait(rec[k].samples, analysis::dominant_tone(rec[k].swing, 1.0 / period).frequency_hz);
     } catch (const std::invalid_argument& e) {
       run.report.problems.push_back(std::string("no steady walking to check (") + e.what() + ")");
     }

@@ -90,22 +90,26 @@ void write_svg(const analysis::Chart& chart, const std::string& out) {
 
 void add_plot_command(Program& program) {
   auto a = std::make_shared<PlotArgs>();
-  auto* cmd = program.add_command("plot", "Plot fitness per generation (fitness) or neuron outputs over time (neurons) as SVG", [a] {
-    if (a->what == "fitness") {
-      if (a->run_dir.empty()) throw InputError("plot fitness needs --run-dir");
-      write_svg(fitness_chart(a->run_dir), a->out);
-    } else {
-      if (a->net.empty() || a->neurons.empty()) throw InputError("plot neurons needs --net and at least one --neuron");
-      write_svg(neuron_chart(*a), a->out);
-    }
-    return kExitOk;
-  });
+  auto* cmd = program.add_command(
+      "plot", "Plot fitness per generation (fitness) or neuron outputs over time (neurons) as SVG", [a] {
+        if (a->what == "fitness") {
+          if (a->run_dir.empty()) throw InputError("plot fitness needs --run-dir");
+          write_svg(fitness_chart(a->run_dir), a->out);
+        } else {
+          if (a->net.empty() || a->neurons.empty())
+            throw InputError("plot neurons needs --net and at least one --neuron");
+          write_svg(neuron_chart(*a), a->out);
+        }
+        return kExitOk;
+      });
   cmd->add_option("what", a->what, "fitness or neurons")->required()->check(CLI::IsMember({"fitness", "neurons"}));
   cmd->add_option("--out", a->out, "SVG file to write")->required();
   cmd->add_option("--run-dir", a->run_dir, "Run directory (fitness)");
   cmd->add_option("--net", a->net, "Controller network (neurons)");
   cmd->add_option("--neuron", a->neurons, "Neuron id, repeatable (neurons)");
-  cmd->add_option("--seconds", a->seconds, "Seconds walked (neurons)")->check(CLI::Range(0.1, 3600.0))->capture_default_str();
+  cmd->add_option("--seconds", a->seconds, "Seconds walked (neurons)")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
   cmd->add_option("--robot", a->robot, "Robot (neurons; default: the file's metadata, else aibo)");
   cmd->add_option("--seed", a->seed, "Seed (neurons)")->capture_default_str();
 }

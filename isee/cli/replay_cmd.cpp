@@ -47,21 +47,25 @@ void add_replay_command(Program& program) {
   auto s = std::make_shared<ReplaySettings>();
   auto net = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("replay.html");
-  auto* cmd = program.add_command("replay", "Write a 3-D replay of a controller as one self-contained HTML page", [s, net, out] {
-    const auto spec = hinton::load_net_file(resolve_data_file(*net));
-    const auto data = make_replay(spec, *net, *s);
-    const auto page = view::replay_page(data);
-    write_text_file(*out, page);
-    spdlog::info("{} ticks, {} ({:.1f} MB) -> {}; open it in a browser (add ?t=SECONDS&view=side|top|follow to start at a moment)",
-                 data["ticks"].get<std::size_t>(), data["status"].get<std::string>(), page.size() / 1e6, *out);
-    std::printf("%s\n", out->c_str());
-    return kExitOk;
-  });
+  auto* cmd = program.add_command(
+      "replay", "Write a 3-D replay of a controller as one self-contained HTML page", [s, net, out] {
+        const auto spec = hinton::load_net_file(resolve_data_file(*net));
+        const auto data = make_replay(spec, *net, *s);
+        const auto page = view::replay_page(data);
+        write_text_file(*out, page);
+        spdlog::info(
+            "{} ticks, {} ({:.1f} MB) -> {}; open it in a browser (add ?t=SECONDS&view=side|top|follow to start at a "
+            "moment)",
+            data["ticks"].get<std::size_t>(), data["status"].get<std::string>(), page.size() / 1e6, *out);
+        std::printf("%s\n", out->c_str());
+        return kExitOk;
+      });
   cmd->add_option("--net", *net, "Controller network (JSON)")->required();
   cmd->add_option("--seconds", s->seconds, "Seconds to simulate")->check(CLI::Range(0.1, 600.0))->capture_default_str();
   cmd->add_option("--seed", s->seed, "Episode seed (as hinton eval --seed)")->capture_default_str();
   add_episode_options(cmd, s->episode);
-  cmd->add_option("--neurons", s->neurons, "Neuron ids whose outputs are plotted (default: the outputs)")->delimiter(',');
+  cmd->add_option("--neurons", s->neurons, "Neuron ids whose outputs are plotted (default: the outputs)")
+      ->delimiter(',');
   cmd->add_option("--out", *out, "HTML file to write")->capture_default_str();
 }
 

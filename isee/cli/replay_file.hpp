@@ -14,7 +14,7 @@ namespace isee::cli {
 struct ReplaySettings {
   double seconds = 10.0;
   std::uint64_t seed = 1;
-  CourseOptions episode;  // robot, env, noise, contact, mass, strength, substeps
+  CourseOptions episode;               // robot, env, noise, contact, mass, strength, substeps
   std::vector<std::uint32_t> neurons;  // plotted; empty = the outputs
 };
 

@@ -24,23 +24,38 @@ using json = nlohmann::json;
 json speed_json(const CourseSummary& s) {
   json runs = json::array();
   for (const auto& r : s.runs)
-    runs.push_back({{"seed", r.seed}, {"speed_cm_s", r.course.speed_cm_s}, {"reached", r.course.reached},
-                    {"drift_deg_per_m", r.course.drift_deg_per_m}, {"status", r.status}});
-  return {{"runs", runs}, {"mean_cm_s", s.mean_cm_s}, {"min_cm_s", s.min_cm_s}, {"max_cm_s", s.max_cm_s},
-          {"drift_deg_per_m", s.drift_deg_per_m}, {"reached", s.reached}};
+    runs.push_back({{"seed", r.seed},
+                    {"speed_cm_s", r.course.speed_cm_s},
+                    {"reached", r.course.reached},
+                    {"drift_deg_per_m", r.course.drift_deg_per_m},
+                    {"status", r.status}});
+  return {{"runs", runs},
+          {"mean_cm_s", s.mean_cm_s},
+          {"min_cm_s", s.min_cm_s},
+          {"max_cm_s", s.max_cm_s},
+          {"drift_deg_per_m", s.drift_deg_per_m},
+          {"reached", s.reached}};
 }
 
 json gait_json(const GaitVerdict& v) {
   json runs = json::array();
   for (const auto& r : v.runs)
-    runs.push_back({{"seed", r.seed}, {"status", r.status}, {"stride_hz", r.report.stride_hz},
-                    {"trunk_speed_cm_s", 100 * r.report.trunk_speed_m_s}, {"min_height_m", r.report.min_height_m},
-                    {"slip_ratio", r.report.slip_ratio}, {"problems", r.report.problems}});
+    runs.push_back({{"seed", r.seed},
+                    {"status", r.status},
+                    {"stride_hz", r.report.stride_hz},
+                    {"trunk_speed_cm_s", 100 * r.report.trunk_speed_m_s},
+                    {"min_height_m", r.report.min_height_m},
+                    {"slip_ratio", r.report.slip_ratio},
+                    {"problems", r.report.problems}});
   const auto finite = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
   return {{"pass", v.pass},
           {"runs", runs},
-          {"step", {{"substeps", v.substeps}, {"speed_cm_s", v.speed_cm_s}, {"halved_speed_cm_s", v.halved_speed_cm_s},
-                    {"change", finite(v.change)}, {"ok", v.step_ok}}}};
+          {"step",
+           {{"substeps", v.substeps},
+            {"speed_cm_s", v.speed_cm_s},
+            {"halved_speed_cm_s", v.halved_speed_cm_s},
+            {"change", finite(v.change)},
+            {"ok", v.step_ok}}}};
 }
 
 json size_json(const hinton::NetSpec& net) {
@@ -74,8 +89,11 @@ void add_report_command(Program& program) {
       report["best"] = nullptr;
     } else {
       const auto best = best_controller(store, a->generation);
-      json b = {{"generation", best.generation}, {"members", best.members}, {"fitness", best.fitness},
-                {"trials", best.trials}, {"size", size_json(best.controller)}};
+      json b = {{"generation", best.generation},
+                {"members", best.members},
+                {"fitness", best.fitness},
+                {"trials", best.trials},
+                {"size", size_json(best.controller)}};
       CourseOptions course;
       b["speed"] = speed_json(run_course({best.controller}, course).at(0));
       CourseOptions gait_course;
@@ -87,20 +105,23 @@ void add_report_command(Program& program) {
       }
       ReplaySettings settings;
       settings.seconds = a->seconds;
-      replay = make_replay(best.controller, "best of generation " + std::to_string(best.generation) + " of " +
-                                                history.record.run_id, settings);
+      replay = make_replay(best.controller,
+                           "best of generation " + std::to_string(best.generation) + " of " + history.record.run_id,
+                           settings);
       report["best"] = b;
     }
     const std::string title = "isee report: " + history.record.run_id;
     const std::string page = view::fill_template(
         std::string(view::asset("report.html")),
         {{"TITLE", view::html_escape(title)},
-         {"CSS", "<style>\n" + std::string(view::asset("viewer.css")) + std::string(view::asset("report.css")) + "</style>"},
+         {"CSS",
+          "<style>\n" + std::string(view::asset("viewer.css")) + std::string(view::asset("report.css")) + "</style>"},
          {"ERRORS", "<script>\n" + std::string(view::asset("errors.js")) + "</script>"},
          {"LIBS", view::library_scripts()},
          {"APP", view::app_script({"replay.js", "report.js"})},
-         {"DATA", "<script type=\"application/json\" id=\"isee-report-data\">" + view::script_json(report) + "</script>\n" +
-                      "<script type=\"application/json\" id=\"isee-replay-data\">" + view::script_json(replay) + "</script>"}});
+         {"DATA", "<script type=\"application/json\" id=\"isee-report-data\">" + view::script_json(report) +
+                      "</script>\n" + "<script type=\"application/json\" id=\"isee-replay-data\">" +
+                      view::script_json(replay) + "</script>"}});
     write_text_file(a->out, page);
     spdlog::info("report of {} ({} generations, {:.1f} MB) -> {}", history.record.run_id, history.generations.size(),
                  page.size() / 1e6, a->out);
@@ -110,7 +131,9 @@ void add_report_command(Program& program) {
   cmd->add_option("dir", a->dir, "Run directory")->required();
   cmd->add_option("--out", a->out, "HTML file to write")->capture_default_str();
   cmd->add_option("--generation", a->generation, "Generation whose best is shown (default: the last)");
-  cmd->add_option("--seconds", a->seconds, "Seconds of the best's replay")->check(CLI::Range(0.1, 600.0))->capture_default_str();
+  cmd->add_option("--seconds", a->seconds, "Seconds of the best's replay")
+      ->check(CLI::Range(0.1, 600.0))
+      ->capture_default_str();
 }
 
 }  // namespace isee::cli

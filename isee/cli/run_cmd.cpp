@@ -41,7 +41,8 @@ void ensure_farm_keys(const std::filesystem::path& dir) {
     const bool secret = std::filesystem::exists(dir / (std::string(name) + ".key"));
     const bool pub = std::filesystem::exists(dir / (std::string(name) + ".pub"));
     if (secret != pub)
-      throw InputError("key directory '" + dir.string() + "' has " + name + (secret ? ".key without .pub" : ".pub without .key") +
+      throw InputError("key directory '" + dir.string() + "' has " + name +
+                       (secret ? ".key without .pub" : ".pub without .key") +
                        "; remove it or make the pair with isee keygen --force");
     if (secret) {
       (void)curve::load_secret_key(dir / (std::string(name) + ".key"));  // a bad file is reported now, by name
@@ -89,19 +90,29 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
     evosun_args.insert(evosun_args.begin(), sibling_executable("evosun").string());
     // A control endpoint we know, so the user can watch the run (isee status, isee dashboard).
     const std::string control = "ipc://" + (sockets / "control").string();
-    for (const auto& a : {"--bind", "tcp://127.0.0.1:*", "--control", control.c_str(), "--log-level"}) evosun_args.emplace_back(a);
+    for (const auto& a : {"--bind", "tcp://127.0.0.1:*", "--control", control.c_str(), "--log-level"})
+      evosun_args.emplace_back(a);
     evosun_args.push_back(log_level);
     for (auto& f : key_flags(keys, "evosun")) evosun_args.push_back(std::move(f));
     const auto server = sup.start({"evosun", evosun_args, true, false}, std::chrono::seconds(60)).endpoint;
     for (unsigned i = 0; i < workers; ++i) {
       const std::string sim = "ipc://" + (sockets / ("yars-" + std::to_string(i))).string();
-      std::vector<std::string> yars{sibling_executable("yars").string(), "serve", "--bind", sim, "--robot", robot,
-                                    "--log-level", "warn"};
+      std::vector<std::string> yars{
+          sibling_executable("yars").string(), "serve", "--bind", sim, "--robot", robot, "--log-level", "warn"};
       for (auto& f : key_flags(keys, "yars")) yars.push_back(std::move(f));
       sup.start({"yars-" + std::to_string(i), yars, true, true});
-      std::vector<std::string> hinton{sibling_executable("hinton").string(), "worker", "--server", server, "--sim", sim,
-                                      "--id", run_id + "/w" + std::to_string(i), "--capacity", std::to_string(capacity),
-                                      "--log-level", log_level == "info" ? "warn" : log_level};
+      std::vector<std::string> hinton{sibling_executable("hinton").string(),
+                                      "worker",
+                                      "--server",
+                                      server,
+                                      "--sim",
+                                      sim,
+                                      "--id",
+                                      run_id + "/w" + std::to_string(i),
+                                      "--capacity",
+                                      std::to_string(capacity),
+                                      "--log-level",
+                                      log_level == "info" ? "warn" : log_level};
       for (auto& f : key_flags(keys, "hinton")) hinton.push_back(std::move(f));
       sup.start({"hinton-" + std::to_string(i), hinton, false, true});
     }
@@ -109,7 +120,8 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
         keys.empty() ? "" : " --server-key " + keys + "/evosun.pub --curve-secret " + keys + "/operator.key";
     spdlog::info("farm up: evosun at {}, {} worker(s) with their simulators{}", server, workers,
                  keys.empty() ? "" : ", CURVE with the keys in " + keys);
-    spdlog::info("watch it live: isee dashboard --server {}{} (then open http://127.0.0.1:8080)", control, operator_keys);
+    spdlog::info("watch it live: isee dashboard --server {}{} (then open http://127.0.0.1:8080)", control,
+                 operator_keys);
     bool stopping = false;
     for (;;) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -136,9 +148,10 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
 // The last log line of a run: how to look at what it evolved.
 int hint_after(int code, const std::string& run_dir) {
   if (code == kExitOk)
-    spdlog::info("see what it evolved: isee report {0} --out {0}/report.html, then open {0}/report.html in a browser "
-                 "(or isee best {0} --out best.json && isee replay --net best.json)",
-                 run_dir);
+    spdlog::info(
+        "see what it evolved: isee report {0} --out {0}/report.html, then open {0}/report.html in a browser "
+        "(or isee best {0} --out best.json && isee replay --net best.json)",
+        run_dir);
   return code;
 }
 
@@ -161,7 +174,8 @@ void add_run_commands(Program& program) {
     // Validate here too, so a bad file is reported once, before any process starts.
     const auto experiment = evosun::load_experiment(resolve_data_file(a->run.config));
     const unsigned workers = a->run.workers.value_or(experiment.workers);
-    std::vector<std::string> args{"--config", resolve_data_file(a->run.config).string(), "--run-dir", a->run.run_dir,
+    std::vector<std::string> args{"--config",  resolve_data_file(a->run.config).string(),
+                                  "--run-dir", a->run.run_dir,
                                   "--workers", std::to_string(workers)};
     if (a->run.seed) args.insert(args.end(), {"--seed", std::to_string(*a->run.seed)});
     if (a->run.generations) args.insert(args.end(), {"--generations", std::to_string(*a->run.generations)});
@@ -175,7 +189,9 @@ void add_run_commands(Program& program) {
   cmd->add_option("--generations", a->run.generations, "Generation budget (default: the experiment's)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--workers", a->run.workers, "Workers (default: the experiment's)")->check(CLI::Range(1u, 1024u));
-  cmd->add_option("--capacity", a->capacity, "Tasks per worker at once")->check(CLI::Range(1u, 4096u))->capture_default_str();
+  cmd->add_option("--capacity", a->capacity, "Tasks per worker at once")
+      ->check(CLI::Range(1u, 4096u))
+      ->capture_default_str();
   cmd->add_flag("--inline", a->inline_eval, "Evaluate in this process (threads) instead of a farm of processes");
   cmd->add_option("--keys", a->keys, "Secure the farm with CURVE: key directory (key pairs made there when missing)")
       ->excludes("--inline");
@@ -184,25 +200,26 @@ void add_run_commands(Program& program) {
   auto gens = std::make_shared<std::optional<std::uint64_t>>();
   auto inline_resume = std::make_shared<bool>(false);
   auto keys = std::make_shared<std::string>();
-  auto* res = program.add_command("resume", "Continue a stopped or killed run with its recorded settings",
-                                  [dir, gens, inline_resume, keys, a, &program] {
-    if (*inline_resume) {
-      auto session = evosun::resume_session(*dir, *gens);
-      return hint_after(run_inline(session), *dir);
-    }
-    // Validate and look, without writing: evosun --resume records the resume (and a new budget).
-    const auto preview = evosun::preview_resume(*dir, *gens);
-    if (preview.finished) {
-      spdlog::info("the run in '{}' is finished (generation {})", *dir, preview.generation);
-      return kExitOk;
-    }
-    const unsigned workers = preview.workers;
-    const std::string robot = preview.robot;
-    std::vector<std::string> args{"--resume", *dir};
-    if (*gens) args.insert(args.end(), {"--generations", std::to_string(**gens)});
-    const std::string run_id = std::filesystem::path(*dir).filename().string();
-    return hint_after(run_farm(args, robot, workers, a->capacity, run_id, program.log_level(), *keys), *dir);
-  });
+  auto* res = program.add_command(
+      "resume", "Continue a stopped or killed run with its recorded settings",
+      [dir, gens, inline_resume, keys, a, &program] {
+        if (*inline_resume) {
+          auto session = evosun::resume_session(*dir, *gens);
+          return hint_after(run_inline(session), *dir);
+        }
+        // Validate and look, without writing: evosun --resume records the resume (and a new budget).
+        const auto preview = evosun::preview_resume(*dir, *gens);
+        if (preview.finished) {
+          spdlog::info("the run in '{}' is finished (generation {})", *dir, preview.generation);
+          return kExitOk;
+        }
+        const unsigned workers = preview.workers;
+        const std::string robot = preview.robot;
+        std::vector<std::string> args{"--resume", *dir};
+        if (*gens) args.insert(args.end(), {"--generations", std::to_string(**gens)});
+        const std::string run_id = std::filesystem::path(*dir).filename().string();
+        return hint_after(run_farm(args, robot, workers, a->capacity, run_id, program.log_level(), *keys), *dir);
+      });
   res->add_option("dir", *dir, "Run directory")->required();
   res->add_option("--generations", *gens, "New generation budget (recorded in the run)")->check(CLI::PositiveNumber);
   res->add_flag("--inline", *inline_resume, "Evaluate in this process instead of a farm of processes");

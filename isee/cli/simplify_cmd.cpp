@@ -39,7 +39,8 @@ Recording record(const hinton::NetSpec& net, const std::string& robot, double se
       const double o = t.neuron_outputs[i];
       auto& a = rec.activity[t.neuron_ids[i]];
       a.max_abs_output = std::max(a.max_abs_output, std::abs(o));
-      a.max_abs_activation = std::max(a.max_abs_activation, std::abs(std::atanh(std::clamp(o, -0.999999999, 0.999999999))));
+      a.max_abs_activation =
+          std::max(a.max_abs_activation, std::abs(std::atanh(std::clamp(o, -0.999999999, 0.999999999))));
     }
     if (t.observation.step > 0) rec.motors.emplace_back(t.motors.begin(), t.motors.end());
   };
@@ -50,8 +51,8 @@ Recording record(const hinton::NetSpec& net, const std::string& robot, double se
 }
 
 std::size_t count_hidden(const hinton::NetSpec& n) {
-  return static_cast<std::size_t>(std::count_if(n.neurons.begin(), n.neurons.end(),
-                                                [](const hinton::Neuron& x) { return x.role == hinton::Role::Hidden; }));
+  return static_cast<std::size_t>(std::count_if(
+      n.neurons.begin(), n.neurons.end(), [](const hinton::Neuron& x) { return x.role == hinton::Role::Hidden; }));
 }
 
 }  // namespace
@@ -85,16 +86,18 @@ void add_simplify_command(Program& program) {
     hinton::save_net_file(simplified, *out);
     const double mean_dev = n_dev ? sum_dev / static_cast<double>(n_dev) : 0.0;
     if (*json) {
-      std::printf("{\"before\": {\"hidden\": %zu, \"synapses\": %zu}, \"after\": {\"hidden\": %zu, \"synapses\": %zu}, "
-                  "\"removed\": {\"dead_ends\": %zu, \"silent\": %zu, \"short_cuts\": %zu}, \"max_output_deviation\": %s, "
-                  "\"mean_output_deviation\": %s, \"speed_before_cm_s\": %s, \"speed_after_cm_s\": %s}\n",
-                  count_hidden(original), original.synapses.size(), count_hidden(simplified), simplified.synapses.size(),
-                  counts.dead_ends, counts.silent, counts.short_cuts, json_number(max_dev).c_str(), json_number(mean_dev).c_str(),
-                  json_number(speeds[0].mean_cm_s).c_str(), json_number(speeds[1].mean_cm_s).c_str());
+      std::printf(
+          "{\"before\": {\"hidden\": %zu, \"synapses\": %zu}, \"after\": {\"hidden\": %zu, \"synapses\": %zu}, "
+          "\"removed\": {\"dead_ends\": %zu, \"silent\": %zu, \"short_cuts\": %zu}, \"max_output_deviation\": %s, "
+          "\"mean_output_deviation\": %s, \"speed_before_cm_s\": %s, \"speed_after_cm_s\": %s}\n",
+          count_hidden(original), original.synapses.size(), count_hidden(simplified), simplified.synapses.size(),
+          counts.dead_ends, counts.silent, counts.short_cuts, json_number(max_dev).c_str(),
+          json_number(mean_dev).c_str(), json_number(speeds[0].mean_cm_s).c_str(),
+          json_number(speeds[1].mean_cm_s).c_str());
     } else {
       std::printf("hidden neurons %zu -> %zu, synapses %zu -> %zu (dead ends %zu, silent %zu, short cuts %zu)\n",
-                  count_hidden(original), count_hidden(simplified), original.synapses.size(), simplified.synapses.size(),
-                  counts.dead_ends, counts.silent, counts.short_cuts);
+                  count_hidden(original), count_hidden(simplified), original.synapses.size(),
+                  simplified.synapses.size(), counts.dead_ends, counts.silent, counts.short_cuts);
       std::printf("motor output deviation: max %.3g, mean %.3g; speed %.2f -> %.2f cm/s\n", max_dev, mean_dev,
                   speeds[0].mean_cm_s, speeds[1].mean_cm_s);
     }
@@ -102,10 +105,18 @@ void add_simplify_command(Program& program) {
   });
   cmd->add_option("--net", *in, "Controller network (JSON)")->required();
   cmd->add_option("--out", *out, "Where to write the simplified network")->required();
-  cmd->add_option("--seconds", *seconds, "Length of the episode that measures activity")->check(CLI::Range(0.1, 3600.0))->capture_default_str();
-  cmd->add_option("--threshold", options->silent_threshold, "Silent below this |output|")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  cmd->add_option("--linear-limit", options->linear_limit, "Short cuts only below this |activation|")->check(CLI::Range(0.0, 5.0))->capture_default_str();
-  cmd->add_option("--runs", course->runs, "Test-course runs for the speed comparison")->check(CLI::Range(1u, 100u))->capture_default_str();
+  cmd->add_option("--seconds", *seconds, "Length of the episode that measures activity")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--threshold", options->silent_threshold, "Silent below this |output|")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--linear-limit", options->linear_limit, "Short cuts only below this |activation|")
+      ->check(CLI::Range(0.0, 5.0))
+      ->capture_default_str();
+  cmd->add_option("--runs", course->runs, "Test-course runs for the speed comparison")
+      ->check(CLI::Range(1u, 100u))
+      ->capture_default_str();
   cmd->add_option("--seed", course->seed, "Seed")->capture_default_str();
   cmd->add_option("--robot", course->robot, "Robot (default: the file's metadata, else aibo)");
   cmd->add_flag("--json", *json, "Print JSON");

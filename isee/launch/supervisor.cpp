@@ -31,7 +31,7 @@ void Supervisor::launch(Child& c, std::chrono::milliseconds timeout) {
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("fork failed for " + c.spec.name);
   if (pid == 0) {
-    ::setpgid(0, 0);                    // Ctrl-C in the terminal reaches only the launcher
+    ::setpgid(0, 0);                     // Ctrl-C in the terminal reaches only the launcher
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // ... and the child dies with the launcher
     if (::getppid() != parent) ::_exit(1);
     if (out[1] >= 0) ::dup2(out[1], 1);
@@ -46,7 +46,8 @@ void Supervisor::launch(Child& c, std::chrono::milliseconds timeout) {
   std::string line;
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (line.find('\n') == std::string::npos) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     pollfd p{c.stdout_fd, POLLIN, 0};
     if (left.count() <= 0 || ::poll(&p, 1, static_cast<int>(left.count())) <= 0)
       throw std::runtime_error(c.spec.name + " did not announce its endpoint in time");
@@ -56,7 +57,8 @@ void Supervisor::launch(Child& c, std::chrono::milliseconds timeout) {
     line.append(buf, static_cast<std::size_t>(n));
   }
   line = line.substr(0, line.find('\n'));
-  if (line.rfind("endpoint ", 0) != 0) throw std::runtime_error(c.spec.name + " printed '" + line + "', not its endpoint");
+  if (line.rfind("endpoint ", 0) != 0)
+    throw std::runtime_error(c.spec.name + " printed '" + line + "', not its endpoint");
   c.endpoint = line.substr(9);
 }
 

@@ -5,17 +5,17 @@
 #include <sys/types.h>
 
 #include <chrono>
-#include <string>
 #include <deque>
+#include <string>
 #include <vector>
 
 namespace isee::launch {
 
 struct ChildSpec {
-  std::string name;               // for logs, e.g. "yars-0"
-  std::vector<std::string> argv;  // argv[0] = executable path
+  std::string name;                 // for logs, e.g. "yars-0"
+  std::vector<std::string> argv;    // argv[0] = executable path
   bool announces_endpoint = false;  // first stdout line is "endpoint <ep>"
-  bool restart = true;            // restart when it dies
+  bool restart = true;              // restart when it dies
 };
 
 struct Child {

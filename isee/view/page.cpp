@@ -22,7 +22,8 @@ struct Library {
 
 constexpr Library kLibraries[] = {
     {"three.js r111", "three/three.min.js", "libjs-three", "/usr/share/doc/libjs-three/copyright"},
-    {"three.js OrbitControls", "three/examples/js/controls/OrbitControls.js", "libjs-three", "/usr/share/doc/libjs-three/copyright"},
+    {"three.js OrbitControls", "three/examples/js/controls/OrbitControls.js", "libjs-three",
+     "/usr/share/doc/libjs-three/copyright"},
     {"Chart.js 3", "chart.js/chart.min.js", "libjs-chart.js", "/usr/share/doc/libjs-chart.js/copyright"},
 };
 
@@ -61,14 +62,14 @@ std::string library_scripts() {
     const auto path = dir / lib.file;
     std::string code = read_file(path);
     if (code.empty())
-      throw InputError("cannot read " + path.string() + " (" + lib.name + "): install the Debian package " + lib.package +
-                       " (scripts/install-deps does)");
+      throw InputError("cannot read " + path.string() + " (" + lib.name + "): install the Debian package " +
+                       lib.package + " (scripts/install-deps does)");
     std::string notice = read_file(lib.copyright);
     if (notice.empty()) notice = std::string("MIT (Expat) licence; see the Debian package ") + lib.package + "\n";
     if (code.find("</script") != std::string::npos)
       throw InputError(path.string() + " contains \"</script\" and cannot be inlined");
-    out += "<script>/* " + std::string(lib.name) + ", inlined from " + path.string() + " (Debian package " + lib.package +
-           ").\n" + comment_safe(notice) + "*/\n" + code + "\n</script>\n";
+    out += "<script>/* " + std::string(lib.name) + ", inlined from " + path.string() + " (Debian package " +
+           lib.package + ").\n" + comment_safe(notice) + "*/\n" + code + "\n</script>\n";
   }
   return out;
 }
@@ -80,8 +81,10 @@ std::string script_json(const nlohmann::json& json) {
   std::string out;
   out.reserve(text.size());
   for (char c : text) {
-    if (c == '<') out += "\\u003c";
-    else out += c;
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
   return out;
 }
@@ -131,13 +134,14 @@ std::string app_script(std::initializer_list<std::string_view> names) {
 }
 
 std::string replay_page(const nlohmann::json& replay) {
-  return fill_template(std::string(asset("replay.html")),
-                       {{"TITLE", html_escape(replay.value("title", "isee replay"))},
-                        {"CSS", "<style>\n" + std::string(asset("viewer.css")) + "</style>"},
-                        {"ERRORS", "<script>\n" + std::string(asset("errors.js")) + "</script>"},
-                        {"LIBS", library_scripts()},
-                        {"APP", app_script({"replay.js"})},
-                        {"DATA", "<script type=\"application/json\" id=\"isee-replay-data\">" + script_json(replay) + "</script>"}});
+  return fill_template(
+      std::string(asset("replay.html")),
+      {{"TITLE", html_escape(replay.value("title", "isee replay"))},
+       {"CSS", "<style>\n" + std::string(asset("viewer.css")) + "</style>"},
+       {"ERRORS", "<script>\n" + std::string(asset("errors.js")) + "</script>"},
+       {"LIBS", library_scripts()},
+       {"APP", app_script({"replay.js"})},
+       {"DATA", "<script type=\"application/json\" id=\"isee-replay-data\">" + script_json(replay) + "</script>"}});
 }
 
 }  // namespace isee::view

@@ -7,7 +7,8 @@
 
 namespace isee::view {
 
-Recording record_episode(std::shared_ptr<const yars::RobotModel> model, const hinton::EvalTask& task, const std::string& env) {
+Recording record_episode(std::shared_ptr<const yars::RobotModel> model, const hinton::EvalTask& task,
+                         const std::string& env) {
   if (task.spec.trial_seeds.size() != 1) throw std::invalid_argument("a replay records exactly one trial");
   Recording rec;
   rec.model = model;

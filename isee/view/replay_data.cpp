@@ -31,15 +31,22 @@ json bodies_json(const yars::RobotModel& m) {
   for (const auto& b : m.bodies) bodies.push_back({{"name", b.name}, {"geoms", json::array()}});
   for (const auto& g : m.geoms) {
     json size;
-    if (g.type == yars::GeomType::Box) size = vec(g.size);
-    else if (g.type == yars::GeomType::Sphere) size = json::array({g.size.x()});
-    else size = json::array({g.size.x(), g.size.y()});
+    if (g.type == yars::GeomType::Box)
+      size = vec(g.size);
+    else if (g.type == yars::GeomType::Sphere)
+      size = json::array({g.size.x()});
+    else
+      size = json::array({g.size.x(), g.size.y()});
     const Eigen::Quaterniond q(g.rot);
     json paw = nullptr;
     if (g.contact_sensor >= 0) paw = m.contact_sensors.at(static_cast<std::size_t>(g.contact_sensor)).name;
     bodies.at(static_cast<std::size_t>(g.body))["geoms"].push_back(
-        {{"type", geom_type(g.type)}, {"size", size}, {"pos", vec(g.pos)}, {"quat", json::array({q.w(), q.x(), q.y(), q.z()})},
-         {"rgba", json::array({g.rgba[0], g.rgba[1], g.rgba[2], g.rgba[3]})}, {"paw", paw}});
+        {{"type", geom_type(g.type)},
+         {"size", size},
+         {"pos", vec(g.pos)},
+         {"quat", json::array({q.w(), q.x(), q.y(), q.z()})},
+         {"rgba", json::array({g.rgba[0], g.rgba[1], g.rgba[2], g.rgba[3]})},
+         {"paw", paw}});
   }
   return bodies;
 }
@@ -63,7 +70,9 @@ std::size_t index_of(const std::vector<std::string>& names, const std::string& n
   return static_cast<std::size_t>(it - names.begin());
 }
 
-json series(const std::string& name, const std::vector<float>& data) { return {{"name", name}, {"data", encode(data)}}; }
+json series(const std::string& name, const std::vector<float>& data) {
+  return {{"name", name}, {"data", encode(data)}};
+}
 
 json charts_json(const Recording& r, const hinton::NetSpec& net, const std::vector<std::uint32_t>& chart_neurons) {
   const auto& obs = r.layout.observables;
@@ -90,7 +99,8 @@ json charts_json(const Recording& r, const hinton::NetSpec& net, const std::vect
 
   if (!r.model->contact_sensors.empty()) {
     json forces = json::array();
-    for (const auto& c : r.model->contact_sensors) forces.push_back(series(c.name, column(r, index_of(obs, c.name + ".paw_force"))));
+    for (const auto& c : r.model->contact_sensors)
+      forces.push_back(series(c.name, column(r, index_of(obs, c.name + ".paw_force"))));
     charts.push_back({{"title", "Paw forces"}, {"unit", "N"}, {"series", forces}});
   }
 
@@ -139,16 +149,11 @@ std::string base64(const void* data, std::size_t size) {
 
 nlohmann::json replay_data(const Recording& r, const hinton::NetSpec& net, const ReplayOptions& options) {
   const yars::RobotModel& m = *r.model;
-  json data = {{"format", "isee.replay"},
-               {"version", 1},
-               {"title", options.title},
-               {"robot", m.name},
-               {"seed", r.seed},
-               {"env", r.env},
-               {"status", r.status},
-               {"control_period_s", r.layout.control_period_s},
-               {"ticks", r.t.size()},
-               {"bodies", bodies_json(m)}};
+  json data = {{"format", "isee.replay"}, {"version", 1},
+               {"title", options.title},  {"robot", m.name},
+               {"seed", r.seed},          {"env", r.env},
+               {"status", r.status},      {"control_period_s", r.layout.control_period_s},
+               {"ticks", r.t.size()},     {"bodies", bodies_json(m)}};
   json barriers = json::array();
   for (const auto& b : r.barriers)
     barriers.push_back({{"pos", {b.center[0], b.center[1], b.center[2]}}, {"size", {b.size[0], b.size[1], b.size[2]}}});
@@ -161,8 +166,8 @@ nlohmann::json replay_data(const Recording& r, const hinton::NetSpec& net, const
   for (const auto& tick : r.poses)
     for (const auto& b : tick) {
       pos.insert(pos.end(), {b.pos.x(), b.pos.y(), b.pos.z()});
-      quat.insert(quat.end(), {static_cast<float>(b.quat.w()), static_cast<float>(b.quat.x()), static_cast<float>(b.quat.y()),
-                               static_cast<float>(b.quat.z())});
+      quat.insert(quat.end(), {static_cast<float>(b.quat.w()), static_cast<float>(b.quat.x()),
+                               static_cast<float>(b.quat.y()), static_cast<float>(b.quat.z())});
     }
   data["poses"] = {{"pos", encode(pos)}, {"quat", encode(quat)}};
 

@@ -49,9 +49,12 @@ nlohmann::json history_json(const RunHistory& h) {
   if (r.time_s) budget["time_s"] = *r.time_s;
   std::string state = "in progress or interrupted";
   for (const auto& e : h.events) {
-    if (e.kind == "budget_reached") state = "finished (budget reached)";
-    else if (e.kind == "stopped") state = "stopped (resume with isee resume)";
-    else if (e.kind == "session_start") state = "in progress or interrupted";
+    if (e.kind == "budget_reached")
+      state = "finished (budget reached)";
+    else if (e.kind == "stopped")
+      state = "stopped (resume with isee resume)";
+    else if (e.kind == "session_start")
+      state = "in progress or interrupted";
   }
   json run = {{"run_id", r.run_id},
               {"experiment_path", r.experiment_path},
@@ -71,8 +74,9 @@ nlohmann::json history_json(const RunHistory& h) {
       if (std::find(names.begin(), names.end(), p.name) == names.end()) names.push_back(p.name);
   json pops = json::array();
   for (const auto& name : names) {
-    json gen = json::array(), best = json::array(), mean = json::array(), best_s = json::array(), mean_s = json::array(),
-         q10 = json::array(), q90 = json::array(), size = json::array(), hidden = json::array(), synapses = json::array();
+    json gen = json::array(), best = json::array(), mean = json::array(), best_s = json::array(),
+         mean_s = json::array(), q10 = json::array(), q90 = json::array(), size = json::array(), hidden = json::array(),
+         synapses = json::array();
     for (const auto& g : h.generations)
       for (const auto& p : g.populations) {
         if (p.name != name) continue;
@@ -90,8 +94,16 @@ nlohmann::json history_json(const RunHistory& h) {
         hidden.push_back(p.best_hidden);
         synapses.push_back(p.best_synapses);
       }
-    pops.push_back({{"name", name}, {"generation", gen}, {"best", best}, {"mean", mean}, {"best_system", best_s},
-                    {"mean_system", mean_s}, {"q10", q10}, {"q90", q90}, {"size", size}, {"best_hidden", hidden},
+    pops.push_back({{"name", name},
+                    {"generation", gen},
+                    {"best", best},
+                    {"mean", mean},
+                    {"best_system", best_s},
+                    {"mean_system", mean_s},
+                    {"q10", q10},
+                    {"q90", q90},
+                    {"size", size},
+                    {"best_hidden", hidden},
                     {"best_synapses", synapses}});
   }
 
@@ -106,7 +118,8 @@ nlohmann::json history_json(const RunHistory& h) {
     workers.push_back(w == h.workers.end() ? 0 : w->second);
   }
   json events = json::array();
-  for (const auto& e : h.events) events.push_back({{"time", e.time}, {"generation", e.generation}, {"kind", e.kind}, {"text", e.text}});
+  for (const auto& e : h.events)
+    events.push_back({{"time", e.time}, {"generation", e.generation}, {"kind", e.kind}, {"text", e.text}});
   return {{"run", run},
           {"experiment_yaml", r.experiment_yaml},
           {"populations", pops},

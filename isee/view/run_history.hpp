@@ -20,7 +20,7 @@ struct RunHistory {
   std::map<std::uint64_t, std::map<std::string, std::vector<double>>> member_fitness;
   std::map<std::uint64_t, std::uint64_t> workers;  // distinct workers per generation
   std::map<std::string, std::uint64_t> event_counts;
-  std::vector<evosun::EventRow> events;             // the last ones
+  std::vector<evosun::EventRow> events;  // the last ones
 };
 
 RunHistory read_history(evosun::RunStore& store);

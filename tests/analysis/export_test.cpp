@@ -20,10 +20,11 @@ namespace {
 hinton::NetSpec recurrent_net() {
   hinton::NetSpec n;
   n.name = "test";
-  n.neurons = {{0, hinton::Role::Input, 0, "j1.angle", ""}, {1, hinton::Role::Input, 0, "touch", ""},
+  n.neurons = {{0, hinton::Role::Input, 0, "j1.angle", ""},   {1, hinton::Role::Input, 0, "touch", ""},
                {5, hinton::Role::Hidden, 0.1, "", ""},        {6, hinton::Role::Hidden, -0.2, "", ""},
                {7, hinton::Role::Output, 0.05, "j1.cmd", ""}, {8, hinton::Role::Output, 0.0, "j2.cmd", ""}};
-  n.synapses = {{0, 5, 1.3}, {1, 5, -0.7}, {5, 5, 0.9}, {5, 6, 1.1}, {6, 5, -0.8}, {6, 7, 1.7}, {5, 8, -1.2}, {8, 8, 0.4}, {0, 7, 0.3}};
+  n.synapses = {{0, 5, 1.3}, {1, 5, -0.7}, {5, 5, 0.9}, {5, 6, 1.1}, {6, 5, -0.8},
+                {6, 7, 1.7}, {5, 8, -1.2}, {8, 8, 0.4}, {0, 7, 0.3}};
   return n;
 }
 
@@ -49,12 +50,14 @@ TEST_CASE("the exported C controller equals the library to 1e-12", "[analysis][e
   {
     std::ofstream(dir + "/ctrl.h") << export_c_header(net, t, "ctrl");
     std::ofstream c(dir + "/main.c");
-    c << "#include <stdio.h>\n#include <math.h>\n#include \"ctrl.h\"\nint main(void) {\n  double s[3], m[3];\n  int k;\n"
-         "  ctrl_reset();\n  for (k = 0; k < 60; ++k) {\n    s[0] = 0.8 * sin(0.3 * k); s[1] = (k / 7) % 2 ? 1.0 : 0.0; s[2] = 0.0;\n"
+    c << "#include <stdio.h>\n#include <math.h>\n#include \"ctrl.h\"\nint main(void) {\n  double s[3], m[3];\n  int "
+         "k;\n"
+         "  ctrl_reset();\n  for (k = 0; k < 60; ++k) {\n    s[0] = 0.8 * sin(0.3 * k); s[1] = (k / 7) % 2 ? 1.0 : "
+         "0.0; s[2] = 0.0;\n"
          "    ctrl_step(s, m);\n    printf(\"%.17g %.17g %.17g\\n\", m[0], m[1], m[2]);\n  }\n  return 0;\n}\n";
   }
-  const std::string build = "cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 -I" + dir + " " + dir + "/main.c -o " + dir +
-                            "/ctrl -lm 2> " + dir + "/cc.log";
+  const std::string build = "cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 -I" + dir + " " + dir + "/main.c -o " +
+                            dir + "/ctrl -lm 2> " + dir + "/cc.log";
   REQUIRE(std::system(build.c_str()) == 0);
   REQUIRE(std::system((dir + "/ctrl > " + dir + "/out.txt").c_str()) == 0);
   std::ifstream in(dir + "/out.txt");

@@ -23,7 +23,8 @@ std::vector<GaitSample> walk(double seconds = 4.0) {
     for (int p = 0; p < 4; ++p) {
       const bool stance = std::fmod(t * hz + phase[p], 1.0) < 0.5;
       if (!stance) paw_x[p] += 2 * v * dt;  // swing at twice the trunk speed
-      g.paws.push_back({stance ? 5.0 : 0.0, paw_x[p], p < 2 ? -0.06 : 0.06, stance ? 0.0 : 0.02, stance ? 0.0 : 2 * v, 0.0});
+      g.paws.push_back(
+          {stance ? 5.0 : 0.0, paw_x[p], p < 2 ? -0.06 : 0.06, stance ? 0.0 : 0.02, stance ? 0.0 : 2 * v, 0.0});
     }
     s.push_back(g);
   }
@@ -51,8 +52,8 @@ TEST_CASE("gait check: shuffling with the paws always down fails lift-off and sl
   auto s = walk();
   for (auto& g : s)
     for (auto& p : g.paws) {
-      p.force = 5.0;   // never lifted
-      p.x = g.x;       // dragged along with the trunk
+      p.force = 5.0;  // never lifted
+      p.x = g.x;      // dragged along with the trunk
       p.vx = 0.3;
     }
   const auto r = check_gait(s, 2.0);

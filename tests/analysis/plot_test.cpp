@@ -16,7 +16,8 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 bool well_formed(const std::string& path) {
-  const std::string cmd = "/usr/bin/python3 -c \"import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])\" " + path;
+  const std::string cmd =
+      "/usr/bin/python3 -c \"import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])\" " + path;
   return std::system(cmd.c_str()) == 0;
 }
 }  // namespace
@@ -39,9 +40,10 @@ TEST_CASE("a chart renders as well-formed SVG with a polyline and a legend entry
 
 TEST_CASE("isee plot neurons draws the CPG's four outputs", "[analysis][plot][cli]") {
   const std::string path = "/tmp/isee-plot-cpg-" + std::to_string(::getpid()) + ".svg";
-  const std::string cmd = std::string(ISEE_BIN_DIR) + "/isee plot neurons --net " + ISEE_SOURCE_DIR +
-                          "/experiments/networks/cpg-so2.json --neuron 0 --neuron 1 --neuron 2 --neuron 3 --seconds 2 --out " +
-                          path + " --log-level warn";
+  const std::string cmd =
+      std::string(ISEE_BIN_DIR) + "/isee plot neurons --net " + ISEE_SOURCE_DIR +
+      "/experiments/networks/cpg-so2.json --neuron 0 --neuron 1 --neuron 2 --neuron 3 --seconds 2 --out " + path +
+      " --log-level warn";
   REQUIRE(std::system(cmd.c_str()) == 0);
   std::ifstream in(path);
   std::stringstream ss;

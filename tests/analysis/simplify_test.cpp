@@ -20,8 +20,8 @@ hinton::NetSpec sample() {
   n.neurons = {{0, Role::Input, 0, "s", ""},   {2, Role::Hidden, 0, "", ""}, {3, Role::Hidden, 0, "", ""},
                {4, Role::Hidden, 0.2, "", ""}, {5, Role::Hidden, 0, "", ""}, {6, Role::Hidden, 0, "", ""},
                {9, Role::Output, 0.1, "m", ""}};
-  n.synapses = {{0, 2, 0.5}, {2, 9, 0.8}, {0, 3, 1.0}, {3, 4, 1.0}, {4, 4, 0.5}, {5, 9, 0.3},
-                {0, 6, 0.2}, {6, 6, 0.3}, {6, 9, -0.4}, {0, 9, 0.1}};
+  n.synapses = {{0, 2, 0.5}, {2, 9, 0.8}, {0, 3, 1.0}, {3, 4, 1.0},  {4, 4, 0.5},
+                {5, 9, 0.3}, {0, 6, 0.2}, {6, 6, 0.3}, {6, 9, -0.4}, {0, 9, 0.1}};
   return n;
 }
 
@@ -46,7 +46,8 @@ TEST_CASE("silent hidden neurons go, the others stay", "[analysis][simplify]") {
   for (const auto& s : r.synapses) CHECK((s.source != 5 && s.target != 5));
 }
 
-TEST_CASE("a linear relay becomes a direct synapse with the product weight, added to an existing one", "[analysis][simplify]") {
+TEST_CASE("a linear relay becomes a direct synapse with the product weight, added to an existing one",
+          "[analysis][simplify]") {
   std::size_t n = 0;
   const auto r = shorten_paths(sample(), activity(), 0.2, n);
   CHECK(n == 1);  // 2 only: 6 has a self-loop, 3 is not linear, 5 has no input
@@ -72,12 +73,14 @@ TEST_CASE("isee simplify reduces a padded trot and verifies it still walks", "[a
   ss << src.rdbuf();
   std::string net = ss.str();
   const auto neurons_end = net.find("],", net.find("\"neurons\""));
-  net.insert(neurons_end, ", {\"id\": 40, \"role\": \"HIDDEN\", \"bias\": 0.3}, {\"id\": 41, \"role\": \"HIDDEN\", \"bias\": 0.0},"
-                          " {\"id\": 42, \"role\": \"HIDDEN\", \"bias\": 0.0}");
+  net.insert(neurons_end,
+             ", {\"id\": 40, \"role\": \"HIDDEN\", \"bias\": 0.3}, {\"id\": 41, \"role\": \"HIDDEN\", \"bias\": 0.0},"
+             " {\"id\": 42, \"role\": \"HIDDEN\", \"bias\": 0.0}");
   const auto synapses_end = net.rfind("]");
-  net.insert(synapses_end, ", {\"source\": 0, \"target\": 40, \"weight\": 1.0}, {\"source\": 1, \"target\": 41, \"weight\": 0.001},"
-                           " {\"source\": 41, \"target\": 5, \"weight\": 0.2}, {\"source\": 0, \"target\": 42, \"weight\": 0.3},"
-                           " {\"source\": 42, \"target\": 5, \"weight\": 0.1}");
+  net.insert(synapses_end,
+             ", {\"source\": 0, \"target\": 40, \"weight\": 1.0}, {\"source\": 1, \"target\": 41, \"weight\": 0.001},"
+             " {\"source\": 41, \"target\": 5, \"weight\": 0.2}, {\"source\": 0, \"target\": 42, \"weight\": 0.3},"
+             " {\"source\": 42, \"target\": 5, \"weight\": 0.1}");
   std::ofstream(dir + "/padded.json") << net;
   const std::string cmd = std::string(ISEE_BIN_DIR) + "/isee simplify --net " + dir + "/padded.json --out " + dir +
                           "/simple.json --runs 1 --json > " + dir + "/report.json";

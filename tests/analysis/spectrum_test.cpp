@@ -29,7 +29,8 @@ TEST_CASE("a synthetic sine gives its frequency, amplitude and phase shifts", "[
   CHECK(t.frequency_hz == Approx(1.9).margin(0.02));  // bins are 0.2 Hz apart: interpolated
   CHECK(t.amplitude == Approx(0.42).epsilon(0.01));
   // Lagging by 90, 180 and 270 degrees.
-  const std::vector<std::vector<double>> s{a, sine(1.9, 0.3, -M_PI / 2, 0, 5.0, rate), sine(1.9, 0.2, -M_PI, 0, 5.0, rate),
+  const std::vector<std::vector<double>> s{a, sine(1.9, 0.3, -M_PI / 2, 0, 5.0, rate),
+                                           sine(1.9, 0.2, -M_PI, 0, 5.0, rate),
                                            sine(1.9, 0.42, -1.5 * M_PI, 0, 5.0, rate)};
   const auto shifts = phase_shifts_deg(s);
   REQUIRE(shifts.size() == 4);

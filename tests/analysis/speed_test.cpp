@@ -56,7 +56,8 @@ TEST_CASE("a walk too slow for the course reports its speed as not reached", "[a
 }
 
 TEST_CASE("isee speed measures the shipped hand-designed trot as walking", "[analysis][speed][cli]") {
-  const auto o = clitest::run("isee", std::string("speed --net ") + ISEE_SOURCE_DIR + "/examples/gaits/cpg-trot.json --runs 2 --json");
+  const auto o = clitest::run(
+      "isee", std::string("speed --net ") + ISEE_SOURCE_DIR + "/examples/gaits/cpg-trot.json --runs 2 --json");
   REQUIRE(o.code == 0);
   const std::string& json = o.out;
   CHECK_THAT(json, Catch::Contains("\"mean_cm_s\": ") && Catch::Contains("\"runs\": [") &&

@@ -13,7 +13,9 @@ using namespace isee::analysis;
 namespace {
 hinton::NetSpec small_net() {
   hinton::NetSpec n;
-  n.neurons = {{1, hinton::Role::Input, 0, "a", ""}, {2, hinton::Role::Hidden, 0.5, "", ""}, {3, hinton::Role::Output, -1, "m", ""}};
+  n.neurons = {{1, hinton::Role::Input, 0, "a", ""},
+               {2, hinton::Role::Hidden, 0.5, "", ""},
+               {3, hinton::Role::Output, -1, "m", ""}};
   n.synapses = {{1, 2, 0.25}, {2, 3, 2.0}, {2, 2, 1.0}};
   return n;
 }
@@ -44,8 +46,9 @@ TEST_CASE("sweep parameters: biases, weights and groups set together", "[analysi
 }
 
 TEST_CASE("isee sweep reports one speed per value and the nominal knee bias walks", "[analysis][sweep][cli]") {
-  const auto o = clitest::run("isee", std::string("sweep --net ") + ISEE_SOURCE_DIR +
-                                          "/examples/gaits/cpg-trot.json --param b:6+b:9+b:12+b:15 --values 0.2023,0.3 --runs 1 --json");
+  const auto o = clitest::run(
+      "isee", std::string("sweep --net ") + ISEE_SOURCE_DIR +
+                  "/examples/gaits/cpg-trot.json --param b:6+b:9+b:12+b:15 --values 0.2023,0.3 --runs 1 --json");
   REQUIRE(o.code == 0);
   const auto& json = o.out;
   const auto first = json.find("\"mean_cm_s\": ");
@@ -54,5 +57,6 @@ TEST_CASE("isee sweep reports one speed per value and the nominal knee bias walk
   CHECK(std::stod(json.substr(first + 13)) > 30.0);   // nominal
   CHECK(std::stod(json.substr(second + 13)) < 10.0);  // knees bent too far: no gait
   CHECK(clitest::run("isee", std::string("sweep --net ") + ISEE_SOURCE_DIR +
-                                  "/examples/gaits/cpg-trot.json --param w:99:1 --values 1").code == 1);
+                                 "/examples/gaits/cpg-trot.json --param w:99:1 --values 1")
+            .code == 1);
 }

@@ -71,14 +71,15 @@ TEST_CASE("hinton eval errors: unbound channel, bad fitness, missing file", "[cl
 TEST_CASE("hinton eval against yars serve equals the in-process evaluation", "[cli][eval]") {
   // Start a simulator, read its endpoint, evaluate through it.
   const std::string base = "/tmp/isee-serve-" + std::to_string(::getpid());
-  const std::string cmd = std::string(ISEE_BIN_DIR) + "/yars serve --bind tcp://127.0.0.1:* --log-level warn > " + base +
-                          ".ep 2>&1 & echo $! > " + base + ".pid";
+  const std::string cmd = std::string(ISEE_BIN_DIR) + "/yars serve --bind tcp://127.0.0.1:* --log-level warn > " +
+                          base + ".ep 2>&1 & echo $! > " + base + ".pid";
   REQUIRE(std::system(cmd.c_str()) == 0);
   std::string ep;
   for (int i = 0; i < 100 && ep.empty(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     const auto text = clitest::slurp(base + ".ep");
-    if (text.rfind("endpoint ", 0) == 0 && text.find('\n') != std::string::npos) ep = text.substr(9, text.find('\n') - 9);
+    if (text.rfind("endpoint ", 0) == 0 && text.find('\n') != std::string::npos)
+      ep = text.substr(9, text.find('\n') - 9);
   }
   REQUIRE_FALSE(ep.empty());
   const auto remote = run("hinton", "eval --net " + kNet + " --steps 150 --seed 9 --json --sim " + ep);

@@ -46,12 +46,13 @@ TEST_CASE("pick-gait writes the fastest passing generation's best", "[cli][pick-
   CHECK_THAT(r.out, Contains("picked generation 0"));  // equal speeds: the first wins
   // The pick is the hand-designed trot itself, assembled (same neurons and synapses).
   const auto speed = clitest::run("isee", "speed --net " + out.string() + " --runs 2 --json");
-  const auto reference = clitest::run("isee", "speed --net " + kSource + "/examples/gaits/cpg-trot.json --runs 2 --json");
+  const auto reference =
+      clitest::run("isee", "speed --net " + kSource + "/examples/gaits/cpg-trot.json --runs 2 --json");
   REQUIRE(speed.code == 0);
   CHECK(speed.out.substr(speed.out.find("\"runs\"")) == reference.out.substr(reference.out.find("\"runs\"")));
   // The trot drifts about 1.4 deg/m: demanding less, nothing is straight enough.
-  const auto strict = clitest::run_command(pick_gait(run.string() + " --out " + (dir / "x.json").string() +
-                                                     " --every 1 --runs 2 --max-drift 0.1"));
+  const auto strict = clitest::run_command(
+      pick_gait(run.string() + " --out " + (dir / "x.json").string() + " --every 1 --runs 2 --max-drift 0.1"));
   CHECK(strict.code != 0);
   CHECK_THAT(strict.out, Contains("(not straight)") && Contains("gait ok"));
   CHECK_THAT(strict.err, Contains("walks straight"));

@@ -44,7 +44,8 @@ class FakePeer {
       if (silent_ || frames.size() < 2) continue;
       pb::Request request;
       std::optional<pb::Reply> reply;
-      if (request.ParseFromArray(frames.back().data(), static_cast<int>(frames.back().size()))) reply = answer_(request);
+      if (request.ParseFromArray(frames.back().data(), static_cast<int>(frames.back().size())))
+        reply = answer_(request);
       if (!reply) continue;
       reply->set_request_id(request.request_id());
       for (std::size_t i = 0; i + 1 < frames.size(); ++i) router_.send(frames[i], zmq::send_flags::sndmore);

@@ -15,9 +15,9 @@ using namespace farmtest;
 TEST_CASE("farm-conformance --server: every case passes against evosun", "[conformance][farm][process]") {
   TempDir dir;
   std::ofstream(dir.path / "tiny.yaml") << kTinyExperiment;
-  ServerProcess evosun({std::string(ISEE_BIN_DIR) + "/evosun", "--config", (dir.path / "tiny.yaml").string(), "--run-dir",
-                        (dir.path / "run").string(), "--bind", "tcp://127.0.0.1:*", "--heartbeat-ms", "100",
-                        "--liveness", "3", "--log-level", "error"});
+  ServerProcess evosun({std::string(ISEE_BIN_DIR) + "/evosun", "--config", (dir.path / "tiny.yaml").string(),
+                        "--run-dir", (dir.path / "run").string(), "--bind", "tcp://127.0.0.1:*", "--heartbeat-ms",
+                        "100", "--liveness", "3", "--log-level", "error"});
   const std::string control = evosun.next_line("control ");
   const auto r = run({farm_exe(), "--server", evosun.endpoint(), "--control", control});
   INFO(r.out << r.err);
@@ -33,7 +33,8 @@ TEST_CASE("farm-conformance --server: every case passes against evosun", "[confo
 
 TEST_CASE("farm-conformance --worker: every case passes against hinton worker + yars serve",
           "[conformance][farm][process]") {
-  ServerProcess yars({std::string(ISEE_BIN_DIR) + "/yars", "serve", "--bind", "tcp://127.0.0.1:*", "--log-level", "error"});
+  ServerProcess yars(
+      {std::string(ISEE_BIN_DIR) + "/yars", "serve", "--bind", "tcp://127.0.0.1:*", "--log-level", "error"});
   const auto r = run({farm_exe(), "--worker", "--", std::string(ISEE_BIN_DIR) + "/hinton", "worker", "--server",
                       "{endpoint}", "--sim", yars.endpoint(), "--capacity", "2", "--log-level", "error"});
   INFO(r.out << r.err);
@@ -46,4 +47,3 @@ TEST_CASE("farm-conformance --worker: every case passes against hinton worker + 
   const int status = yars.stop();
   CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
 }
-

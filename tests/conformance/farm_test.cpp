@@ -104,8 +104,9 @@ TEST_CASE("workers that say nothing or die fail the suite, naming the case", "[c
                          "echo cannot reach {endpoint} >&2; exit 3"});
   INFO(dead.out << dead.err);
   CHECK(dead.exit_code == 1);
-  CHECK_THAT(dead.out, Catch::Contains("FAIL Required task.result: the worker stopped; the worker exited with status 3, "
-                                       "its last stderr line: cannot reach tcp://127.0.0.1:"));
+  CHECK_THAT(dead.out,
+             Catch::Contains("FAIL Required task.result: the worker stopped; the worker exited with status 3, "
+                             "its last stderr line: cannot reach tcp://127.0.0.1:"));
 }
 
 TEST_CASE("farm-conformance command line", "[conformance][farm][cli]") {

@@ -27,7 +27,8 @@ std::size_t case_count() { return count_lines_starting(run({conformance_exe(), "
 
 std::vector<std::string> python_sim(bool pregenerated) {
   std::vector<std::string> argv{"/usr/bin/python3", std::string(ISEE_SOURCE_DIR) + "/examples/python_sim/sim.py",
-                                "--bind", "tcp://127.0.0.1:*", "--log-level", "warning"};
+                                "--bind",           "tcp://127.0.0.1:*",
+                                "--log-level",      "warning"};
   if (pregenerated) argv.insert(argv.end(), {"--pb2-dir", CONFORMANCE_PB2_DIR});
   return argv;
 }
@@ -64,8 +65,8 @@ TEST_CASE("every case passes against the Python example simulator", "[conformanc
 TEST_CASE("the Python simulator generates its protobuf module at startup when none is given",
           "[conformance][python][process]") {
   ServerProcess sim(python_sim(false));
-  const auto r = run({conformance_exe(), "--endpoint", sim.endpoint(), "--case", "hello", "--case", "describe",
-                      "--json"});
+  const auto r =
+      run({conformance_exe(), "--endpoint", sim.endpoint(), "--case", "hello", "--case", "describe", "--json"});
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::StartsWith("{\"endpoint\": \"" + sim.endpoint() + "\", \"passed\": 2, \"failed\": 0"));
@@ -95,7 +96,8 @@ TEST_CASE("a peer that answers only Hello fails every episode case within the ti
     return std::nullopt;  // never answers a refusal, a Reset, a Step or a Close
   });
   const auto start = std::chrono::steady_clock::now();
-  const auto r = run({conformance_exe(), "--endpoint", peer.endpoint(), "--timeout-ms", "300"});  // 100 ms lost Hellos on a loaded machine
+  const auto r = run({conformance_exe(), "--endpoint", peer.endpoint(), "--timeout-ms",
+                      "300"});  // 100 ms lost Hellos on a loaded machine
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   INFO(r.out << r.err);
   CHECK(r.exit_code == 1);

@@ -89,9 +89,9 @@ TEST_CASE("description rules name every problem", "[conformance][description]") 
   CHECK(description_problems(robot).empty());
 
   robot.set_control_period_s(0.0);
-  *robot.add_sensors() = robot.sensors(0);               // duplicate name
-  robot.mutable_motors(0)->set_min_rad(0.5);             // min_rad > 0
-  robot.mutable_sensors(0)->set_max(2.0);                // beyond the normalised range
+  *robot.add_sensors() = robot.sensors(0);    // duplicate name
+  robot.mutable_motors(0)->set_min_rad(0.5);  // min_rad > 0
+  robot.mutable_sensors(0)->set_max(2.0);     // beyond the normalised range
   robot.mutable_observables(0)->set_unit("");
   const auto problems = description_problems(robot);
   const std::string all = [&] {
@@ -144,7 +144,8 @@ TEST_CASE("run_cases: outcomes, fresh episode ids, and a simulator that stops an
   CHECK(results[4].outcome == Outcome::Fail);
   CHECK(results[4].reason == "boom");
   CHECK(results[5].outcome == Outcome::Fail);
-  CHECK_THAT(results[5].reason, Catch::Contains("looked fine; the simulator no longer answers a Hello: no reply within"));
+  CHECK_THAT(results[5].reason,
+             Catch::Contains("looked fine; the simulator no longer answers a Hello: no reply within"));
   CHECK(results[6].outcome == Outcome::Fail);
   CHECK(results[6].reason == "not run: the simulator stopped answering after case silences");
   CHECK(ids.size() == 4);  // the last case never ran

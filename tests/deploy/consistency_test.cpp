@@ -148,7 +148,8 @@ TEST_CASE("evosun finds its experiment and run directory on the volumes mounted 
   const auto* config_mount = mount_holding(compose, config_file);
   REQUIRE(config_mount);
   CHECK(std::filesystem::equivalent(config_mount->source, deploy_dir() / "config"));
-  CHECK(std::filesystem::is_regular_file(deploy_dir() / "config" / config_file.substr(config_mount->target.size() + 1)));
+  CHECK(
+      std::filesystem::is_regular_file(deploy_dir() / "config" / config_file.substr(config_mount->target.size() + 1)));
   const auto* run_mount = mount_holding(compose, option_value(compose.argv, "--run-dir").value_or(""));
   REQUIRE(run_mount);
   CHECK(config["volumes"][run_mount->source]);  // a named volume, kept across `down`
@@ -202,7 +203,7 @@ TEST_CASE("the image holds every program and data file the command lines need", 
     INFO(c.where);
     CHECK(installed.count(c.argv.at(0)) == 1);
   }
-  CHECK(installed.count("isee") == 1);  // isee status / isee ctl from inside a pod
+  CHECK(installed.count("isee") == 1);    // isee status / isee ctl from inside a pod
   CHECK(installed.count("evosun") == 1);  // what isee-evosun execs
   CHECK(data == std::set<std::string>{"yars/robots", "experiments", "examples"});
   const auto env = d.env(d.last_stage());

@@ -37,9 +37,12 @@ std::set<std::string> subcommands_in_help(const std::string& help) {
   bool listing = false;
   std::smatch m;
   while (std::getline(in, line)) {
-    if (line == "Subcommands:") listing = true;
-    else if (listing && std::regex_search(line, m, kSubcommandLine)) names.insert(m[1].str());
-    else if (listing && !line.empty() && line[0] != ' ') listing = false;
+    if (line == "Subcommands:")
+      listing = true;
+    else if (listing && std::regex_search(line, m, kSubcommandLine))
+      names.insert(m[1].str());
+    else if (listing && !line.empty() && line[0] != ' ')
+      listing = false;
   }
   return names;
 }
@@ -61,13 +64,15 @@ std::vector<std::string> command_line_problems(const std::vector<std::string>& a
   std::vector<std::string> help_argv = head;
   help_argv.push_back("--help");
   const auto help = sh(quote_all(help_argv));
-  if (help.code != 0) return {"`" + quote_all(help_argv) + "` exited with " + std::to_string(help.code) + ": " + help.err};
+  if (help.code != 0)
+    return {"`" + quote_all(help_argv) + "` exited with " + std::to_string(help.code) + ": " + help.err};
   const auto known = options_in_help(help.out);
   std::vector<std::string> problems;
   for (std::size_t i = first_option; i < argv.size(); ++i) {
     if (argv[i].rfind("--", 0) != 0) continue;
     const auto name = argv[i].substr(0, argv[i].find('='));
-    if (!known.count(name)) problems.push_back(argv[0] + (program->second ? " " + argv[1] : "") + " has no option " + name);
+    if (!known.count(name))
+      problems.push_back(argv[0] + (program->second ? " " + argv[1] : "") + " has no option " + name);
   }
   std::vector<std::string> checked = head;
   checked.insert(checked.end(), argv.begin() + static_cast<long>(first_option), argv.end());

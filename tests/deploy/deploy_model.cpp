@@ -11,8 +11,9 @@ namespace {
 std::vector<std::string> strings(const YAML::Node& n) {
   std::vector<std::string> v;
   if (!n) return v;
-  if (n.IsScalar()) throw std::runtime_error("command given as one string '" + n.as<std::string>() +
-                                             "': use a list so no shell splits it");
+  if (n.IsScalar())
+    throw std::runtime_error("command given as one string '" + n.as<std::string>() +
+                             "': use a list so no shell splits it");
   for (const auto& item : n) v.push_back(item.as<std::string>());
   return v;
 }
@@ -35,7 +36,8 @@ std::string tool_output(const std::string& command) {
 }
 
 YAML::Node compose_config() {
-  return YAML::Load(tool_output("docker-compose -f " + quote((deploy_dir() / "docker-compose.yml").string()) + " config"));
+  return YAML::Load(
+      tool_output("docker-compose -f " + quote((deploy_dir() / "docker-compose.yml").string()) + " config"));
 }
 
 std::vector<YAML::Node> kustomize_resources() {

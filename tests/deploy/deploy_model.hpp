@@ -16,9 +16,9 @@ struct Mount {
 };
 
 struct Container {
-  std::string where;   // "compose service evosun", "k8s Deployment/worker container hinton"
-  std::string group;   // compose service or k8s Deployment name
-  std::string name;    // compose service or k8s container name
+  std::string where;  // "compose service evosun", "k8s Deployment/worker container hinton"
+  std::string group;  // compose service or k8s Deployment name
+  std::string name;   // compose service or k8s container name
   std::string image;
   std::vector<std::string> argv;  // entrypoint command and its arguments
   std::vector<int> ports;         // ports the container declares (compose expose/ports, containerPort)
@@ -28,7 +28,7 @@ struct Container {
 // Output of a tool that must succeed; throws naming the command and its stderr otherwise.
 std::string tool_output(const std::string& command);
 
-YAML::Node compose_config();                   // docker-compose -f deploy/docker-compose.yml config
+YAML::Node compose_config();                    // docker-compose -f deploy/docker-compose.yml config
 std::vector<YAML::Node> kustomize_resources();  // kubectl kustomize deploy/k8s
 
 std::vector<Container> compose_containers(const YAML::Node& config);

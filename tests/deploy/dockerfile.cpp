@@ -51,8 +51,10 @@ std::vector<Copy> Dockerfile::copies(const Stage& stage) const {
     Copy c;
     std::vector<std::string> paths;
     for (const auto& a : ins.args) {
-      if (a.rfind("--from=", 0) == 0) c.from = a.substr(7);
-      else if (a.rfind("--", 0) != 0) paths.push_back(a);
+      if (a.rfind("--from=", 0) == 0)
+        c.from = a.substr(7);
+      else if (a.rfind("--", 0) != 0)
+        paths.push_back(a);
     }
     if (paths.size() < 2) throw std::runtime_error("COPY needs a source and a destination");
     c.destination = paths.back();

@@ -30,7 +30,7 @@ class Dockerfile {
   const std::vector<Stage>& stages() const { return stages_; }
   const Stage& last_stage() const { return stages_.back(); }
   std::vector<Copy> copies(const Stage& stage) const;
-  std::set<int> exposed_ports() const;           // EXPOSE of the last stage
+  std::set<int> exposed_ports() const;                     // EXPOSE of the last stage
   std::vector<std::string> env(const Stage& stage) const;  // "NAME=VALUE" words of ENV
 
  private:

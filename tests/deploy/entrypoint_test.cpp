@@ -30,8 +30,8 @@ TEST_CASE("isee-evosun resumes the run once its run.db exists", "[deploy]") {
   TempDir dir;
   std::filesystem::create_directories(dir.path() / "run");
   write_text(dir.path() / "run" / "run.db", "");
-  const Args args = {"--bind", "tcp://0.0.0.0:5600", "--run-dir", "run", "--config", "experiment.yaml",
-                     "--generations", "60", "--control", "tcp://0.0.0.0:5601"};
+  const Args args = {"--bind",          "tcp://0.0.0.0:5600", "--run-dir", "run",       "--config",
+                     "experiment.yaml", "--generations",      "60",        "--control", "tcp://0.0.0.0:5601"};
   const auto o = run_entrypoint(args, dir.path());
   INFO(o.err);
   REQUIRE(o.code == 0);
@@ -75,8 +75,15 @@ TEST_CASE("isee-evosun starts the real evosun, and after a stop continues the sa
   const auto run_dir = dir.path() / "var" / "run";
   const auto start = [&](const std::string& out) {
     const Args line = {(std::filesystem::path(ISEE_TESTDATA_DIR) / "start_then_stop.sh").string(),
-                       (dir.path() / out).string(), (deploy_dir() / "isee-evosun").string(), "--run-dir",
-                       run_dir.string(), "--config", config.string(), "--bind", "tcp://127.0.0.1:*", "--control",
+                       (dir.path() / out).string(),
+                       (deploy_dir() / "isee-evosun").string(),
+                       "--run-dir",
+                       run_dir.string(),
+                       "--config",
+                       config.string(),
+                       "--bind",
+                       "tcp://127.0.0.1:*",
+                       "--control",
                        "tcp://127.0.0.1:*"};
     return sh("cd " + quote(dir.path().string()) + " && PATH=" + quote(bin_dir().string()) +
               ":\"$PATH\" ISEE_DATA_DIR=" + quote(source_dir().string()) + " " + quote_all(line));

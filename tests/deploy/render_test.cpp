@@ -19,7 +19,8 @@ void require_tool(const std::string& tool, const std::string& how) {
 
 std::set<std::string> kinds_and_names(const std::vector<YAML::Node>& resources) {
   std::set<std::string> all;
-  for (const auto& r : resources) all.insert(r["kind"].as<std::string>() + "/" + r["metadata"]["name"].as<std::string>());
+  for (const auto& r : resources)
+    all.insert(r["kind"].as<std::string>() + "/" + r["metadata"]["name"].as<std::string>());
   return all;
 }
 

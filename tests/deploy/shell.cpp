@@ -37,8 +37,10 @@ TempDir::~TempDir() {
 std::string quote(const std::string& arg) {
   std::string q = "'";
   for (char c : arg) {
-    if (c == '\'') q += "'\\''";  // close, an escaped quote, reopen
-    else q += c;
+    if (c == '\'')
+      q += "'\\''";  // close, an escaped quote, reopen
+    else
+      q += c;
   }
   q += '\'';
   return q;
@@ -56,7 +58,8 @@ std::string quote_all(const std::vector<std::string>& argv) {
 Outcome sh(const std::string& command) {
   TempDir capture;
   const auto out = capture.path() / "out", err = capture.path() / "err";
-  const std::string line = "( " + command + " ) > " + quote(out.string()) + " 2> " + quote(err.string()) + " < /dev/null";
+  const std::string line =
+      "( " + command + " ) > " + quote(out.string()) + " 2> " + quote(err.string()) + " < /dev/null";
   const int status = std::system(line.c_str());
   Outcome o;
   o.code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;

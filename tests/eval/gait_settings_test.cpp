@@ -30,10 +30,16 @@ TEST_CASE("gait settings: written to metadata and read back, unset ones absent",
 }
 
 TEST_CASE("gait settings: a malformed value is an error naming the key and the value", "[eval][gait][errors]") {
-  const std::vector<std::pair<std::string, std::string>> bad = {
-      {"sim.sensor_noise", "loud"}, {"sim.sensor_noise", "-0.1"}, {"sim.sensor_noise", "0.01x"},
-      {"sim.contact_sensors", "yes"}, {"sim.substeps", "0"}, {"sim.substeps", "2.5"}, {"sim.substeps", "1001"},
-      {"eval.net_updates_per_tick", "-1"}, {"eval.net_updates_per_tick", "101"}, {"robot", ""}};
+  const std::vector<std::pair<std::string, std::string>> bad = {{"sim.sensor_noise", "loud"},
+                                                                {"sim.sensor_noise", "-0.1"},
+                                                                {"sim.sensor_noise", "0.01x"},
+                                                                {"sim.contact_sensors", "yes"},
+                                                                {"sim.substeps", "0"},
+                                                                {"sim.substeps", "2.5"},
+                                                                {"sim.substeps", "1001"},
+                                                                {"eval.net_updates_per_tick", "-1"},
+                                                                {"eval.net_updates_per_tick", "101"},
+                                                                {"robot", ""}};
   for (const auto& [key, value] : bad) {
     INFO(key << " = " << value);
     NetSpec net;

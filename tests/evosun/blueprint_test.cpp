@@ -42,8 +42,8 @@ TEST_CASE("blueprint_errors checks instances against the populations", "[evosun]
   const std::vector<std::string> pops = {"fore", "hind", "cpg"};
   CHECK(blueprint_errors(make_quadruped_blueprint(), pops).empty());
   Blueprint bad = make_quadruped_blueprint();
-  bad.instances[1].name = "fore_r";            // duplicate
-  bad.instances[2].population = "tail";        // unknown
+  bad.instances[1].name = "fore_r";      // duplicate
+  bad.instances[2].population = "tail";  // unknown
   bad.instances[3].substitutions["bad key"] = "x";
   const auto errors = blueprint_errors(bad, pops);
   auto has = [&](const std::string& text) {
@@ -81,7 +81,8 @@ TEST_CASE("assemble: the quadruped controller from 3 populations", "[evosun][blu
   CHECK(has_synapse(net, by_name(net, "rh1.angle").id, by_name(net, "rh1.cmd").id, -1.0));
   CHECK(has_synapse(net, by_name(net, "@cpg_lh").id, by_name(net, "@cpg_rf").id, 1.5));  // ring closes
   CHECK(genome_errors(net).empty());
-  CHECK(std::count_if(net.neurons.begin(), net.neurons.end(), [](const auto& n) { return n.role == Role::Input; }) == 4);
+  CHECK(std::count_if(net.neurons.begin(), net.neurons.end(), [](const auto& n) { return n.role == Role::Input; }) ==
+        4);
 }
 
 TEST_CASE("assemble: contralateral instances share one genome symmetrically", "[evosun][blueprint]") {
@@ -142,13 +143,15 @@ TEST_CASE("assemble: clear errors for broken wiring", "[evosun][blueprint]") {
   twice.neurons.push_back({8, Role::Input, 0.0, "@cpg_$leg", ""});
   Genome source;
   source.neurons = {{0, Role::Hidden, 0.0, "@cpg_rf", ""}, {1, Role::Input, 0.0, "@leg_rf", ""}};
-  CHECK_THROWS_WITH(assemble({{{"fore", "leg", {{"leg", "rf"}}}, {"cpg", "cpg", {}}}}, {{"fore", &twice}, {"cpg", &source}}),
-                    Catch::Contains("input port '@cpg_rf' appears twice"));
+  CHECK_THROWS_WITH(
+      assemble({{{"fore", "leg", {{"leg", "rf"}}}, {"cpg", "cpg", {}}}}, {{"fore", &twice}, {"cpg", &source}}),
+      Catch::Contains("input port '@cpg_rf' appears twice"));
 
   Genome unnamed = make_leg_genome(1.0);
   unnamed.neurons[3].name = "";
-  CHECK_THROWS_WITH(assemble({{{"fore", "leg", {{"leg", "rf"}}}, {"cpg", "cpg", {}}}}, {{"fore", &unnamed}, {"cpg", &source}}),
-                    Catch::Contains("OUTPUT neuron 3 has no channel name"));
+  CHECK_THROWS_WITH(
+      assemble({{{"fore", "leg", {{"leg", "rf"}}}, {"cpg", "cpg", {}}}}, {{"fore", &unnamed}, {"cpg", &source}}),
+      Catch::Contains("OUTPUT neuron 3 has no channel name"));
 
   CHECK_THROWS_WITH(assemble(make_quadruped_blueprint(), {{"fore", &fore}, {"cpg", &cpg}}),
                     Catch::Contains("no genome for population 'hind'"));

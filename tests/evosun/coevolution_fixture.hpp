@@ -27,7 +27,7 @@ inline Genome make_cpg_genome() {
   }
   for (std::uint32_t k = 0; k < 4; ++k) {
     g.synapses.push_back({10 + k, 10 + (k + 1) % 4, 1.5});  // ring
-    g.synapses.push_back({20 + k, 10 + k, 0.25});            // feedback from the leg
+    g.synapses.push_back({20 + k, 10 + k, 0.25});           // feedback from the leg
   }
   return g;
 }

@@ -83,7 +83,8 @@ TEST_CASE("a copied state resumes bit-identically, also mid-generation", "[evosu
   CHECK(resumed.state() == original.state());
   CHECK(resumed.tasks() == original.tasks());
   for (Evolution* evo : {&original, &resumed})
-    for (std::size_t k = tasks.size() / 2; k < tasks.size(); ++k) evo->submit({tasks[k].id, fingerprint_fitness(tasks[k])});
+    for (std::size_t k = tasks.size() / 2; k < tasks.size(); ++k)
+      evo->submit({tasks[k].id, fingerprint_fitness(tasks[k])});
   REQUIRE(original.advance() == resumed.advance());
   for (int g = 0; g < 3; ++g) REQUIRE(run_generation(original, eval) == run_generation(resumed, eval));
   CHECK(original.state() == resumed.state());

@@ -22,8 +22,10 @@ std::map<std::string, std::string> documented_defaults() {
   std::string line;
   bool inside = false;
   while (std::getline(in, line)) {
-    if (line.find("<!-- ens3-params:begin -->") != std::string::npos) inside = true;
-    else if (line.find("<!-- ens3-params:end -->") != std::string::npos) inside = false;
+    if (line.find("<!-- ens3-params:begin -->") != std::string::npos)
+      inside = true;
+    else if (line.find("<!-- ens3-params:end -->") != std::string::npos)
+      inside = false;
     else if (inside && line.rfind("| `", 0) == 0) {
       const auto name_end = line.find('`', 3);
       const auto cell = line.find('|', name_end);
@@ -48,9 +50,12 @@ TEST_CASE("docs/ens3.md parameter table equals default_ens3_params()", "[evosun]
     const auto row = rows.find(std::string(name));
     REQUIRE(row != rows.end());
     using T = std::decay_t<decltype(value)>;
-    if constexpr (std::is_same_v<T, Freeze>) CHECK(row->second == freeze_name(value));
-    else if constexpr (std::is_same_v<T, double>) CHECK(std::stod(row->second) == value);
-    else CHECK(std::stoull(row->second) == value);
+    if constexpr (std::is_same_v<T, Freeze>)
+      CHECK(row->second == freeze_name(value));
+    else if constexpr (std::is_same_v<T, double>)
+      CHECK(std::stod(row->second) == value);
+    else
+      CHECK(std::stoull(row->second) == value);
     rows.erase(row);
   });
   CHECK(rows.empty());  // no documented field that the code does not have

@@ -43,8 +43,8 @@ TEST_CASE("validation_errors names every bad field", "[evosun][params]") {
   p.cost_neuron = -2.0;
   p.gamma = -1.0;
   const auto errors = validation_errors(p);
-  for (const char* field : {"p_bias", "connectivity", "p_delete_synapse", "sigma_weight", "limit_bias",
-                            "target_size", "cost_neuron", "gamma"})
+  for (const char* field : {"p_bias", "connectivity", "p_delete_synapse", "sigma_weight", "limit_bias", "target_size",
+                            "cost_neuron", "gamma"})
     CHECK(mentions(errors, field));
   CHECK(errors.size() == 9);  // target_size = 0 also breaks min_size <= target_size + 1
 

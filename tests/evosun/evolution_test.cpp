@@ -60,7 +60,8 @@ TEST_CASE("config errors are reported together and clearly", "[evosun][evolution
   CHECK_THROWS_WITH(Evolution(over, 1), Catch::Contains("1 hidden neurons exceed max_hidden = 0"));
   EvolutionConfig unwired = quadruped_config(PairingPolicy::Best);
   unwired.populations[2].start = {make_genome(1, 1)};  // no CPG ports
-  CHECK_THROWS_WITH(Evolution(unwired, 1), Catch::Contains("assembly failed: instance 'fore_r': unresolved port '@cpg_rf'"));
+  CHECK_THROWS_WITH(Evolution(unwired, 1),
+                    Catch::Contains("assembly failed: instance 'fore_r': unresolved port '@cpg_rf'"));
   CHECK_THROWS_AS(Evolution(EvolutionConfig{}, 1), ConfigError);
 }
 
@@ -136,7 +137,8 @@ TEST_CASE("advance: re-evaluation, selection over parents and offspring, stats",
     const auto& m = next[i];
     CHECK(!m.fitness);
     if (old_ids.contains(m.id)) {
-      const auto& old = *std::find_if(evaluated.members.begin(), evaluated.members.end(), [&](auto& o) { return o.id == m.id; });
+      const auto& old =
+          *std::find_if(evaluated.members.begin(), evaluated.members.end(), [&](auto& o) { return o.id == m.id; });
       CHECK(m.genome == old.genome);
       CHECK(m.age == old.age + 1);
       best_survived |= m.id == best_id;
@@ -200,10 +202,12 @@ TEST_CASE("fitness_memory 0 leaves no memory, and values from 1 up or below 0 ar
   }
 }
 
-TEST_CASE("pairing best: each member with the others' best of the previous generation", "[evosun][evolution][pairing]") {
+TEST_CASE("pairing best: each member with the others' best of the previous generation",
+          "[evosun][evolution][pairing]") {
   Evolution evo(quadruped_config(PairingPolicy::Best), 5);
   const auto& s = evo.state();
-  const std::size_t sizes = s.populations[0].members.size() + s.populations[1].members.size() + s.populations[2].members.size();
+  const std::size_t sizes =
+      s.populations[0].members.size() + s.populations[1].members.size() + s.populations[2].members.size();
   CHECK(evo.task_count() == sizes * 2);
   for (const auto& t : evo.tasks()) {
     REQUIRE(t.members.size() == 3);
@@ -221,7 +225,8 @@ TEST_CASE("pairing best: each member with the others' best of the previous gener
       if (!m.credited) CHECK(m.id == stats.populations[m.population].best.id);
 }
 
-TEST_CASE("pairing alternating: the groups of best, one evolving population changes partner per generation", "[evosun][evolution][pairing]") {
+TEST_CASE("pairing alternating: the groups of best, one evolving population changes partner per generation",
+          "[evosun][evolution][pairing]") {
   Evolution evo(quadruped_config(PairingPolicy::Alternating), 5);
   Evolution best(quadruped_config(PairingPolicy::Best), 5);
   REQUIRE(evo.task_count() == best.task_count());  // generation 0: the same groups
@@ -234,8 +239,10 @@ TEST_CASE("pairing alternating: the groups of best, one evolving population chan
     const std::size_t turn = g % 2;
     const auto& after = evo.state().partners;
     for (std::size_t p = 0; p < 3; ++p) {
-      if (p == turn) CHECK(after[p].id == stats.populations[p].best.id);
-      else CHECK(after[p].id == before[p].id);
+      if (p == turn)
+        CHECK(after[p].id == stats.populations[p].best.id);
+      else
+        CHECK(after[p].id == before[p].id);
     }
     // The new partner team was evaluated together: the one whose turn it was, with the others'
     // unchanged partners, in the generation just run.
@@ -249,7 +256,8 @@ TEST_CASE("pairing alternating: the groups of best, one evolving population chan
   CHECK(pairing_name(PairingPolicy::Alternating) == "alternating");
   CHECK(parse_pairing("alternating") == PairingPolicy::Alternating);
 }
-TEST_CASE("pairing index: i-th members together, smaller populations cycle, mean credit", "[evosun][evolution][pairing]") {
+TEST_CASE("pairing index: i-th members together, smaller populations cycle, mean credit",
+          "[evosun][evolution][pairing]") {
   EvolutionConfig c = quadruped_config(PairingPolicy::Index);
   c.trials = 1;
   Evolution evo(c, 5);
@@ -293,7 +301,8 @@ TEST_CASE("freeze: a fully frozen population never changes, structure freeze kee
     REQUIRE(m.genome.synapses.size() == hind_start.synapses.size());
     REQUIRE(m.genome.neurons.size() == hind_start.neurons.size());
     for (std::size_t i = 0; i < hind_start.synapses.size(); ++i)
-      CHECK((m.genome.synapses[i].source == hind_start.synapses[i].source && m.genome.synapses[i].target == hind_start.synapses[i].target));
+      CHECK((m.genome.synapses[i].source == hind_start.synapses[i].source &&
+             m.genome.synapses[i].target == hind_start.synapses[i].target));
   }
   // Mutations of the shared fore genome appear in both fore instances; port neurons survive.
   for (const auto& t : evo.tasks()) REQUIRE(genome_errors(t.network).empty());
@@ -310,7 +319,8 @@ TEST_CASE("set_params takes effect at the next advance, bad names and values are
   const auto members = evo.state().populations[0].members;
   run_generation(evo, eval);
   REQUIRE(evo.state().populations[0].members.size() == members.size());
-  for (std::size_t i = 0; i < members.size(); ++i) CHECK(evo.state().populations[0].members[i].genome == members[i].genome);
+  for (std::size_t i = 0; i < members.size(); ++i)
+    CHECK(evo.state().populations[0].members[i].genome == members[i].genome);
   CHECK_THROWS_AS(evo.set_params("nope", p), std::out_of_range);
   p.p_bias = -1.0;
   CHECK_THROWS_WITH(evo.set_params("net", p), Catch::Contains("population 'net': p_bias = -1"));

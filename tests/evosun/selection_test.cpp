@@ -105,9 +105,9 @@ TEST_CASE("population size bounds are enforced deterministically", "[evosun][sel
   std::vector<std::size_t> counts = {10, 10, 10, 10};  // size 44
   enforce_size_bounds(c, counts, p);
   CHECK(next_generation_size(counts) == 20);
-  CHECK(counts[2] == 0);  // the worst (id 3) died
-  CHECK(counts[0] == 0);  // then id 1
-  CHECK(counts[1] == 10); // the two best untouched as long as possible
+  CHECK(counts[2] == 0);   // the worst (id 3) died
+  CHECK(counts[0] == 0);   // then id 1
+  CHECK(counts[1] == 10);  // the two best untouched as long as possible
   CHECK(counts[3] == 8);
 
   // The others die first; the best keeps what fits.

@@ -47,8 +47,10 @@ inline std::vector<std::string> invariant_errors(const Genome& g, const Genome& 
     if (!roles.emplace(n.id, n.role).second) errors.push_back("duplicate id " + std::to_string(n.id));
   std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
   for (const auto& s : g.synapses) {
-    if (!roles.contains(s.source) || !roles.contains(s.target)) errors.push_back("dangling synapse");
-    else if (roles[s.target] == Role::Input) errors.push_back("synapse into input " + std::to_string(s.target));
+    if (!roles.contains(s.source) || !roles.contains(s.target))
+      errors.push_back("dangling synapse");
+    else if (roles[s.target] == Role::Input)
+      errors.push_back("synapse into input " + std::to_string(s.target));
     if (!pairs.emplace(s.source, s.target).second) errors.push_back("duplicate synapse");
   }
   std::vector<Neuron> io, io_ref;

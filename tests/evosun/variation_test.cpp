@@ -25,13 +25,13 @@ double tolerance(double n, double p) { return 5.0 * std::sqrt(n * p * (1.0 - p))
 
 TEST_CASE("reflect_toward_zero keeps values within the limit", "[evosun][variation]") {
   CHECK(reflect_toward_zero(1.0, 0.5, 20.0) == 1.5);
-  CHECK(reflect_toward_zero(19.0, 2.0, 20.0) == 17.0);    // crosses +limit: step taken toward zero
+  CHECK(reflect_toward_zero(19.0, 2.0, 20.0) == 17.0);  // crosses +limit: step taken toward zero
   CHECK(reflect_toward_zero(19.0, -2.0, 20.0) == 17.0);
-  CHECK(reflect_toward_zero(-19.0, -2.0, 20.0) == -17.0); // symmetric (no ISEE bias bug: not +limit)
+  CHECK(reflect_toward_zero(-19.0, -2.0, 20.0) == -17.0);  // symmetric (no ISEE bias bug: not +limit)
   CHECK(reflect_toward_zero(-19.0, 2.0, 20.0) == -17.0);
-  CHECK(reflect_toward_zero(5.0, 40.0, 20.0) == -20.0);   // huge step: clamped at the other bound
+  CHECK(reflect_toward_zero(5.0, 40.0, 20.0) == -20.0);  // huge step: clamped at the other bound
   CHECK(reflect_toward_zero(-5.0, -40.0, 20.0) == 20.0);
-  CHECK(reflect_toward_zero(19.5, 0.5, 20.0) == 19.0);    // reaching the bound exactly reflects too
+  CHECK(reflect_toward_zero(19.5, 0.5, 20.0) == 19.0);  // reaching the bound exactly reflects too
 }
 
 TEST_CASE("weight and bias mutation: probability 0 never, 1 always, rate p on average", "[evosun][variation]") {
@@ -49,8 +49,10 @@ TEST_CASE("weight and bias mutation: probability 0 never, 1 always, rate p on av
   mutate_biases(g, p, rng);
   for (std::size_t i = 0; i < g.synapses.size(); ++i) CHECK(g.synapses[i].weight != base.synapses[i].weight);
   for (const auto& n : g.neurons) {
-    if (n.role == Role::Input) CHECK(n.bias == 0.0);  // inputs are buffers: never a bias
-    else CHECK(n.bias != 0.0);
+    if (n.role == Role::Input)
+      CHECK(n.bias == 0.0);  // inputs are buffers: never a bias
+    else
+      CHECK(n.bias != 0.0);
   }
 
   p.p_weight = 0.3;
@@ -61,7 +63,8 @@ TEST_CASE("weight and bias mutation: probability 0 never, 1 always, rate p on av
     isee::Rng r(1000 + draw);
     mutate_weights(h, p, r);
     mutate_biases(h, p, r);
-    for (std::size_t i = 0; i < h.synapses.size(); ++i, ++n_w) changed_w += h.synapses[i].weight != base.synapses[i].weight;
+    for (std::size_t i = 0; i < h.synapses.size(); ++i, ++n_w)
+      changed_w += h.synapses[i].weight != base.synapses[i].weight;
     for (std::size_t i = 0; i < h.neurons.size(); ++i)
       if (h.neurons[i].role != Role::Input) ++n_b, changed_b += h.neurons[i].bias != 0.0;
   }
@@ -109,7 +112,7 @@ TEST_CASE("insert_synapses: pairs without a synapse, never into inputs, limit re
   CHECK(g.synapses.size() == 10);  // every allowed pair, including output self-loops
   CHECK(invariant_errors(g, base).empty());
   for (const auto& s : g.synapses) CHECK(std::abs(s.weight) <= p.limit_weight);
-  insert_synapses(g, p, rng);      // nothing left to insert: no duplicates
+  insert_synapses(g, p, rng);  // nothing left to insert: no duplicates
   CHECK(g.synapses.size() == 10);
   CHECK(invariant_errors(g, base).empty());
 
@@ -215,7 +218,7 @@ TEST_CASE("delete_synapses removes at rate p and then the isolated hidden neuron
   p.p_delete_synapse = 1.0;
   delete_synapses(g, p, rng);
   CHECK(g.synapses.empty());
-  CHECK(count_hidden(g) == 0);  // isolated now
+  CHECK(count_hidden(g) == 0);   // isolated now
   CHECK(g.neurons.size() == 4);  // inputs and outputs stay
 
   p.p_delete_synapse = 0.4;

@@ -26,7 +26,8 @@ populations:
     params: {target_size: 8, cost_neuron: 0, cost_synapse: 0}
 )";
 
-fpb::ControlReply ask(const std::string& ep, fpb::ControlRequest::Command c, const std::string& protocol = "isee.control") {
+fpb::ControlReply ask(const std::string& ep, fpb::ControlRequest::Command c,
+                      const std::string& protocol = "isee.control") {
   zmq::context_t ctx;
   zmq::socket_t req(ctx, zmq::socket_type::req);
   req.set(zmq::sockopt::linger, 0);
@@ -51,9 +52,7 @@ TEST_CASE("status, pause, reload and stop through the control endpoint", "[farm]
   const auto dir = fs::temp_directory_path() / ("isee-control-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  {
-    std::ofstream(dir / "exp.yaml") << kExperiment;
-  }
+  { std::ofstream(dir / "exp.yaml") << kExperiment; }
   evosun::NewRunArgs args;
   args.config = (dir / "exp.yaml").string();
   args.run_dir = (dir / "run").string();

@@ -85,8 +85,7 @@ TEST_CASE("an expired lease is reissued and the first result wins", "[farm]") {
     while (!stop.load()) {
       slow.send(zmq::buffer(hb.SerializeAsString()), zmq::send_flags::dontwait);
       zmq::message_t m;
-      while (slow.recv(m, zmq::recv_flags::dontwait)) {
-      }
+      while (slow.recv(m, zmq::recv_flags::dontwait)) {}
       std::this_thread::sleep_for(std::chrono::milliseconds(30));
     }
   });

@@ -32,7 +32,8 @@ fs::path scratch(const std::string& name) {
 fs::path write_experiment(const fs::path& dir, int generations = 3) {
   const auto nets = fs::path(ISEE_SOURCE_DIR) / "experiments" / "networks";
   std::ofstream f(dir / "tiny.yaml");
-  f << "robot: aibo\nseed: 3\nworkers: 2\nbudget: {generations: " << generations << "}\n"
+  f << "robot: aibo\nseed: 3\nworkers: 2\nbudget: {generations: " << generations
+    << "}\n"
        "evaluation: {steps: 150, fitness: [{kind: signed_square_sum, channel: x}]}\n"
        "populations:\n"
        "  - {name: legs, start: "
@@ -56,8 +57,8 @@ std::string stats_of(const fs::path& run_dir) {
   char buf[128];
   for (const auto& g : store.generations())
     for (const auto& p : g.populations) {
-      std::snprintf(buf, sizeof buf, "%llu %s %llu %.17g %.17g\n", static_cast<unsigned long long>(g.index), p.name.c_str(),
-                    static_cast<unsigned long long>(p.size), p.best, p.mean);
+      std::snprintf(buf, sizeof buf, "%llu %s %llu %.17g %.17g\n", static_cast<unsigned long long>(g.index),
+                    p.name.c_str(), static_cast<unsigned long long>(p.size), p.best, p.mean);
       out += buf;
     }
   return out;
@@ -90,8 +91,7 @@ void wait_for_generation(const fs::path& run_dir) {
     if (fs::exists(run_dir / "run.db")) {
       try {
         if (!evosun::RunStore::open(run_dir).generations().empty()) return;
-      } catch (const std::exception&) {
-      }
+      } catch (const std::exception&) {}
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
@@ -116,8 +116,8 @@ int count_processes(const std::string& pattern) {
 TEST_CASE("killing a worker mid-run leaves the statistics identical to an inline run", "[farm][slow]") {
   const auto dir = scratch("kill");
   const auto exp = write_experiment(dir, 8);
-  REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline", "--log-level",
-                           "warn"})) == 0);
+  REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline",
+                           "--log-level", "warn"})) == 0);
   const auto reference = stats_of(dir / "inline");
   REQUIRE_FALSE(reference.empty());
 
@@ -142,8 +142,8 @@ TEST_CASE("no farm process outlives a launcher killed with SIGKILL", "[farm][slo
   const auto dir = scratch("orphans");
   const auto exp = write_experiment(dir);
   const auto run_dir = dir / "orphan-run";
-  const pid_t pid = spawn({kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--generations", "50",
-                           "--log-level", "warn"});
+  const pid_t pid =
+      spawn({kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--generations", "50", "--log-level", "warn"});
   for (int i = 0; i < 600 && count_processes("orphan-run/w1") < 1; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   REQUIRE(count_processes("orphan-run") >= 3);
@@ -161,14 +161,15 @@ TEST_CASE("no farm process outlives a launcher killed with SIGKILL", "[farm][slo
 TEST_CASE("killing a simulator under a worker leaves the statistics identical", "[farm][slow]") {
   const auto dir = scratch("yarskill");
   const auto exp = write_experiment(dir, 8);
-  REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline", "--log-level",
-                           "warn"})) == 0);
+  REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline",
+                           "--log-level", "warn"})) == 0);
   const auto run_dir = dir / "yarskill";
   const pid_t pid = spawn({kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--log-level", "warn"});
   wait_for_generation(run_dir);
   // The simulator of worker 0: its endpoint is on the worker's command line.
-  const std::string kill = "pgrep -af '[h]inton worker.*yarskill/w0' | sed -n 's/.*--sim \\([^ ]*\\).*/\\1/p' | head -1 | "
-                           "xargs -I{} pkill -9 -f 'yars serve --bind {}'";
+  const std::string kill =
+      "pgrep -af '[h]inton worker.*yarskill/w0' | sed -n 's/.*--sim \\([^ ]*\\).*/\\1/p' | head -1 | "
+      "xargs -I{} pkill -9 -f 'yars serve --bind {}'";
   CHECK(sh(kill));
   REQUIRE(wait_exit(pid) == 0);
   CHECK(stats_of(run_dir) == stats_of(dir / "inline"));
@@ -178,8 +179,8 @@ TEST_CASE("killing a simulator under a worker leaves the statistics identical", 
 TEST_CASE("killing evosun and resuming gives the statistics of an undisturbed run", "[farm][slow]") {
   const auto dir = scratch("evokill");
   const auto exp = write_experiment(dir, 8);
-  REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline", "--log-level",
-                           "warn"})) == 0);
+  REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline",
+                           "--log-level", "warn"})) == 0);
   const auto run_dir = dir / "evokill";
   const pid_t pid = spawn({kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--log-level", "warn"});
   wait_for_generation(run_dir);

@@ -159,7 +159,8 @@ TEST_CASE("a goodbye releases the worker's tasks at once", "[farm][protocol]") {
   farm.serve_idle(std::chrono::milliseconds(50));
   CHECK(farm.workers().empty());
   bool left = false;
-  for (const auto& e : farm.drain_events()) left = left || (e.kind == "worker_left" && e.text.find("test") != std::string::npos);
+  for (const auto& e : farm.drain_events())
+    left = left || (e.kind == "worker_left" && e.text.find("test") != std::string::npos);
   CHECK(left);
 }
 

@@ -144,13 +144,13 @@ TEST_CASE("a worker ignores garbage, oversized and foreign messages from the ser
   WorkerThread worker(server.endpoint, "sturdy");
   REQUIRE(server.next().has_hello());
   server.send(welcome());
-  server.send(std::string("\xff\xff\xff\xff", 4));                      // unparsable
-  server.send(std::string(1 << 20, '\x0a'));                             // 1 MiB of nonsense
+  server.send(std::string("\xff\xff\xff\xff", 4));  // unparsable
+  server.send(std::string(1 << 20, '\x0a'));        // 1 MiB of nonsense
   fpb::ServerMessage malformed;
   malformed.mutable_error()->set_code(fpb::MALFORMED);
-  server.send(malformed);                                                // an error it can live with
+  server.send(malformed);  // an error it can live with
   fpb::ServerMessage bad_task;
-  bad_task.mutable_task()->set_task_id(41);                              // no network, no spec
+  bad_task.mutable_task()->set_task_id(41);  // no network, no spec
   server.send(bad_task);
   auto r = server.next();
   REQUIRE(r.has_result());
@@ -189,12 +189,14 @@ TEST_CASE("the farm server drops an oversized message's connection and keeps ser
   CHECK(farm.workers()[0].id == "good");
 }
 
-TEST_CASE("the control endpoint answers garbage, wrong versions and unknown commands, then serves", "[farm][robustness]") {
+TEST_CASE("the control endpoint answers garbage, wrong versions and unknown commands, then serves",
+          "[farm][robustness]") {
   const auto dir = fs::temp_directory_path() / ("isee-robust-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ofstream(dir / "exp.yaml") << "robot: point\nseed: 4\nevaluation: {steps: 30, trials: 1}\n"
-                                     "populations:\n  - name: point\n    empty: {inputs: [x.sense], outputs: [v.cmd]}\n";
+  std::ofstream(dir / "exp.yaml")
+      << "robot: point\nseed: 4\nevaluation: {steps: 30, trials: 1}\n"
+         "populations:\n  - name: point\n    empty: {inputs: [x.sense], outputs: [v.cmd]}\n";
   evosun::NewRunArgs args;
   args.config = (dir / "exp.yaml").string();
   args.run_dir = (dir / "run").string();
@@ -241,7 +243,8 @@ TEST_CASE("the control endpoint answers garbage, wrong versions and unknown comm
   fs::remove_all(dir);
 }
 
-TEST_CASE("a Welcome's heartbeat and liveness are clamped so that their product cannot overflow", "[farm][robustness]") {
+TEST_CASE("a Welcome's heartbeat and liveness are clamped so that their product cannot overflow",
+          "[farm][robustness]") {
   hinton::wire::ServerView view;
   view.heartbeat = std::chrono::milliseconds(1000);
   view.liveness = 3;

@@ -55,23 +55,19 @@ TEST_CASE("gather and scatter move values through the binding", "[hinton][bindin
   CHECK(motors[2] == 7.0);                     // rf2.cmd: no neuron, untouched
   std::vector<double> wrong(2);
   CHECK_THROWS_AS(hinton::scatter_outputs(binding, net, state, wrong), std::invalid_argument);
-  CHECK_THROWS_AS(hinton::gather_inputs(binding, std::vector<double>(3), inputs),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(hinton::gather_inputs(binding, std::vector<double>(3), inputs), std::invalid_argument);
 }
 
-TEST_CASE("a neuron without its channel is an error naming it and the choices",
-          "[hinton][binding]") {
+TEST_CASE("a neuron without its channel is an error naming it and the choices", "[hinton][binding]") {
   const auto net = hinton::compile(reflex());
   const std::vector<std::string> sensors{"rf2.angle", "lh2.angle"};
   const std::vector<std::string> motors{"rf1.cmd"};
   const auto errors = hinton::binding_errors(net, sensors, motors);
   REQUIRE(errors.size() == 2);
-  CHECK(errors[0] ==
-        "input neuron 4 'rf1.angle' binds to no sensor channel; available: rf2.angle, lh2.angle");
+  CHECK(errors[0] == "input neuron 4 'rf1.angle' binds to no sensor channel; available: rf2.angle, lh2.angle");
   CHECK(errors[1] == "output neuron 9 'lh2.cmd' binds to no motor channel; available: rf1.cmd");
   CHECK_THROWS_WITH(hinton::bind_channels(net, sensors, motors),
-                    Catch::Contains("input neuron 4 'rf1.angle'") &&
-                        Catch::Contains("output neuron 9 'lh2.cmd'"));
+                    Catch::Contains("input neuron 4 'rf1.angle'") && Catch::Contains("output neuron 9 'lh2.cmd'"));
   const std::vector<std::string> none;
   CHECK_THAT(hinton::binding_errors(net, none, motors)[0], Catch::EndsWith("available: (none)"));
 }

@@ -18,8 +18,7 @@ const std::string kData = ISEE_TESTDATA_DIR;
 
 // Per-process scratch files: ctest -j and other build dirs may run this test at the same time.
 std::filesystem::path scratch(const std::string& name) {
-  return std::filesystem::temp_directory_path() /
-         ("hinton_cli_test_" + std::to_string(::getpid()) + "_" + name);
+  return std::filesystem::temp_directory_path() / ("hinton_cli_test_" + std::to_string(::getpid()) + "_" + name);
 }
 
 // Removes this process's scratch files when the test executable exits.
@@ -46,8 +45,8 @@ std::string slurp(const std::filesystem::path& path) {
 Run hinton(const std::string& args) {
   const auto dir = std::filesystem::temp_directory_path();
   const auto out = scratch("out"), err = scratch("err");
-  const std::string command = "cd " + dir.string() + " && " + kHinton + " " + args + " > " +
-                              out.string() + " 2> " + err.string();
+  const std::string command =
+      "cd " + dir.string() + " && " + kHinton + " " + args + " > " + out.string() + " 2> " + err.string();
   const int status = std::system(command.c_str());
   Run run;
   run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -78,36 +77,32 @@ TEST_CASE("run-net prints every neuron's output per step", "[hinton][cli]") {
   const double o1 = tanh_rt(0.1);
   const double o2_2 = tanh_rt(-2.0 * o1);
   const double o2_3 = tanh_rt(-2.0 * o1 + 0.3 * o2_2);
-  const std::string expected = "step,0,1,2\n1,0," + g17(o1) + ",0\n2,0," + g17(o1) + "," +
-                               g17(o2_2) + "\n3,0," + g17(o1) + "," + g17(o2_3) + "\n";
+  const std::string expected = "step,0,1,2\n1,0," + g17(o1) + ",0\n2,0," + g17(o1) + "," + g17(o2_2) + "\n3,0," +
+                               g17(o1) + "," + g17(o2_3) + "\n";
   CHECK(run.out == expected);
   CHECK(hinton("run-net --csv --net " + kData + "/chain.json --steps 3").out == expected);
 }
 
 TEST_CASE("run-net reads one input row per step, missing rows are 0", "[hinton][cli]") {
-  const Run run = hinton("run-net --net " + kData + "/chain.json --steps 3 --inputs " + kData +
-                         "/chain_inputs.csv");
+  const Run run = hinton("run-net --net " + kData + "/chain.json --steps 3 --inputs " + kData + "/chain_inputs.csv");
   REQUIRE(run.code == 0);
   // rows: x = 1, 0.5, (missing) 0.
   const double h1 = tanh_rt(0.1 + 0.5 * 1.0), h2 = tanh_rt(0.1 + 0.5 * 0.5), h3 = tanh_rt(0.1);
   const double y2 = tanh_rt(-2.0 * h1), y3 = tanh_rt(-2.0 * h2 + 0.3 * y2);
-  CHECK(run.out == "step,0,1,2\n1,1," + g17(h1) + ",0\n2,0.5," + g17(h2) + "," + g17(y2) +
-                       "\n3,0," + g17(h3) + "," + g17(y3) + "\n");
+  CHECK(run.out == "step,0,1,2\n1,1," + g17(h1) + ",0\n2,0.5," + g17(h2) + "," + g17(y2) + "\n3,0," + g17(h3) + "," +
+                       g17(y3) + "\n");
   CHECK(hinton("run-net --net " + kData + "/chain.json --steps 0").out == "step,0,1,2\n");
 }
 
 TEST_CASE("run-net rejects bad input tables naming row and column", "[hinton][cli]") {
-  Run run = hinton("run-net --net " + kData + "/chain.json --steps 3 --inputs " + kData +
-                   "/bad_columns.csv");
+  Run run = hinton("run-net --net " + kData + "/chain.json --steps 3 --inputs " + kData + "/bad_columns.csv");
   CHECK(run.code == 1);
   CHECK(run.out.empty());
   CHECK_THAT(run.err, Catch::Contains("bad_columns.csv: row 2: has 2 column(s), expected 1"));
-  run = hinton("run-net --net " + kData + "/chain.json --steps 3 --inputs " + kData +
-               "/bad_cell.csv");
+  run = hinton("run-net --net " + kData + "/chain.json --steps 3 --inputs " + kData + "/bad_cell.csv");
   CHECK(run.code == 1);
   CHECK(run.out.empty());
-  CHECK_THAT(run.err,
-             Catch::Contains("bad_cell.csv: row 3, column 1: 'abc' is not a finite number"));
+  CHECK_THAT(run.err, Catch::Contains("bad_cell.csv: row 3, column 1: 'abc' is not a finite number"));
 }
 
 TEST_CASE("bad network files exit 1 with the error on stderr only", "[hinton][cli]") {
@@ -116,8 +111,7 @@ TEST_CASE("bad network files exit 1 with the error on stderr only", "[hinton][cl
     INFO(command);
     CHECK(run.code == 1);
     CHECK(run.out.empty());
-    CHECK_THAT(run.err, Catch::Contains(
-                            "into_input.json: synapse #1 (1 -> 0): target 0 is an INPUT neuron"));
+    CHECK_THAT(run.err, Catch::Contains("into_input.json: synapse #1 (1 -> 0): target 0 is an INPUT neuron"));
   }
   const Run missing = hinton("validate --net no_such_net.json");
   CHECK(missing.code == 1);
@@ -137,8 +131,7 @@ TEST_CASE("validate summarises a good file", "[hinton][cli]") {
   CHECK_THAT(many.err, Catch::Contains("duplicate id 3") && Catch::Contains("1 problem(s)"));
 }
 
-TEST_CASE("the shipped example networks are valid and found through the data dir",
-          "[hinton][cli]") {
+TEST_CASE("the shipped example networks are valid and found through the data dir", "[hinton][cli]") {
   const auto dir = std::filesystem::path(ISEE_SOURCE_DIR) / "examples" / "networks";
   int checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
@@ -168,8 +161,7 @@ TEST_CASE("net-dot writes DOT to stdout and SVG on request", "[hinton][cli]") {
   }
   const std::string env_prefix = "PATH=/nonexistent ";
   const auto dir = std::filesystem::temp_directory_path();
-  const std::string command = "cd " + dir.string() + " && " + env_prefix + kHinton +
-                              " net-dot --net " + kData +
+  const std::string command = "cd " + dir.string() + " && " + env_prefix + kHinton + " net-dot --net " + kData +
                               "/chain.json --svg x.svg > /dev/null 2> " + scratch("err").string();
   const int status = std::system(command.c_str());
   CHECK(WEXITSTATUS(status) == 1);
@@ -188,8 +180,7 @@ TEST_CASE("command-line mistakes exit 2, --help and --version exit 0", "[hinton]
   CHECK(bare.out.empty());
   const Run help = hinton("--help");
   CHECK(help.code == 0);
-  CHECK_THAT(help.out, Catch::Contains("run-net") && Catch::Contains("net-dot") &&
-                           Catch::Contains("validate"));
+  CHECK_THAT(help.out, Catch::Contains("run-net") && Catch::Contains("net-dot") && Catch::Contains("validate"));
   const Run version = hinton("--version");
   CHECK(version.code == 0);
   CHECK_THAT(version.out, Catch::StartsWith("hinton "));

@@ -84,8 +84,10 @@ TEST_CASE("CPG: phi sets the frequency, about 2 pi / phi updates per period", "[
   const double alpha = 1.05;
   for (auto& s : fast.synapses)
     if (s.source / 2 == s.target / 2 && s.source < 4 && s.target < 4) {
-      if (s.source == s.target) s.weight = alpha * std::cos(2 * phi);
-      else s.weight = (s.source % 2 == 1 ? 1 : -1) * alpha * std::sin(2 * phi);
+      if (s.source == s.target)
+        s.weight = alpha * std::cos(2 * phi);
+      else
+        s.weight = (s.source % 2 == 1 ? 1 : -1) * alpha * std::sin(2 * phi);
     }
   CHECK(period(run(fast, 3000), 0, 1000) == Approx(p / 2).epsilon(0.1));
 }
@@ -113,7 +115,8 @@ TEST_CASE("CPG: the coupling pulls a pushed oscillator back into antiphase", "[h
   auto push = [](int t) { return t >= 1000 && t < 1020 ? 1.0 : 0.0; };
   const auto coupled = run(spec, 4000, push);
   auto uncoupled_spec = spec;
-  std::erase_if(uncoupled_spec.synapses, [](const Synapse& s) { return s.source < 4 && s.target < 4 && s.source / 2 != s.target / 2; });
+  std::erase_if(uncoupled_spec.synapses,
+                [](const Synapse& s) { return s.source < 4 && s.target < 4 && s.source / 2 != s.target / 2; });
   const auto uncoupled = run(uncoupled_spec, 4000, push);
   // Without coupling the push shifts the second oscillator for good; with it, the antiphase
   // returns within a few periods.

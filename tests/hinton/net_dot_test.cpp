@@ -37,8 +37,7 @@ TEST_CASE("DOT colours neurons and synapses as in thesis Fig. 2.2", "[hinton][do
   CHECK_THAT(dot, Catch::Contains("n2 [label=\"2\\nrf1.cmd\", fillcolor=green"));
   CHECK_THAT(dot, Catch::Contains("n0 -> n1 [color=red, fontcolor=red, label=\"0.123\"]"));
   CHECK_THAT(dot, Catch::Contains("n1 -> n2 [color=blue, fontcolor=blue, label=\"-1.5\"]"));
-  CHECK_THAT(dot, Catch::Contains(
-                      "n1 -> n1 [color=red, fontcolor=red, label=\"1.23e+04\"]"));  // self-loop
+  CHECK_THAT(dot, Catch::Contains("n1 -> n1 [color=red, fontcolor=red, label=\"1.23e+04\"]"));  // self-loop
   CHECK_THAT(dot, Catch::Contains("n2 -> n1 [color=gray"));
 }
 
@@ -56,8 +55,8 @@ TEST_CASE("DOT clusters neurons by module and escapes names", "[hinton][dot]") {
 }
 
 TEST_CASE("render_svg writes an SVG with Graphviz, or says dot is missing", "[hinton][dot]") {
-  const auto svg = std::filesystem::temp_directory_path() /
-                   ("hinton_net_dot_test_" + std::to_string(::getpid()) + ".svg");
+  const auto svg =
+      std::filesystem::temp_directory_path() / ("hinton_net_dot_test_" + std::to_string(::getpid()) + ".svg");
   std::filesystem::remove(svg);
   if (std::system("command -v dot > /dev/null 2>&1") == 0) {
     hinton::render_svg(hinton::net_to_dot(fig_2_2()), svg);
@@ -71,7 +70,6 @@ TEST_CASE("render_svg writes an SVG with Graphviz, or says dot is missing", "[hi
   const char* old_path = std::getenv("PATH");
   const std::string saved = old_path ? old_path : "";
   ::setenv("PATH", "/nonexistent", 1);
-  CHECK_THROWS_WITH(hinton::render_svg("digraph {}", svg),
-                    Catch::Contains("Graphviz 'dot' is not installed"));
+  CHECK_THROWS_WITH(hinton::render_svg("digraph {}", svg), Catch::Contains("Graphviz 'dot' is not installed"));
   ::setenv("PATH", saved.c_str(), 1);
 }

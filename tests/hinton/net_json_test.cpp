@@ -27,8 +27,7 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 // NetSpec::operator== compares doubles with ==, which hides -0.0 vs 0.0; compare bits too.
 void require_identical(const NetSpec& a, const NetSpec& b) {
   REQUIRE(a == b);
-  for (std::size_t i = 0; i < a.neurons.size(); ++i)
-    CHECK(same_bits(a.neurons[i].bias, b.neurons[i].bias));
+  for (std::size_t i = 0; i < a.neurons.size(); ++i) CHECK(same_bits(a.neurons[i].bias, b.neurons[i].bias));
   for (std::size_t i = 0; i < a.synapses.size(); ++i) {
     CHECK(same_bits(a.synapses[i].weight, b.synapses[i].weight));
   }
@@ -44,14 +43,9 @@ NetSpec awkward_values() {
                   {2, Role::Hidden, -0.0, "h\"2", "cpg"},
                   {4294967295u, Role::Output, 1e-300, "rf1.cmd", "fore_leg"}};
   constexpr std::uint32_t kMax = 4294967295u;
-  spec.synapses = {{0, 1, 0.1},
-                   {0, 2, -0.0},
-                   {0, kMax, 1e-300},
-                   {1, 1, 5e-324},
-                   {1, 2, std::numeric_limits<double>::max()},
-                   {1, kMax, 1.0 / 3.0},
-                   {2, 2, -2.5},
-                   {2, 1, -1e300}};
+  spec.synapses = {
+      {0, 1, 0.1},          {0, 2, -0.0}, {0, kMax, 1e-300}, {1, 1, 5e-324}, {1, 2, std::numeric_limits<double>::max()},
+      {1, kMax, 1.0 / 3.0}, {2, 2, -2.5}, {2, 1, -1e300}};
   return spec;
 }
 
@@ -82,8 +76,7 @@ TEST_CASE("JSON round trip is bit exact (0.1, 1e-300, -0.0, denormals, max)", "[
 
 TEST_CASE("JSON printing is deterministic: metadata keys sorted", "[hinton][json]") {
   NetSpec spec;
-  for (int k = 0; k < 40; ++k)
-    spec.metadata["key" + std::to_string(1000 + (k * 37) % 40)] = std::to_string(k);
+  for (int k = 0; k < 40; ++k) spec.metadata["key" + std::to_string(1000 + (k * 37) % 40)] = std::to_string(k);
   const std::string json = hinton::net_to_json(spec);
   std::size_t previous = 0;
   for (const auto& [key, value] : spec.metadata) {  // std::map: ascending keys
@@ -97,8 +90,7 @@ TEST_CASE("JSON printing is deterministic: metadata keys sorted", "[hinton][json
 
 TEST_CASE("JSON uses .proto field names, role names and prints every field", "[hinton][json]") {
   const std::string json = hinton::net_to_json(awkward_values());
-  CHECK_THAT(json, Catch::Contains("\"role\": \"INPUT\"") &&
-                       Catch::Contains("\"role\": \"HIDDEN\"") &&
+  CHECK_THAT(json, Catch::Contains("\"role\": \"INPUT\"") && Catch::Contains("\"role\": \"HIDDEN\"") &&
                        Catch::Contains("\"role\": \"OUTPUT\""));
   CHECK_THAT(json, Catch::Contains("\"id\": 0") && Catch::Contains("\"bias\": 0,"));
   CHECK_THAT(json, Catch::Contains("\"weight\": 0.1\n") && Catch::Contains("\"weight\": 1e-300"));
@@ -107,10 +99,8 @@ TEST_CASE("JSON uses .proto field names, role names and prints every field", "[h
   CHECK(json.back() == '\n');
 }
 
-TEST_CASE("random networks round-trip through files and through binary protobuf",
-          "[hinton][json]") {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("hinton_net_json_test_" + std::to_string(::getpid()));
+TEST_CASE("random networks round-trip through files and through binary protobuf", "[hinton][json]") {
+  const auto dir = std::filesystem::temp_directory_path() / ("hinton_net_json_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const NetSpec spec = hinton::testing::random_net(seed, 3, 7, 4, 40);
@@ -140,28 +130,24 @@ TEST_CASE("negative zero survives the binary wire format", "[hinton][json]") {
 }
 
 TEST_CASE("bad network files give errors naming the file and the element", "[hinton][json]") {
-  CHECK_THAT(load_error("malformed.json"),
-             Catch::Contains("malformed.json: not a valid network JSON file") &&
-                 Catch::Contains("Expected , or } after key:value pair"));
+  CHECK_THAT(load_error("malformed.json"), Catch::Contains("malformed.json: not a valid network JSON file") &&
+                                               Catch::Contains("Expected , or } after key:value pair"));
   CHECK_THAT(load_error("unknown_key.json"),
              Catch::Contains("unknown_key.json: ") && Catch::Contains("weight: Cannot find field"));
   CHECK_THAT(load_error("nan_weight.json"),
              Catch::Contains("nan_weight.json: synapse #0 (0 -> 0): weight is not finite (nan)"));
   CHECK_THAT(load_error("infinite_bias.json"),
-             Catch::Contains(
-                 "infinite_bias.json: neuron #0 (id 0, OUTPUT 'y'): bias is not finite (-inf)"));
+             Catch::Contains("infinite_bias.json: neuron #0 (id 0, OUTPUT 'y'): bias is not finite (-inf)"));
   CHECK_THAT(load_error("duplicate_id.json"),
              Catch::Contains("duplicate_id.json: neuron #1 (id 3, OUTPUT 'y'): duplicate id 3"));
   CHECK_THAT(load_error("into_input.json"),
              Catch::Contains("into_input.json: synapse #1 (1 -> 0): target 0 is an INPUT neuron"));
   CHECK_THAT(load_error("unknown_id.json"),
              Catch::Contains("unknown_id.json: synapse #1 (7 -> 1): source 7 is not a neuron id"));
-  CHECK_THAT(load_error("no_role.json"),
-             Catch::Contains("no_role.json: neuron #0 (id 0): role unspecified"));
+  CHECK_THAT(load_error("no_role.json"), Catch::Contains("no_role.json: neuron #0 (id 0): role unspecified"));
   CHECK_THAT(load_error("duplicate_key.json"),
              Catch::Contains("duplicate_key.json: synapses[0]: duplicate key 'weight'"));
-  CHECK_THAT(load_error("does_not_exist.json"),
-             Catch::Contains("does_not_exist.json: network file not found"));
+  CHECK_THAT(load_error("does_not_exist.json"), Catch::Contains("does_not_exist.json: network file not found"));
 }
 
 TEST_CASE("NetworkError lists every problem", "[hinton][json]") {
@@ -202,8 +188,7 @@ TEST_CASE("repeated JSON keys are found at any depth", "[hinton][json]") {
   CHECK(hinton::duplicate_key_errors(R"({"n": [{}, {"id": 1, "x\"y": 2, "id": 3}]})") ==
         std::vector<std::string>{"n[1]: duplicate key 'id'"});
   // Keys inside string values and equal keys in sibling objects are not duplicates.
-  CHECK(hinton::duplicate_key_errors(R"({"s": "{\"k\": 1, \"k\": 2}", "m": [{"k": 1}, {"k": 2}]})")
-            .empty());
+  CHECK(hinton::duplicate_key_errors(R"({"s": "{\"k\": 1, \"k\": 2}", "m": [{"k": 1}, {"k": 2}]})").empty());
   CHECK(hinton::duplicate_key_errors(R"({"metadata": {"seed": "1", "seed": "2"}})") ==
         std::vector<std::string>{"metadata: duplicate key 'seed'"});
 }

@@ -15,8 +15,8 @@
 
 namespace hinton::testing {
 
-inline NetSpec random_net(std::uint64_t seed, std::size_t n_input, std::size_t n_hidden,
-                          std::size_t n_output, std::size_t n_synapse, double weight_sigma = 1.0) {
+inline NetSpec random_net(std::uint64_t seed, std::size_t n_input, std::size_t n_hidden, std::size_t n_output,
+                          std::size_t n_synapse, double weight_sigma = 1.0) {
   isee::Rng rng(isee::derive_seed(seed, {n_input, n_hidden, n_output, n_synapse}));
   const std::size_t n = n_input + n_hidden + n_output;
   std::vector<std::uint32_t> ids(n);

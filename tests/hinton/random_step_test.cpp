@@ -25,8 +25,8 @@ enum class Compare { EveryStep, FreeRunning };
 // [-1.5, 1.5]. EveryStep restarts the reference from hinton's state before each step, so one
 // step's error is measured even where chaotic dynamics would amplify rounding differences;
 // FreeRunning lets both run on their own (meaningful for contracting networks only).
-double max_deviation(const hinton::NetSpec& spec, hinton::Representation repr, int steps,
-                     std::uint64_t seed, Compare mode) {
+double max_deviation(const hinton::NetSpec& spec, hinton::Representation repr, int steps, std::uint64_t seed,
+                     Compare mode) {
   const auto net = hinton::compile(spec, {repr});
   REQUIRE(net.representation() == repr);
   hinton::NetState state(net);
@@ -37,43 +37,36 @@ double max_deviation(const hinton::NetSpec& spec, hinton::Representation repr, i
   for (int t = 0; t < steps; ++t) {
     for (double& x : inputs) x = rng.uniform(-1.5, 1.5);
     if (mode == Compare::EveryStep) {
-      for (const auto& n : spec.neurons)
-        reference.set_activation(n.id, hinton::activation_of(net, state, n.id));
+      for (const auto& n : spec.neurons) reference.set_activation(n.id, hinton::activation_of(net, state, n.id));
     }
     hinton::step(net, state, inputs);
     reference.step(inputs);
     for (const auto& n : spec.neurons) {
-      worst =
-          std::max(worst, std::abs(hinton::output_of(net, state, n.id) - reference.output(n.id)));
-      worst = std::max(
-          worst, std::abs(hinton::activation_of(net, state, n.id) - reference.activation(n.id)));
+      worst = std::max(worst, std::abs(hinton::output_of(net, state, n.id) - reference.output(n.id)));
+      worst = std::max(worst, std::abs(hinton::activation_of(net, state, n.id) - reference.activation(n.id)));
     }
   }
   return worst;
 }
 
-const char* name(hinton::Representation repr) {
-  return repr == hinton::Representation::Dense ? "dense" : "sparse";
-}
+const char* name(hinton::Representation repr) { return repr == hinton::Representation::Dense ? "dense" : "sparse"; }
 
 }  // namespace
 
 TEST_CASE("random recurrent networks match the naive eq. 2.1/2.2 to 1e-12", "[hinton][step]") {
-  const std::vector<Shape> shapes{{0, 0, 2, 4},       {3, 0, 2, 6},     {4, 5, 3, 30},
-                                  {12, 20, 12, 900},  {8, 60, 12, 640}, {2, 1, 1, 8},
-                                  {20, 200, 30, 3000}};
+  const std::vector<Shape> shapes{{0, 0, 2, 4},     {3, 0, 2, 6}, {4, 5, 3, 30},      {12, 20, 12, 900},
+                                  {8, 60, 12, 640}, {2, 1, 1, 8}, {20, 200, 30, 3000}};
   std::uint64_t seed = 11;
   for (const auto& s : shapes) {
     // N(0, 1) weights: chaotic for the larger shapes, so compared step by step.
-    const auto chaotic =
-        hinton::testing::random_net(seed++, s.n_input, s.n_hidden, s.n_output, s.n_synapse);
+    const auto chaotic = hinton::testing::random_net(seed++, s.n_input, s.n_hidden, s.n_output, s.n_synapse);
     // Weights small against the fan-in: contracting, so whole trajectories must agree.
     const double fan_in = std::max(1.0, double(s.n_synapse) / double(s.n_hidden + s.n_output));
-    const auto calm = hinton::testing::random_net(seed++, s.n_input, s.n_hidden, s.n_output,
-                                                  s.n_synapse, 0.5 / std::sqrt(fan_in));
+    const auto calm =
+        hinton::testing::random_net(seed++, s.n_input, s.n_hidden, s.n_output, s.n_synapse, 0.5 / std::sqrt(fan_in));
     for (auto repr : {hinton::Representation::Dense, hinton::Representation::Sparse}) {
-      INFO("shape " << s.n_input << "/" << s.n_hidden << "/" << s.n_output << " with "
-                    << s.n_synapse << " synapses, " << name(repr));
+      INFO("shape " << s.n_input << "/" << s.n_hidden << "/" << s.n_output << " with " << s.n_synapse << " synapses, "
+                    << name(repr));
       CHECK(max_deviation(chaotic, repr, 150, seed, Compare::EveryStep) < 1e-12);
       CHECK(max_deviation(calm, repr, 150, seed, Compare::FreeRunning) < 1e-12);
     }
@@ -114,8 +107,7 @@ TEST_CASE("dense and sparse runs agree and repeat bit for bit", "[hinton][step]"
 
 TEST_CASE("step allocates nothing", "[hinton][step]") {
   for (const Shape& s : {Shape{4, 10, 6, 44}, Shape{20, 240, 40, 6000}}) {
-    const auto spec =
-        hinton::testing::random_net(3, s.n_input, s.n_hidden, s.n_output, s.n_synapse);
+    const auto spec = hinton::testing::random_net(3, s.n_input, s.n_hidden, s.n_output, s.n_synapse);
     for (auto repr : {hinton::Representation::Dense, hinton::Representation::Sparse}) {
       const auto net = hinton::compile(spec, {repr});
       hinton::NetState state(net);
@@ -141,18 +133,17 @@ TEST_CASE("Auto picks sparse up to 25 % density and dense above", "[hinton][step
   using hinton::Representation;
   // 22 neurons / 44 synapses (the thesis' leg module size): 12.5 % -> sparse.
   CHECK(hinton::choose_representation(22, 16, 44) == Representation::Sparse);
-  CHECK(hinton::choose_representation(20, 14, 120) == Representation::Dense);      // 43 %
+  CHECK(hinton::choose_representation(20, 14, 120) == Representation::Dense);     // 43 %
   CHECK(hinton::choose_representation(100, 80, 2000) == Representation::Sparse);  // 25 %
   CHECK(hinton::choose_representation(100, 80, 2001) == Representation::Dense);
   CHECK(hinton::choose_representation(500, 450, 500 * 450 / 25) == Representation::Sparse);  // 4 %
   CHECK(hinton::choose_representation(500, 450, 500 * 450 / 2) == Representation::Dense);    // 50 %
-  CHECK(hinton::choose_representation(3, 0, 0) == Representation::Dense);  // inputs only
+  CHECK(hinton::choose_representation(3, 0, 0) == Representation::Dense);                    // inputs only
   const auto big = hinton::compile(hinton::testing::random_net(1, 50, 400, 50, 7500));
   CHECK(big.representation() == Representation::Sparse);
   CHECK(big.density() == Approx(7500.0 / (500.0 * 450.0)));
   const auto dense = hinton::compile(hinton::testing::random_net(1, 2, 3, 2, 30));  // 86 %
   CHECK(dense.representation() == Representation::Dense);
-  const auto forced = hinton::compile(hinton::testing::random_net(1, 2, 3, 2, 30),
-                                      {Representation::Sparse});
+  const auto forced = hinton::compile(hinton::testing::random_net(1, 2, 3, 2, 30), {Representation::Sparse});
   CHECK(forced.representation() == Representation::Sparse);
 }

@@ -39,9 +39,7 @@ class ReferenceNet {
   void set_activation(std::uint32_t id, double a) { activation_.at(id) = a; }
 
  private:
-  bool is_input(std::uint32_t id) const {
-    return std::binary_search(input_ids_.begin(), input_ids_.end(), id);
-  }
+  bool is_input(std::uint32_t id) const { return std::binary_search(input_ids_.begin(), input_ids_.end(), id); }
   NetSpec spec_;
   std::map<std::uint32_t, double> activation_;
   std::vector<std::uint32_t> input_ids_;

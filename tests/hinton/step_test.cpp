@@ -19,9 +19,7 @@ hinton::Neuron neuron(std::uint32_t id, Role role, double bias = 0.0, std::strin
   return hinton::Neuron{id, role, bias, name, ""};
 }
 
-std::vector<hinton::Representation> both() {
-  return {hinton::Representation::Dense, hinton::Representation::Sparse};
-}
+std::vector<hinton::Representation> both() { return {hinton::Representation::Dense, hinton::Representation::Sparse}; }
 
 const std::vector<double> kNoInputs;
 
@@ -69,7 +67,7 @@ TEST_CASE("self-connection: a(t+1) = theta + w * tanh(a(t))", "[hinton][step]") 
     const auto net = hinton::compile(spec, {repr});
     hinton::NetState state(net);
     hinton::step(net, state, kNoInputs);
-    CHECK_THAT(hinton::activation_of(net, state, 1), WithinULP(0.5, 0));  // 0.5 + 0.8 * tanh(0)
+    CHECK_THAT(hinton::activation_of(net, state, 1), WithinULP(0.5, 0));              // 0.5 + 0.8 * tanh(0)
     CHECK_THAT(hinton::output_of(net, state, 1), WithinULP(0.46211715726000974, 1));  // tanh(0.5)
     hinton::step(net, state, kNoInputs);
     const double a2 = 0.5 + 0.8 * tanh_rt(0.5);
@@ -83,11 +81,7 @@ TEST_CASE("self-connection: a(t+1) = theta + w * tanh(a(t))", "[hinton][step]") 
 
 TEST_CASE("two-neuron loop updates synchronously", "[hinton][step]") {
   // 1 (hidden, bias 0.5) -> 2 (output) with +1, 2 -> 1 with -1: each reads the other's old output.
-  const NetSpec spec{{neuron(1, Role::Hidden, 0.5), neuron(2, Role::Output)},
-                     {{1, 2, 1.0}, {2, 1, -1.0}},
-                     "",
-                     "",
-                     {}};
+  const NetSpec spec{{neuron(1, Role::Hidden, 0.5), neuron(2, Role::Output)}, {{1, 2, 1.0}, {2, 1, -1.0}}, "", "", {}};
   for (auto repr : both()) {
     const auto net = hinton::compile(spec, {repr});
     hinton::NetState state(net);
@@ -103,15 +97,14 @@ TEST_CASE("two-neuron loop updates synchronously", "[hinton][step]") {
   }
 }
 
-TEST_CASE("input -> hidden -> output: inputs act in their own step, each hidden adds one step",
-          "[hinton][step]") {
+TEST_CASE("input -> hidden -> output: inputs act in their own step, each hidden adds one step", "[hinton][step]") {
   // 0 (input) -> 1 (hidden) -> 2 (output), and 0 -> 3 (output) directly.
-  const NetSpec spec{{neuron(0, Role::Input), neuron(1, Role::Hidden), neuron(2, Role::Output),
-                      neuron(3, Role::Output)},
-                     {{0, 1, 1.0}, {1, 2, 1.0}, {0, 3, 2.0}},
-                     "",
-                     "",
-                     {}};
+  const NetSpec spec{
+      {neuron(0, Role::Input), neuron(1, Role::Hidden), neuron(2, Role::Output), neuron(3, Role::Output)},
+      {{0, 1, 1.0}, {1, 2, 1.0}, {0, 3, 2.0}},
+      "",
+      "",
+      {}};
   for (auto repr : both()) {
     const auto net = hinton::compile(spec, {repr});
     hinton::NetState state(net);
@@ -196,11 +189,10 @@ TEST_CASE("step rejects a wrong input count and a foreign state", "[hinton][step
 }
 
 TEST_CASE("compile refuses an invalid spec with every message", "[hinton][step]") {
-  const NetSpec spec{
-      {neuron(0, Role::Input), neuron(0, Role::Output)}, {{0, 0, 1.0}, {5, 0, 1.0}}, "", "", {}};
+  const NetSpec spec{{neuron(0, Role::Input), neuron(0, Role::Output)}, {{0, 0, 1.0}, {5, 0, 1.0}}, "", "", {}};
   CHECK_THROWS_AS(hinton::compile(spec), std::invalid_argument);
-  CHECK_THROWS_WITH(hinton::compile(spec), Catch::Contains("duplicate id 0") &&
-                                               Catch::Contains("source 5 is not a neuron id"));
+  CHECK_THROWS_WITH(hinton::compile(spec),
+                    Catch::Contains("duplicate id 0") && Catch::Contains("source 5 is not a neuron id"));
 }
 
 TEST_CASE("an empty network and a network of inputs only step fine", "[hinton][step]") {

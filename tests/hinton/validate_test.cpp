@@ -52,8 +52,7 @@ TEST_CASE("duplicate neuron ids", "[hinton][validate]") {
   spec.neurons[4].id = 3;
   spec.synapses.pop_back();
   spec.synapses.pop_back();
-  CHECK(single_error(spec) ==
-        "neuron #4 (id 3, OUTPUT 'rf2.cmd'): duplicate id 3 (first used by neuron #2)");
+  CHECK(single_error(spec) == "neuron #4 (id 3, OUTPUT 'rf2.cmd'): duplicate id 3 (first used by neuron #2)");
 }
 
 TEST_CASE("synapses to or from unknown ids", "[hinton][validate]") {
@@ -68,8 +67,7 @@ TEST_CASE("synapses to or from unknown ids", "[hinton][validate]") {
 TEST_CASE("synapse into an input neuron", "[hinton][validate]") {
   auto spec = base();
   spec.synapses.push_back({3, 2, 1.0});
-  CHECK_THAT(single_error(spec),
-             Catch::StartsWith("synapse #6 (3 -> 2): target 2 is an INPUT neuron"));
+  CHECK_THAT(single_error(spec), Catch::StartsWith("synapse #6 (3 -> 2): target 2 is an INPUT neuron"));
 }
 
 TEST_CASE("duplicate synapses", "[hinton][validate]") {
@@ -90,10 +88,9 @@ TEST_CASE("non-finite bias and weight", "[hinton][validate]") {
 TEST_CASE("input neuron with a non-zero bias", "[hinton][validate]") {
   auto spec = base();
   spec.neurons[1].bias = 0.5;
-  CHECK_THAT(
-      single_error(spec),
-      Catch::StartsWith("neuron #1 (id 2, INPUT 'rf2.angle'): an INPUT neuron is a buffer") &&
-          Catch::Contains("got 0.5"));
+  CHECK_THAT(single_error(spec),
+             Catch::StartsWith("neuron #1 (id 2, INPUT 'rf2.angle'): an INPUT neuron is a buffer") &&
+                 Catch::Contains("got 0.5"));
   spec.neurons[1].bias = -0.0;  // -0 == 0
   CHECK(hinton::validation_errors(spec).empty());
 }
@@ -107,10 +104,9 @@ TEST_CASE("missing and duplicate channel names", "[hinton][validate]") {
   CHECK_THAT(single_error(spec), Catch::StartsWith("neuron #4 (id 5, OUTPUT): missing name"));
   spec = base();
   spec.neurons[4].name = "rf1.cmd";
-  CHECK(
-      single_error(spec) ==
-      "neuron #4 (id 5, OUTPUT 'rf1.cmd'): duplicate OUTPUT channel name 'rf1.cmd' (also neuron #3 "
-      "(id 4, OUTPUT 'rf1.cmd'))");
+  CHECK(single_error(spec) ==
+        "neuron #4 (id 5, OUTPUT 'rf1.cmd'): duplicate OUTPUT channel name 'rf1.cmd' (also neuron #3 "
+        "(id 4, OUTPUT 'rf1.cmd'))");
   spec = base();
   spec.neurons[1].name = "rf1.angle";
   CHECK_THAT(single_error(spec), Catch::Contains("duplicate INPUT channel name 'rf1.angle'"));
@@ -119,9 +115,8 @@ TEST_CASE("missing and duplicate channel names", "[hinton][validate]") {
 TEST_CASE("a role outside the enum", "[hinton][validate]") {
   auto spec = base();
   spec.neurons[2].role = static_cast<Role>(7);
-  CHECK_THAT(single_error(spec),
-             Catch::Contains("neuron #2 (id 3, ?)") &&
-                 Catch::Contains("role is not INPUT, HIDDEN or OUTPUT (value 7)"));
+  CHECK_THAT(single_error(spec), Catch::Contains("neuron #2 (id 3, ?)") &&
+                                     Catch::Contains("role is not INPUT, HIDDEN or OUTPUT (value 7)"));
 }
 
 TEST_CASE("all problems are reported, neurons first", "[hinton][validate]") {

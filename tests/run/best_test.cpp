@@ -39,7 +39,8 @@ TEST_CASE("isee best writes the run's best controller with its settings and prov
   ScratchDir tmp("best");
   const auto dir = (tmp / "tiny").string();
   REQUIRE(run_isee(tmp, "run " + quoted(testdata("tiny_aibo.yaml").string()) + " --run-dir " + quoted(dir) +
-                            " --seed 5 --inline --workers 1").code == 0);
+                            " --seed 5 --inline --workers 1")
+              .code == 0);
   const auto out = (tmp / "best.json").string();
   const auto r = run_isee(tmp, "best " + quoted(dir) + " --out " + quoted(out));
   INFO(r.err);
@@ -70,10 +71,13 @@ TEST_CASE("isee best writes the run's best controller with its settings and prov
 
   // --genomes: each population's member alone, identical to the run's stored network.
   const auto gdir = tmp / "genomes";
-  REQUIRE(run_isee(tmp, "best " + quoted(dir) + " --out " + quoted(out) + " --genomes " + quoted(gdir.string())).code == 0);
+  REQUIRE(run_isee(tmp, "best " + quoted(dir) + " --out " + quoted(out) + " --genomes " + quoted(gdir.string())).code ==
+          0);
   for (const char* pop : {"fore_leg", "hind_leg", "cpg"}) {
     const auto g = hinton::load_net_file(gdir / (std::string(pop) + ".json"));
-    const auto id = std::stoull(net.metadata.at("evolved.members").substr(net.metadata.at("evolved.members").find(std::string(pop) + ":") + std::string(pop).size() + 1));
+    const auto id = std::stoull(
+        net.metadata.at("evolved.members")
+            .substr(net.metadata.at("evolved.members").find(std::string(pop) + ":") + std::string(pop).size() + 1));
     const auto stored = store.network(pop, id);
     REQUIRE(stored);
     CHECK(g.neurons == stored->neurons);

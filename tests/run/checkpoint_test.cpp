@@ -98,9 +98,7 @@ TEST_CASE("damaged or foreign checkpoint bytes are InputErrors", "[run][checkpoi
     // population message whose prefix promises more than is left.
     CHECK_THAT(message_of(bytes.substr(0, bytes.size() / 2)), Contains("checkpoint"));
   }
-  SECTION("empty bytes: no pairing or seeding") {
-    CHECK_THAT(message_of(""), Contains("pairing or seeding"));
-  }
+  SECTION("empty bytes: no pairing or seeding") { CHECK_THAT(message_of(""), Contains("pairing or seeding")); }
   SECTION("unknown names and missing parameters") {
     isee::run::v1::Checkpoint c;
     REQUIRE(c.ParseFromString(evosun::encode_checkpoint(mid_run_state(0))));

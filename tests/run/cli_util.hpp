@@ -42,7 +42,8 @@ inline CommandResult run_isee(const ScratchDir& scratch, const std::string& args
 inline std::string generations_json(const std::string& stats_json) {
   const auto from = stats_json.find("\"generations\":");
   const auto to = stats_json.find("\"timing\":");
-  if (from == std::string::npos || to == std::string::npos || to < from) return "<no generations in: " + stats_json + ">";
+  if (from == std::string::npos || to == std::string::npos || to < from)
+    return "<no generations in: " + stats_json + ">";
   return stats_json.substr(from, to - from);
 }
 

@@ -43,7 +43,8 @@ std::vector<std::string> allowed_keys(const std::string& text) {
 
 TEST_CASE("docs/experiments.md: the all-keys example loads", "[run][config][docs]") {
   const auto doc = runtest::read_file(docs_dir() / "experiments.md");
-  const auto yaml = between(doc, "<!-- experiment-all-keys:begin -->\n```yaml\n", "```\n<!-- experiment-all-keys:end -->");
+  const auto yaml =
+      between(doc, "<!-- experiment-all-keys:begin -->\n```yaml\n", "```\n<!-- experiment-all-keys:end -->");
   REQUIRE_FALSE(yaml.empty());
   const auto e = evosun::parse_experiment(yaml, "docs/experiments.md", docs_dir());
   CHECK(e.robot == "point");
@@ -71,8 +72,8 @@ TEST_CASE("docs/experiments.md documents every key the parser accepts", "[run][c
   for (const auto& [level, text] : levels) {
     for (const auto& key : allowed_keys(text)) {
       INFO("level '" << level << "' key '" << key << "'");
-      const bool documented = doc.find("`" + key + "`") != std::string::npos ||
-                              doc.find("." + key + "`") != std::string::npos;
+      const bool documented =
+          doc.find("`" + key + "`") != std::string::npos || doc.find("." + key + "`") != std::string::npos;
       CHECK(documented);
       ++checked;
     }

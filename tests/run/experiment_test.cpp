@@ -63,7 +63,8 @@ TEST_CASE("experiments/demo.yaml loads as written", "[run][config]") {
   sim.sensor_noise = 0.01;
   CHECK(s.sim == sim);
 
-  const auto leg = hinton::load_net_file(std::filesystem::path(ISEE_SOURCE_DIR) / "experiments/networks/leg-empty.json");
+  const auto leg =
+      hinton::load_net_file(std::filesystem::path(ISEE_SOURCE_DIR) / "experiments/networks/leg-empty.json");
   const auto cpg = hinton::load_net_file(std::filesystem::path(ISEE_SOURCE_DIR) / "experiments/networks/cpg-so2.json");
   const auto& pops = e.evolution.populations;
   REQUIRE(pops.size() == 3);
@@ -234,7 +235,8 @@ TEST_CASE("wrong types are errors naming the key path and line", "[run][config][
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  fall: {max_tilt_rad: 0}\n"),
              Contains("'evaluation.fall.max_tilt_rad'") && Contains("(0, pi]"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  fall: {height: 1}\n"), Contains("'evaluation.fall.height'"));
-  CHECK_THAT(error_of(kPopulations + "evaluation: 5\n"), Contains(at_line(4)) && Contains("'evaluation': must be a mapping"));
+  CHECK_THAT(error_of(kPopulations + "evaluation: 5\n"),
+             Contains(at_line(4)) && Contains("'evaluation': must be a mapping"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  fitness: {kind: sum}\n"),
              Contains(at_line(5)) && Contains("'evaluation.fitness'") && Contains("list"));
   CHECK_THAT(error_of(kPopulations + "robot: [a, b]\n"), Contains(at_line(4)) && Contains("'robot'"));
@@ -256,7 +258,8 @@ TEST_CASE("out-of-range and negative values are errors naming the key path and l
              Contains(at_line(5)) && Contains("'evaluation.environment.barrier_height_m'"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  randomization: {body_mass: 0.95}\n"),
              Contains(at_line(5)) && Contains("'evaluation.randomization.body_mass'"));
-  CHECK_THAT(error_of(kPopulations + "evaluation:\n  trials: 0\n"), Contains(at_line(5)) && Contains("'evaluation.trials'"));
+  CHECK_THAT(error_of(kPopulations + "evaluation:\n  trials: 0\n"),
+             Contains(at_line(5)) && Contains("'evaluation.trials'"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  steps: 99999999999999999999\n"),
              Contains(at_line(5)) && Contains("'evaluation.steps'"));
 }
@@ -304,7 +307,8 @@ TEST_CASE("start networks: a missing file, or start and empty together, are erro
   CHECK_THAT(missing, Contains(at_line(3)) && Contains("'populations[0].start'") && Contains("nope.json"));
   const auto in_list = error_of("populations:\n  - name: solo\n    start: [networks/osc.json, nope2.json]\n");
   CHECK_THAT(in_list, Contains(at_line(3)) && Contains("'populations[0].start[1]'") && Contains("nope2.json"));
-  const auto both = error_of("populations:\n  - name: solo\n    start: networks/osc.json\n    empty: {outputs: [v.cmd]}\n");
+  const auto both =
+      error_of("populations:\n  - name: solo\n    start: networks/osc.json\n    empty: {outputs: [v.cmd]}\n");
   CHECK_THAT(both, Contains(at_line(2)) && Contains("'populations[0]'") && Contains("not both"));
   // Relative to the experiment's directory: networks/osc.json is testdata/networks/osc.json.
   const auto ok = parse("populations:\n  - name: solo\n    start: [networks/osc.json, networks/osc.json]\n");
@@ -331,8 +335,9 @@ TEST_CASE("blueprint errors name the blueprint entry and its line", "[run][confi
                Contains(at_line(5)) && Contains("'blueprint[0]'") && Contains("'instance'"));
   }
   SECTION("unknown population") {
-    const auto m = error_of(kPopulations + "blueprint:\n  - {population: solo, instance: a}\n"
-                                           "  - {population: ghost, instance: b}\n");
+    const auto m = error_of(kPopulations +
+                            "blueprint:\n  - {population: solo, instance: a}\n"
+                            "  - {population: ghost, instance: b}\n");
     CHECK_THAT(m, Contains("mem.yaml") && Contains("unknown population 'ghost'"));
     // The entry and its line, like every other error of the file.
     CHECK_THAT(m, Contains(at_line(6)) && Contains("blueprint[1]"));
@@ -352,7 +357,8 @@ TEST_CASE("malformed YAML is an error with its line", "[run][config][errors]") {
   const bool line_ok = m.find(at_line(5)) != std::string::npos || m.find(at_line(6)) != std::string::npos ||
                        m.find(at_line(7)) != std::string::npos;
   CHECK(line_ok);
-  CHECK_THAT(error_of("populations:\n  - name: a\n   bad indent: 1\n"), Contains("mem.yaml:3:") && Contains("malformed"));
+  CHECK_THAT(error_of("populations:\n  - name: a\n   bad indent: 1\n"),
+             Contains("mem.yaml:3:") && Contains("malformed"));
 }
 
 TEST_CASE("load_experiment: a missing file is an InputError naming it", "[run][config][errors]") {

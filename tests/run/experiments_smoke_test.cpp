@@ -20,7 +20,8 @@ TEST_CASE("every experiment under experiments/ runs two generations", "[run][exp
   for (const auto& f : files) {
     INFO(f.string());
     const auto dir = (tmp / f.stem()).string();
-    const auto r = run_isee(tmp, "run " + quoted(f.string()) + " --run-dir " + quoted(dir) + " --inline --generations 2");
+    const auto r =
+        run_isee(tmp, "run " + quoted(f.string()) + " --run-dir " + quoted(dir) + " --inline --generations 2");
     INFO(r.err);
     CHECK(r.code == 0);
     CHECK_THAT(r.err, Contains("gen 1") && Contains("budget reached"));

@@ -2,8 +2,8 @@
 // Shared pieces of the run tests: the FakeSim experiment (testdata/fake.yaml: three populations,
 // a blueprint with a port and a substitution, two trials), scratch run directories, and a
 // field-by-field comparison of `isee stats` rows (PopulationRow has no operator==).
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include <atomic>
 #include <filesystem>

@@ -242,8 +242,8 @@ TEST_CASE("to_evosun_result refuses failed and non-finite evaluations", "[run][l
   hinton::EvalResult r;
   r.status = hinton::EvalStatus::Error;
   r.error = "no channel v.cmd";
-  CHECK_THROWS_WITH(evosun::to_evosun_result(t, r, false, 1),
-                    Catch::Matchers::Contains("task 4 of generation 2") && Catch::Matchers::Contains("no channel v.cmd"));
+  CHECK_THROWS_WITH(evosun::to_evosun_result(t, r, false, 1), Catch::Matchers::Contains("task 4 of generation 2") &&
+                                                                  Catch::Matchers::Contains("no channel v.cmd"));
   r.status = hinton::EvalStatus::Ok;
   r.fitness = std::numeric_limits<double>::infinity();
   CHECK_THROWS_WITH(evosun::to_evosun_result(t, r, false, 1), Catch::Matchers::Contains("non-finite"));

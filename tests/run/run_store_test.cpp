@@ -184,8 +184,9 @@ TEST_CASE("save_generation stores stats, networks once, evaluations, tasks and t
   // Task rows: the group's members by name, trial seeds, statuses, term values.
   {
     evosun::sql::Db raw(db, false);
-    evosun::sql::Statement s(raw, "SELECT members, trial, seed, fitness, status, terms, ticks, worker FROM tasks "
-                                  "WHERE generation = 0 ORDER BY task_id LIMIT 1");
+    evosun::sql::Statement s(raw,
+                             "SELECT members, trial, seed, fitness, status, terms, ticks, worker FROM tasks "
+                             "WHERE generation = 0 ORDER BY task_id LIMIT 1");
     REQUIRE(s.step());
     const auto& t = done[0].tasks[0];
     CHECK(s.text(0) == t.members);

@@ -1,7 +1,7 @@
 // The command lines: isee keygen, the daemons' key flags (each bad file named, flags in pairs,
 // limits CURVE cannot live with), and evosun's operator endpoint secured with --control-allow.
-#include <catch2/catch.hpp>
 #include <sys/stat.h>
+#include <catch2/catch.hpp>
 
 #include "tests/security/process_util.hpp"
 
@@ -10,7 +10,7 @@ using namespace sectest;
 namespace {
 
 unsigned mode_of(const fs::path& p) {
-  struct stat st{};
+  struct stat st {};
   REQUIRE(::stat(p.c_str(), &st) == 0);
   return st.st_mode & 0777;
 }
@@ -47,8 +47,9 @@ TEST_CASE("daemons name the bad key file or the missing flag, and start nothing"
   const auto k = [&](const std::string& f) { return (dir / f).string(); };
   REQUIRE(run(dir, "isee", {"keygen", "--out", dir.path().string(), "--name", "a", "--name", "b"}).code == 0);
 
-  const auto missing = run(dir, "evosun", {"--config", kExperiment, "--run-dir", k("run"), "--curve-secret",
-                                           k("nope.key"), "--curve-allow", k("b.pub")});
+  const auto missing = run(
+      dir, "evosun",
+      {"--config", kExperiment, "--run-dir", k("run"), "--curve-secret", k("nope.key"), "--curve-allow", k("b.pub")});
   CHECK(missing.code == 1);
   CHECK_THAT(missing.err, Catch::Contains(k("nope.key")));
   CHECK_FALSE(fs::exists(dir / "run"));  // refused before the run was created
@@ -65,20 +66,22 @@ TEST_CASE("daemons name the bad key file or the missing flag, and start nothing"
   CHECK(bad_allow.code == 1);  // a secret key is Z85 text too: refused by its name
   CHECK_THAT(bad_allow.err, Catch::Contains(k("a.key")) && Catch::Contains("secret key file"));
 
-  const auto small = run(dir, "yars", {"serve", "--curve-secret", k("a.key"), "--curve-allow", k("b.pub"),
-                                       "--max-message-bytes", "512"});
+  const auto small = run(
+      dir, "yars", {"serve", "--curve-secret", k("a.key"), "--curve-allow", k("b.pub"), "--max-message-bytes", "512"});
   CHECK(small.code == 1);
   CHECK_THAT(small.err, Catch::Contains("--max-message-bytes of 512 bytes") && Catch::Contains("handshake"));
 
   const auto no_secret = run(dir, "hinton", {"worker", "--server", "tcp://127.0.0.1:1", "--server-key", k("a.pub")});
   CHECK(no_secret.code == 1);
   CHECK_THAT(no_secret.err, Catch::Contains("--server-key needs --curve-secret"));
-  const auto sim_key = run(dir, "hinton", {"worker", "--server", "tcp://127.0.0.1:1", "--curve-secret", k("b.key"),
-                                           "--sim-key", k("a.pub")});
+  const auto sim_key =
+      run(dir, "hinton",
+          {"worker", "--server", "tcp://127.0.0.1:1", "--curve-secret", k("b.key"), "--sim-key", k("a.pub")});
   CHECK(sim_key.code == 1);
   CHECK_THAT(sim_key.err, Catch::Contains("--sim-key needs --sim"));
 
-  const auto control = run(dir, "evosun", {"--config", kExperiment, "--run-dir", k("run"), "--control-allow", k("b.pub")});
+  const auto control =
+      run(dir, "evosun", {"--config", kExperiment, "--run-dir", k("run"), "--control-allow", k("b.pub")});
   CHECK(control.code == 1);
   CHECK_THAT(control.err, Catch::Contains("--control-allow needs --curve-secret"));
 }
@@ -86,23 +89,25 @@ TEST_CASE("daemons name the bad key file or the missing flag, and start nothing"
 TEST_CASE("evosun's operator endpoint with --control-allow answers only the operator's key", "[security][cli]") {
   Scratch dir("control");
   const auto k = [&](const std::string& f) { return (dir / f).string(); };
-  REQUIRE(run(dir, "isee", {"keygen", "--out", dir.path().string(), "--name", "evosun", "--name", "worker", "--name",
-                            "operator"})
+  REQUIRE(run(dir, "isee",
+              {"keygen", "--out", dir.path().string(), "--name", "evosun", "--name", "worker", "--name", "operator"})
               .code == 0);
-  Daemon evosun("evosun", {"--config", kExperiment, "--run-dir", k("run"), "--bind", "tcp://127.0.0.1:*",
-                           "--curve-secret", k("evosun.key"), "--curve-allow", k("worker.pub"), "--control-allow",
-                           k("operator.pub")},
+  Daemon evosun("evosun",
+                {"--config", kExperiment, "--run-dir", k("run"), "--bind", "tcp://127.0.0.1:*", "--curve-secret",
+                 k("evosun.key"), "--curve-allow", k("worker.pub"), "--control-allow", k("operator.pub")},
                 dir / "evosun.log");
   REQUIRE_FALSE(evosun.announced("endpoint").empty());
   const auto control = evosun.announced("control");
   REQUIRE_FALSE(control.empty());
-  const auto status = run(dir, "isee", {"status", "--server", control, "--server-key", k("evosun.pub"),
-                                        "--curve-secret", k("operator.key")});
+  const auto status =
+      run(dir, "isee",
+          {"status", "--server", control, "--server-key", k("evosun.pub"), "--curve-secret", k("operator.key")});
   CHECK(status.code == 0);
   CHECK_THAT(status.out, Catch::Contains("\"run_id\""));
   // A worker's key is admitted to the farm, not to the operator's endpoint; plaintext neither.
-  const auto worker = run(dir, "isee", {"status", "--server", control, "--server-key", k("evosun.pub"),
-                                        "--curve-secret", k("worker.key"), "--timeout-ms", "500"});
+  const auto worker = run(dir, "isee",
+                          {"status", "--server", control, "--server-key", k("evosun.pub"), "--curve-secret",
+                           k("worker.key"), "--timeout-ms", "500"});
   CHECK(worker.code == 1);
   CHECK_THAT(worker.err, Catch::Contains("no answer"));
   CHECK(run(dir, "isee", {"ctl", "stop", "--server", control, "--timeout-ms", "500"}).code == 1);

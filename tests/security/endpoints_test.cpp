@@ -95,7 +95,8 @@ TEST_CASE("secure farm endpoint: Welcome for an allowlisted worker, nothing for 
   CHECK_FALSE(round_trip(farm.endpoint(), farm_hello(), {}, kShort));
   // The peer is named when the monitor saw its accept before the handshake broke off; else the
   // refusal names the endpoint ("an unknown peer ... a plaintext client, or a port probe").
-  CHECK((log.wait_for({"farm: refused 127.0.0.1:", "plaintext"}) || log.wait_for({"farm: refused an unknown peer", "plaintext"})));
+  CHECK((log.wait_for({"farm: refused 127.0.0.1:", "plaintext"}) ||
+         log.wait_for({"farm: refused an unknown peer", "plaintext"})));
   CHECK_FALSE(round_trip(farm.endpoint(), farm_hello(), client_security(k.server.public_key, k.stranger), kShort));
   CHECK(log.wait_for({"farm: refused 127.0.0.1", k.stranger.public_key, "not in the allowlist"}));
   CHECK_FALSE(round_trip(farm.endpoint(), farm_hello(), client_security(k.other_server.public_key, k.client), kShort));
@@ -120,7 +121,8 @@ TEST_CASE("secure sim endpoint: the client library with keys, refusals without",
   CHECK_THROWS_AS(SimClient(sim.endpoint(), kShort), yars::wire::SimClientError);
   // The peer is named when the monitor saw its accept before the handshake broke off; else the
   // refusal names the endpoint ("an unknown peer ... a plaintext client, or a port probe").
-  CHECK((log.wait_for({"sim: refused 127.0.0.1:", "plaintext"}) || log.wait_for({"sim: refused an unknown peer", "plaintext"})));
+  CHECK((log.wait_for({"sim: refused 127.0.0.1:", "plaintext"}) ||
+         log.wait_for({"sim: refused an unknown peer", "plaintext"})));
   CHECK_THROWS_AS(SimClient(sim.endpoint(), kShort, "x", client_security(k.server.public_key, k.stranger)),
                   yars::wire::SimClientError);
   CHECK(log.wait_for({"sim: refused 127.0.0.1", k.stranger.public_key}));
@@ -149,7 +151,8 @@ TEST_CASE("a CURVE endpoint refuses a message limit below the handshake", "[secu
 // MESSAGE command name, nonce, authenticator and flags).
 constexpr std::size_t kCurveOverhead = 33;
 
-TEST_CASE("farm limit: over it the worker is dropped, others and messages just under are served", "[security][limits]") {
+TEST_CASE("farm limit: over it the worker is dropped, others and messages just under are served",
+          "[security][limits]") {
   const Keys k;
   for (const bool secure : {false, true}) {
     INFO((secure ? "CURVE" : "plaintext"));

@@ -27,8 +27,8 @@ TEST_CASE("isee run --keys evolves the same as the plaintext farm", "[security][
 
   const auto plain = run(dir, "isee", {"run", experiment, "--run-dir", (dir / "plain").string(), "--workers", "2"});
   REQUIRE(plain.code == 0);
-  const auto secure = run(dir, "isee", {"run", experiment, "--run-dir", (dir / "secure").string(), "--workers", "2",
-                                        "--keys", keys});
+  const auto secure =
+      run(dir, "isee", {"run", experiment, "--run-dir", (dir / "secure").string(), "--workers", "2", "--keys", keys});
   INFO(secure.err);
   REQUIRE(secure.code == 0);
   CHECK_THAT(secure.err, Catch::Contains("CURVE on tcp://127.0.0.1:") && Catch::Contains("control endpoint CURVE too"));

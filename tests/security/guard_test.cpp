@@ -60,7 +60,8 @@ TEST_CASE("an allowlisted CURVE client gets through", "[security][zap]") {
   EchoServer echo(server_security(server, {client}));
   CHECK(round_trip(echo.endpoint(), "ping", client_security(server.public_key, client)) == "echo:ping");
   // The handshake is counted by the socket monitor's thread, which may lag the round trip.
-  for (int i = 0; i < 200 && echo.counters().accepted == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 200 && echo.counters().accepted == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   CHECK(echo.counters().accepted == 1);
   CHECK(echo.counters().refused_keys == 0);
 }
@@ -72,7 +73,8 @@ TEST_CASE("a plaintext client is refused and logged", "[security][zap]") {
   CHECK_FALSE(round_trip(echo.endpoint(), "ping", {}, kShort));
   // The peer is named when the monitor saw its accept before the handshake broke off; else the
   // refusal names the endpoint ("an unknown peer ... a plaintext client, or a port probe").
-  CHECK((log.wait_for({"test: refused 127.0.0.1:", "plaintext"}) || log.wait_for({"test: refused an unknown peer", "plaintext"})));
+  CHECK((log.wait_for({"test: refused 127.0.0.1:", "plaintext"}) ||
+         log.wait_for({"test: refused an unknown peer", "plaintext"})));
   CHECK(echo.counters().refused_handshakes >= 1);
   CHECK(echo.counters().accepted == 0);
 }
@@ -86,7 +88,8 @@ TEST_CASE("refusals of one host for one reason are warned about once per 10 s", 
   for (int i = 0; i < 4; ++i)
     CHECK_FALSE(round_trip(echo.endpoint(), "ping", client_security(server.public_key, stranger),
                            std::chrono::milliseconds(400)));
-  for (int i = 0; i < 50 && echo.counters().refused_keys < 4; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  for (int i = 0; i < 50 && echo.counters().refused_keys < 4; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   const auto refused = echo.counters().refused_keys;
   CHECK(refused >= 2);  // a loaded machine may not finish every handshake in time
   CHECK(log.count("[warning] test: refused 127.0.0.1: client key " + stranger.public_key) == 1);
@@ -107,7 +110,8 @@ TEST_CASE("a CURVE client whose key is not allowlisted is refused and logged wit
 }
 
 TEST_CASE("a client holding the wrong server key is refused and logged", "[security][zap]") {
-  const auto server = curve::generate_key_pair(), other = curve::generate_key_pair(), client = curve::generate_key_pair();
+  const auto server = curve::generate_key_pair(), other = curve::generate_key_pair(),
+             client = curve::generate_key_pair();
   LogCapture log;
   EchoServer echo(server_security(server, {client}));
   CHECK_FALSE(round_trip(echo.endpoint(), "ping", client_security(other.public_key, client), kShort));
@@ -124,7 +128,8 @@ TEST_CASE("CURVE holds on ipc endpoints too", "[security][zap]") {
   CHECK_FALSE(round_trip(echo.endpoint(), "ping", {}, kShort));
   // The peer is named when the monitor saw its accept before the handshake broke off; else the
   // refusal names the endpoint ("an unknown peer ... a plaintext client, or a port probe").
-  CHECK((log.wait_for({"refused ipc peer pid " + std::to_string(::getpid()), "plaintext"}) || log.wait_for({"refused an unknown peer", "plaintext"})));
+  CHECK((log.wait_for({"refused ipc peer pid " + std::to_string(::getpid()), "plaintext"}) ||
+         log.wait_for({"refused an unknown peer", "plaintext"})));
 }
 
 TEST_CASE("the guard stops promptly and only one runs per context", "[security][zap]") {

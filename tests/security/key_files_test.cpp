@@ -1,7 +1,7 @@
 // CURVE key files and allowlists: what isee keygen writes loads back, file modes, overwrite
 // protection, and an error naming the file for every kind of bad input.
-#include <catch2/catch.hpp>
 #include <sys/stat.h>
+#include <catch2/catch.hpp>
 
 #include <fstream>
 
@@ -12,13 +12,14 @@ using namespace sectest;
 
 namespace {
 
-void write(const fs::path& p, const std::string& text, fs::perms mode = fs::perms::owner_read | fs::perms::owner_write) {
+void write(const fs::path& p, const std::string& text,
+           fs::perms mode = fs::perms::owner_read | fs::perms::owner_write) {
   std::ofstream(p) << text;
   fs::permissions(p, mode, fs::perm_options::replace);
 }
 
 unsigned mode_of(const fs::path& p) {
-  struct stat st{};
+  struct stat st {};
   REQUIRE(::stat(p.c_str(), &st) == 0);
   return st.st_mode & 0777;
 }
@@ -62,15 +63,17 @@ TEST_CASE("bad key files are refused with the file and the reason", "[security][
   CHECK_THROWS_WITH(curve::load_public_key(dir / "missing.pub"), Catch::Contains((dir / "missing.pub").string()));
 
   write(dir / "short.pub", "# comment\n" + keys.public_key.substr(0, 39) + "\n");
-  CHECK_THROWS_WITH(curve::load_public_key(dir / "short.pub"),
-                    Catch::Contains("short.pub' line 2") && Catch::Contains("40 Z85 characters") &&
-                        Catch::Contains("found 39"));
+  CHECK_THROWS_WITH(curve::load_public_key(dir / "short.pub"), Catch::Contains("short.pub' line 2") &&
+                                                                   Catch::Contains("40 Z85 characters") &&
+                                                                   Catch::Contains("found 39"));
   write(dir / "z85.pub", std::string(40, '"') + "\n");  // '"' is not in the Z85 alphabet
   CHECK_THROWS_WITH(curve::load_public_key(dir / "z85.pub"), Catch::Contains("z85.pub") && Catch::Contains("not Z85"));
   write(dir / "empty.pub", "# nothing here\n\n");
-  CHECK_THROWS_WITH(curve::load_public_key(dir / "empty.pub"), Catch::Contains("empty.pub") && Catch::Contains("no key"));
+  CHECK_THROWS_WITH(curve::load_public_key(dir / "empty.pub"),
+                    Catch::Contains("empty.pub") && Catch::Contains("no key"));
   write(dir / "two.pub", keys.public_key + "\n" + keys.public_key + "\n");
-  CHECK_THROWS_WITH(curve::load_public_key(dir / "two.pub"), Catch::Contains("two.pub") && Catch::Contains("exactly one"));
+  CHECK_THROWS_WITH(curve::load_public_key(dir / "two.pub"),
+                    Catch::Contains("two.pub") && Catch::Contains("exactly one"));
 
   write(dir / "open.key", keys.secret_key + "\n",
         fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);

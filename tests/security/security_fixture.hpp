@@ -55,7 +55,8 @@ class LogCapture {
     return false;
   }
   // Waits (up to `timeout`) until a line holds every one of `texts`.
-  bool wait_for(std::initializer_list<std::string> texts, std::chrono::milliseconds timeout = std::chrono::seconds(3)) const {
+  bool wait_for(std::initializer_list<std::string> texts,
+                std::chrono::milliseconds timeout = std::chrono::seconds(3)) const {
     const auto until = std::chrono::steady_clock::now() + timeout;
     do {
       for (const auto& line : sink_->last_formatted()) {
@@ -85,7 +86,8 @@ class LogCapture {
 };
 
 // The security of a server whose own pair is `server` and that admits `clients`.
-inline curve::ServerSecurity server_security(const curve::KeyPair& server, std::initializer_list<curve::KeyPair> clients) {
+inline curve::ServerSecurity server_security(const curve::KeyPair& server,
+                                             std::initializer_list<curve::KeyPair> clients) {
   curve::ServerSecurity s;
   s.keys = server;
   for (const auto& c : clients) s.allowed.emplace(c.public_key, "client");
@@ -99,8 +101,8 @@ inline curve::ClientSecurity client_security(const std::string& server_public, c
 // Sends `payload` once from a fresh DEALER (CURVE if `security` is enabled) and waits for one
 // reply; nullopt if none came within `timeout`.
 inline std::optional<std::string> round_trip(const std::string& endpoint, const std::string& payload,
-                                           const curve::ClientSecurity& security = {},
-                                           std::chrono::milliseconds timeout = std::chrono::milliseconds(3000)) {
+                                             const curve::ClientSecurity& security = {},
+                                             std::chrono::milliseconds timeout = std::chrono::milliseconds(3000)) {
   zmq::context_t ctx;
   zmq::socket_t dealer(ctx, zmq::socket_type::dealer);
   dealer.set(zmq::sockopt::linger, 0);

@@ -54,7 +54,8 @@ TEST_CASE("replay_page: one self-contained document, nothing loaded from elsewhe
   CHECK(page.find("id=\"isee-replay-data\"") != std::string::npos);
   CHECK(page.find("<!--ISEE:") == std::string::npos);
   // No element refers to another file or host.
-  for (const char* attr : {" src=\"http", " href=\"http", " src=\"//", " href=\"//", "<link "}) CHECK(page.find(attr) == std::string::npos);
+  for (const char* attr : {" src=\"http", " href=\"http", " src=\"//", " href=\"//", "<link "})
+    CHECK(page.find(attr) == std::string::npos);
   CHECK(asset("replay.js").find("IseeReplay") != std::string_view::npos);
   CHECK_THROWS(asset("nope.js"));
 }

@@ -59,14 +59,20 @@ std::vector<T> decode(const std::string& text) {
 }  // namespace
 
 TEST_CASE("base64: the RFC 4648 test vectors", "[view]") {
-  const char* cases[][2] = {{"", ""}, {"f", "Zg=="}, {"fo", "Zm8="}, {"foo", "Zm9v"}, {"foob", "Zm9vYg=="},
-                            {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+  const char* cases[][2] = {{"", ""},
+                            {"f", "Zg=="},
+                            {"fo", "Zm8="},
+                            {"foo", "Zm9v"},
+                            {"foob", "Zm9vYg=="},
+                            {"fooba", "Zm9vYmE="},
+                            {"foobar", "Zm9vYmFy"}};
   for (const auto& c : cases) CHECK(base64(c[0], std::strlen(c[0])) == c[1]);
   const unsigned char high[] = {0xff, 0xfe, 0x00};
   CHECK(base64(high, 3) == "//4A");
 }
 
-TEST_CASE("replay data: trunk poses equal the trace bit for bit, bodies, contacts, charts and neurons complete", "[view]") {
+TEST_CASE("replay data: trunk poses equal the trace bit for bit, bodies, contacts, charts and neurons complete",
+          "[view]") {
   const auto net = hinton::load_net_file(std::string(ISEE_SOURCE_DIR) + "/examples/gaits/evolved.json");
   const auto model = yars::load_robot("aibo");
   const auto rec = record_episode(model, walk_task(net, 250, 7), "flat");
@@ -121,15 +127,16 @@ TEST_CASE("replay data: trunk poses equal the trace bit for bit, bodies, contact
     CHECK(rf[k] == (rec.observables[k][iforce] > model->contact.threshold_n ? 1 : 0));
     on += rf[k];
   }
-  CHECK(on > 10);             // the paw touches the ground
-  CHECK(on < rf.size() - 10); // and lifts off
+  CHECK(on > 10);              // the paw touches the ground
+  CHECK(on < rf.size() - 10);  // and lifts off
 
   std::vector<std::string> titles;
   for (const auto& c : data["charts"]) {
     titles.push_back(c["title"]);
     for (const auto& s : c["series"]) CHECK(decode<float>(s["data"]).size() == rec.t.size());
   }
-  CHECK(titles == std::vector<std::string>{"Trunk position and speed", "Motor commands", "Joint angles", "Paw forces", "Neuron outputs"});
+  CHECK(titles == std::vector<std::string>{"Trunk position and speed", "Motor commands", "Joint angles", "Paw forces",
+                                           "Neuron outputs"});
   CHECK(data["charts"][1]["series"].size() == model->dofs.size());
   std::size_t outputs = 0;
   for (const auto& n : net.neurons) outputs += n.role == hinton::Role::Output;

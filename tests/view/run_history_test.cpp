@@ -36,7 +36,8 @@ TEST_CASE("history_json: one curve per population, bands from the members, throu
     h.workers[g] = g == 0 ? 1 : 2;
   }
   h.event_counts = {{"worker_join", 2}, {"budget_reached", 1}};
-  h.events = {{"2026-01-01T00:00:00Z", 0, "session_start", "threads=2"}, {"2026-01-01T00:00:07Z", 3, "budget_reached", ""}};
+  h.events = {{"2026-01-01T00:00:00Z", 0, "session_start", "threads=2"},
+              {"2026-01-01T00:00:07Z", 3, "budget_reached", ""}};
   const auto j = history_json(h);
   CHECK(j["run"]["state"] == "finished (budget reached)");
   CHECK(j["run"]["generations_done"] == 3);

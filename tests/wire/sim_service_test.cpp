@@ -42,8 +42,10 @@ TEST_CASE("hello is answered with the robot description and versions", "[wire][s
   REQUIRE(w.robot().motors_size() == static_cast<int>(d.motors.size()));
   REQUIRE(w.robot().sensors_size() == static_cast<int>(d.sensors.size()));
   REQUIRE(w.robot().observables_size() == static_cast<int>(d.observables.size()));
-  for (std::size_t i = 0; i < d.sensors.size(); ++i) CHECK(w.robot().sensors(static_cast<int>(i)).name() == d.sensors[i].name);
-  for (std::size_t i = 0; i < d.motors.size(); ++i) CHECK(w.robot().motors(static_cast<int>(i)).name() == d.motors[i].name);
+  for (std::size_t i = 0; i < d.sensors.size(); ++i)
+    CHECK(w.robot().sensors(static_cast<int>(i)).name() == d.sensors[i].name);
+  for (std::size_t i = 0; i < d.motors.size(); ++i)
+    CHECK(w.robot().motors(static_cast<int>(i)).name() == d.motors[i].name);
   CHECK(w.max_episodes() > 0);
   CHECK(w.max_commands() > 0);
 }
@@ -135,8 +137,7 @@ TEST_CASE("reset answers step 0, steps count up, observations match the in-proce
   }
 }
 
-TEST_CASE("a batched step of many episodes equals the episodes run one by one, on 1 or 2 threads",
-          "[wire][sim]") {
+TEST_CASE("a batched step of many episodes equals the episodes run one by one, on 1 or 2 threads", "[wire][sim]") {
   const int n = 16;
   auto run = [&](unsigned threads, bool batched) {
     SimService s(aibo(), threads);
@@ -175,8 +176,7 @@ TEST_CASE("a batched step of many episodes equals the episodes run one by one, o
   CHECK(reference[0] != reference[1]);
 }
 
-TEST_CASE("step errors: unknown episode, motor count, non-finite, mismatch, and the episode survives",
-          "[wire][sim]") {
+TEST_CASE("step errors: unknown episode, motor count, non-finite, mismatch, and the episode survives", "[wire][sim]") {
   SimService s(aibo(), 1);
   auto c = greeted(s);
   const auto z = zeros(s);
@@ -315,8 +315,7 @@ TEST_CASE("reset parameters out of range are refused naming the field", "[wire][
   check([](pb::Reset& r) { r.set_substeps(0); }, pb::BAD_PARAMETER, "substeps");
   check([](pb::Reset& r) { r.set_fall_min_height_m(-0.1); }, pb::BAD_PARAMETER, "fall_min_height_m");
   check([](pb::Reset& r) { r.set_fall_max_tilt_rad(0); }, pb::BAD_PARAMETER, "fall_max_tilt_rad");
-  check([](pb::Reset& r) { r.mutable_environment()->set_barrier_height_m(-1); }, pb::BAD_PARAMETER,
-        "barrier_height_m");
+  check([](pb::Reset& r) { r.mutable_environment()->set_barrier_height_m(-1); }, pb::BAD_PARAMETER, "barrier_height_m");
   check([](pb::Reset& r) { r.mutable_environment()->set_terrain(static_cast<pb::Environment::Terrain>(9)); },
         pb::BAD_PARAMETER, "terrain");
   CHECK(s.episode_count() == 0);

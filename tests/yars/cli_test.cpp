@@ -2,11 +2,11 @@
 // equal to the same episode run in this process; exit codes for bad input.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "test_util.hpp"
 #include "yars/cli/describe_command.hpp"
@@ -41,8 +41,8 @@ struct Run {
 
 Run yars_cli(const std::string& args) {
   const fs::path dir = scratch();
-  const std::string cmd = std::string(ISEE_BIN_DIR) + "/yars " + args + " >" + (dir / "out").string() + " 2>" +
-                          (dir / "err").string();
+  const std::string cmd =
+      std::string(ISEE_BIN_DIR) + "/yars " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
 }
@@ -68,7 +68,8 @@ TEST_CASE("cli: JSON strings are escaped", "[yars][cli]") {
   CHECK_THAT(description_json(d), Contains(R"("robot": "a\"b\\c\nd\u0001")"));
 }
 
-TEST_CASE("cli: episode CSV is byte-identical across processes and equals the in-process run", "[yars][cli][determinism]") {
+TEST_CASE("cli: episode CSV is byte-identical across processes and equals the in-process run",
+          "[yars][cli][determinism]") {
   const fs::path dir = scratch();
   const std::string args = "episode --robot aibo --seed 9 --steps 300 --motors sine --csv ";
   const Run a = yars_cli(args + (dir / "a.csv").string());

@@ -105,7 +105,8 @@ TEST_CASE("contact: a raised paw opens its switch - in the air at step 0 all are
   CHECK(o.sensors[15] == 1.0);
 }
 
-TEST_CASE("contact: switched off, the channels stay and read 0 - forces remain observable", "[yars][sensors][contact]") {
+TEST_CASE("contact: switched off, the channels stay and read 0 - forces remain observable",
+          "[yars][sensors][contact]") {
   const auto m = test::aibo();
   EpisodeSpec spec;
   spec.contact_sensors = false;

@@ -29,7 +29,8 @@ TEST_CASE("determinism: the same episode twice in one process", "[yars][determin
   CHECK(sine_hash(5) != sine_hash(6));
 }
 
-TEST_CASE("determinism: episodes in two threads at once equal the single-thread result", "[yars][determinism][threads]") {
+TEST_CASE("determinism: episodes in two threads at once equal the single-thread result",
+          "[yars][determinism][threads]") {
   const std::uint64_t ref_a = sine_hash(11), ref_b = sine_hash(12);
   std::uint64_t a = 0, b = 0, c = 0, d = 0;
   {

@@ -78,9 +78,9 @@ TEST_CASE("randomisation: start pose offsets stay inside their bounds", "[yars][
     CHECK(std::abs(o.observables[0] - x_zero) < 0.1 * std::sqrt(2.0) + 0.03);
     for (int i = 0; i < 12; ++i) {
       const double q = o.observables[kObservablePoseCount + 3 * i];
-      CHECK(std::abs(q) <= 0.2 + 1e-9);                              // joint offsets in [-r, r]
-      CHECK(q >= m->dofs[i].lower - 1e-9);                           // and inside the range
-      CHECK(o.sensors[i] == Approx(to_normalised(m->dofs[i], q)));   // read back by the sensors
+      CHECK(std::abs(q) <= 0.2 + 1e-9);                             // joint offsets in [-r, r]
+      CHECK(q >= m->dofs[i].lower - 1e-9);                          // and inside the range
+      CHECK(o.sensors[i] == Approx(to_normalised(m->dofs[i], q)));  // read back by the sensors
       any_joint_offset = any_joint_offset || std::abs(q) > 0.05;
     }
   }

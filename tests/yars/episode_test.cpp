@@ -42,8 +42,8 @@ TEST_CASE("episode: paw positions are the paws' lowest points, 1 mm up at step 0
     CHECK(d.observables[ix + 3].name == std::string(leg) + ".paw_vx");
     CHECK(std::hypot(v[ix + 3], v[ix + 4]) < 1e-3);  // standing: the paw does not slide
     CHECK(v[test::index_of(d.observables, std::string(leg) + ".paw_slip")] < 1e-3);
-    CHECK((std::string(leg)[1] == 'f') == (v[ix] > v[0]));           // fore paws ahead of the trunk
-    CHECK((std::string(leg)[0] == 'r') == (v[ix + 1] < v[1]));       // right paws at negative y
+    CHECK((std::string(leg)[1] == 'f') == (v[ix] > v[0]));      // fore paws ahead of the trunk
+    CHECK((std::string(leg)[0] == 'r') == (v[ix + 1] < v[1]));  // right paws at negative y
   }
 }
 
@@ -69,8 +69,8 @@ TEST_CASE("episode: paw slip is the horizontal paw speed of a loaded paw, 0 in t
       }
     }
   }
-  CHECK(loaded > 375);   // paws carry the robot most of the time
-  CHECK(sliding > 0);    // and a sine gait slides a little somewhere
+  CHECK(loaded > 375);  // paws carry the robot most of the time
+  CHECK(sliding > 0);   // and a sine gait slides a little somewhere
 }
 
 TEST_CASE("episode: standing still with zero commands for 10 s", "[yars][episode][stand]") {
@@ -189,7 +189,8 @@ TEST_CASE("episode: splaying all legs makes the robot fall", "[yars][episode][fa
   CHECK(r.last.observables[2] < m->fall.min_height_m);
 }
 
-TEST_CASE("episode: a start yaw far beyond the tilt threshold is not a fall, a tilted trunk is", "[yars][episode][fall]") {
+TEST_CASE("episode: a start yaw far beyond the tilt threshold is not a fall, a tilted trunk is",
+          "[yars][episode][fall]") {
   const auto m = test::aibo();
   EpisodeSpec spec;
   spec.randomization.start_yaw_rad = M_PI;  // yaw is not tilt
@@ -198,9 +199,9 @@ TEST_CASE("episode: a start yaw far beyond the tilt threshold is not a fall, a t
   // Left legs abducted fully, right legs straight: the robot rolls over to the right.
   const auto rolled = test::run(m, {}, 1000, [](const Observation&) {
     std::vector<double> c(12, 0.0);
-    c[7] = c[10] = 1.0;   // lh2, lf2
-    c[0] = c[9] = -1.0;   // fore legs back
-    c[3] = c[6] = -1.0;   // hind legs forward
+    c[7] = c[10] = 1.0;  // lh2, lf2
+    c[0] = c[9] = -1.0;  // fore legs back
+    c[3] = c[6] = -1.0;  // hind legs forward
     return c;
   });
   CHECK(rolled.last.status == EpisodeStatus::Fell);

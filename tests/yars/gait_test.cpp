@@ -15,8 +15,8 @@ TEST_CASE("gait: the sine trot walks forward along +x faster than 10 cm/s", "[ya
   const double speed = test::gait_speed(m, {});
   CHECK(speed > 0.10);
   const auto& end = r.last.observables;
-  CHECK(end[0] > 1.0);                          // metres forward in 10 s
-  CHECK(std::abs(end[1]) < 0.35 * end[0]);      // mostly straight
+  CHECK(end[0] > 1.0);                                             // metres forward in 10 s
+  CHECK(std::abs(end[1]) < 0.35 * end[0]);                         // mostly straight
   for (const auto& o : r.trace) REQUIRE(o.observables[2] > 0.14);  // upright all the time
   // Paws alternate: every switch opens and closes during the walk.
   for (int c = 12; c < 16; ++c) {
@@ -26,7 +26,8 @@ TEST_CASE("gait: the sine trot walks forward along +x faster than 10 cm/s", "[ya
   }
 }
 
-TEST_CASE("gait: speed within 5 % when the physics step is halved (default 4 ms -> 2 ms)", "[yars][gait][convergence]") {
+TEST_CASE("gait: speed within 5 % when the physics step is halved (default 4 ms -> 2 ms)",
+          "[yars][gait][convergence]") {
   const auto m = test::aibo();
   REQUIRE(m->substeps == 2);
   EpisodeSpec fine;

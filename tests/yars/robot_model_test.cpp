@@ -104,7 +104,7 @@ TEST_CASE("mapping: negative half of the range onto [-1, 0], positive half onto 
   CHECK(to_angle(d, 0.0) == 0.0);
   CHECK(to_angle(d, 0.5) == Approx(0.7675));
   CHECK(to_angle(d, 1.0) == Approx(1.535));
-  CHECK(to_angle(d, 7.0) == Approx(1.535));    // clamped
+  CHECK(to_angle(d, 7.0) == Approx(1.535));  // clamped
   CHECK(to_angle(d, -7.0) == Approx(-0.1745));
   CHECK(to_normalised(d, -0.08725) == Approx(-0.5));
   CHECK(to_normalised(d, 0.7675) == Approx(0.5));

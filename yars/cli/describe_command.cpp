@@ -44,7 +44,9 @@ std::string fixed(double v, int width, int precision) {
   return buf;
 }
 
-std::string pad(const std::string& s, std::size_t width) { return s.size() >= width ? s : s + std::string(width - s.size(), ' '); }
+std::string pad(const std::string& s, std::size_t width) {
+  return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
+}
 
 }  // namespace
 
@@ -72,7 +74,8 @@ std::string description_table(const RobotDescription& d) {
   for (const auto& m : d.motors)
     out += "  " + pad(m.name, 14) + fixed(m.min_rad, 8, 4) + " .. " + fixed(m.max_rad, 7, 4) + " rad\n";
   out += "\nsensors:\n";
-  for (const auto& s : d.sensors) out += "  " + pad(s.name, 14) + fixed(s.min, 3, 0) + " .. " + fixed(s.max, 1, 0) + "\n";
+  for (const auto& s : d.sensors)
+    out += "  " + pad(s.name, 14) + fixed(s.min, 3, 0) + " .. " + fixed(s.max, 1, 0) + "\n";
   out += "\nobservables:\n";
   for (const auto& o : d.observables) out += "  " + pad(o.name, 14) + o.unit + "\n";
   return out;

@@ -79,7 +79,8 @@ int run_episode(const EpisodeArgs& a) {
 
   const Observation& end = episode.observation();
   const double dx = end.observables[0] - x0, dy = end.observables[1] - y0;
-  std::fprintf(stderr, "%s: %llu steps (%.3f s), dx %.4f m, dy %.4f m, distance %.4f m, mean speed %.2f cm/s, status %s\n",
+  std::fprintf(stderr,
+               "%s: %llu steps (%.3f s), dx %.4f m, dy %.4f m, distance %.4f m, mean speed %.2f cm/s, status %s\n",
                model->name.c_str(), static_cast<unsigned long long>(end.step), end.t, dx, dy, std::hypot(dx, dy),
                end.t > 0 ? 100.0 * dx / end.t : 0.0, std::string(to_string(end.status)).c_str());
   return isee::kExitOk;

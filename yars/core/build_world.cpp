@@ -101,8 +101,10 @@ void create_joints(EpisodeState& s) {
       const Dof& d = m.dofs[j.dof[a]];
       const int group = a == 0 ? 0 : dParamGroup2;
       const auto set = [&](int param, double v) {
-        if (j.type == JointType::Hinge) dJointSetHingeParam(joint, param + group, v);
-        else dJointSetUniversalParam(joint, param + group, v);
+        if (j.type == JointType::Hinge)
+          dJointSetHingeParam(joint, param + group, v);
+        else
+          dJointSetUniversalParam(joint, param + group, v);
       };
       if (d.has_stops) {
         // Lo before Hi would be refused if Lo > current Hi (ODE keeps lo <= hi); set Hi first.
@@ -126,7 +128,8 @@ std::vector<StaticBox> barrier_boxes(const EnvironmentSpec& environment) {
   const BarrierSpec& b = environment.barriers;
   constexpr double kBarrierWidth = 2.0;  // m, across the path
   for (int i = 0; i < b.count; ++i)
-    out.push_back({{b.first_x_m + i * b.spacing_m + 0.5 * b.depth_m, 0, 0.5 * b.height_m}, {b.depth_m, kBarrierWidth, b.height_m}});
+    out.push_back({{b.first_x_m + i * b.spacing_m + 0.5 * b.depth_m, 0, 0.5 * b.height_m},
+                   {b.depth_m, kBarrierWidth, b.height_m}});
   return out;
 }
 

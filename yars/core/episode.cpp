@@ -17,8 +17,8 @@ void check_spec(const EpisodeSpec& spec) {
   const Randomization& r = spec.randomization;
   const auto fraction = [&](const char* name, double v, double max) {
     if (!std::isfinite(v) || v < 0.0 || v > max)
-      bad(std::string("randomization.") + name + " = " + std::to_string(v) + " is outside [0, " +
-          std::to_string(max) + "]");
+      bad(std::string("randomization.") + name + " = " + std::to_string(v) + " is outside [0, " + std::to_string(max) +
+          "]");
   };
   fraction("body_mass", r.body_mass, 0.99);
   fraction("motor_strength", r.motor_strength, 0.99);

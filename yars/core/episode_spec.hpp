@@ -14,8 +14,8 @@ enum class Terrain { Flat, Barriers };
 // near face at first_x_m, then every spacing_m along +x.
 struct BarrierSpec {
   double height_m = 0.01;
-  double depth_m = 0.02;   // extent along x
-  double spacing_m = 0.25; // near face to near face
+  double depth_m = 0.02;    // extent along x
+  double spacing_m = 0.25;  // near face to near face
   int count = 8;
   double first_x_m = 0.3;
 };
@@ -56,7 +56,7 @@ struct EpisodeSpec {
   // a walking posture, so that crawling on the shins ends the episode like a fall.
   std::optional<double> fall_min_height_m;  // trunk centre of mass below this (m, >= 0)
   std::optional<double> fall_max_tilt_rad;  // trunk z axis tilted more than this from vertical (rad, (0, pi])
-  std::optional<int> substeps;          // physics steps per control tick; default from the robot file
+  std::optional<int> substeps;              // physics steps per control tick; default from the robot file
 };
 
 enum class EpisodeStatus { Running, StepLimit, Fell, Diverged };

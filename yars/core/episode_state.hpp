@@ -22,10 +22,10 @@ struct EpisodeState {
   std::shared_ptr<const RobotModel> model;
   EpisodeSpec spec;
   OdeWorld ode;
-  std::vector<dBodyID> bodies;  // per RobotModel::bodies
-  std::vector<dGeomID> geoms;   // per RobotModel::geoms
-  std::vector<dJointID> joints; // per RobotModel::joints
-  std::vector<int> sensor_geom; // per RobotModel::contact_sensors: its first sensing geometry
+  std::vector<dBodyID> bodies;                 // per RobotModel::bodies
+  std::vector<dGeomID> geoms;                  // per RobotModel::geoms
+  std::vector<dJointID> joints;                // per RobotModel::joints
+  std::vector<int> sensor_geom;                // per RobotModel::contact_sensors: its first sensing geometry
   std::vector<dJointFeedback> joint_feedback;  // per joint, read after every physics step
 
   // Contact joints of the current physics step that touch a sensing geometry. Capacity is reserved
@@ -35,7 +35,7 @@ struct EpisodeState {
 
   // Per-episode values (robot defaults, overridden by the spec, randomised).
   int substeps = 1;
-  double dt = 0.004;             // physics step, s
+  double dt = 0.004;  // physics step, s
   double sensor_noise = 0;
   bool contact_sensors = true;
   double fall_min_height_m = 0, fall_max_tilt_rad = 0;  // Fell below / beyond these
@@ -53,14 +53,14 @@ struct EpisodeState {
 };
 
 // Stages (one file each).
-void build_world(EpisodeState& s);                   // bodies, joints, geoms, environment, start pose
-void actuate(EpisodeState& s);                       // servo velocity targets before a physics step
-void collide(EpisodeState& s);                       // contact joints for the coming physics step
-void accumulate_feedback(EpisodeState& s);           // paw forces and joint torques after a step
-void sense(EpisodeState& s);  // fills s.obs (sensors, observables, status)
+void build_world(EpisodeState& s);          // bodies, joints, geoms, environment, start pose
+void actuate(EpisodeState& s);              // servo velocity targets before a physics step
+void collide(EpisodeState& s);              // contact joints for the coming physics step
+void accumulate_feedback(EpisodeState& s);  // paw forces and joint torques after a step
+void sense(EpisodeState& s);                // fills s.obs (sensors, observables, status)
 
-double dof_angle(const EpisodeState& s, int dof);  // rad, sign of RobotModel::Joint::axis
+double dof_angle(const EpisodeState& s, int dof);                 // rad, sign of RobotModel::Joint::axis
 void read_angles(const EpisodeState& s, std::vector<double>& q);  // all DOFs at once (rad)
-double dof_rate(const EpisodeState& s, int dof);   // rad/s
+double dof_rate(const EpisodeState& s, int dof);                  // rad/s
 
 }  // namespace yars

@@ -14,8 +14,7 @@ void ensure_ode_thread() {
   });
   thread_local bool thread_ready = false;
   if (!thread_ready) {
-    if (dAllocateODEDataForThread(dAllocateMaskAll) == 0)
-      throw std::runtime_error("dAllocateODEDataForThread failed");
+    if (dAllocateODEDataForThread(dAllocateMaskAll) == 0) throw std::runtime_error("dAllocateODEDataForThread failed");
     thread_ready = true;
   }
 }

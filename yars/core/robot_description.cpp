@@ -35,8 +35,7 @@ RobotDescription describe(const RobotModel& m) {
     d.observables.push_back({dof.name + ".torque", -kInf, kInf, "N m"});
   }
   for (const auto& c : m.contact_sensors) d.observables.push_back({c.name + ".paw_force", 0, kInf, "N"});
-  for (const auto& c : m.contact_sensors)
-  {
+  for (const auto& c : m.contact_sensors) {
     for (const char* axis : {"x", "y", "z"}) d.observables.push_back({c.name + ".paw_" + axis, -kInf, kInf, "m"});
     for (const char* axis : {"vx", "vy"}) d.observables.push_back({c.name + ".paw_" + axis, -kInf, kInf, "m/s"});
   }

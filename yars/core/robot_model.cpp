@@ -42,8 +42,7 @@ void validate(const RobotModel& m) {
   for (std::size_t i = 0; i < m.dofs.size(); ++i) {
     const auto& d = m.dofs[i];
     if (!names.insert(d.name).second) fail(m, "two motors are named '" + d.name + "'");
-    if (d.joint < 0 || d.joint >= static_cast<int>(m.joints.size()))
-      fail(m, "motor '" + d.name + "' has no joint");
+    if (d.joint < 0 || d.joint >= static_cast<int>(m.joints.size())) fail(m, "motor '" + d.name + "' has no joint");
     if (m.joints[d.joint].dof[d.axis] != static_cast<int>(i)) fail(m, "motor '" + d.name + "' is not its joint's");
     if (!(d.lower < d.upper) || !std::isfinite(d.lower) || !std::isfinite(d.upper))
       fail(m, "motor '" + d.name + "' has an empty range");
@@ -51,7 +50,8 @@ void validate(const RobotModel& m) {
       fail(m, "motor '" + d.name + "' has stops inside its command range");
     if (d.has_stops && (d.stop_lower < -M_PI || d.stop_upper > M_PI))
       fail(m, "motor '" + d.name + "' has stops outside [-pi, pi] (ODE ignores those)");
-    if (!positive_finite(d.max_torque)) fail(m, "motor '" + d.name + "' has max torque " + std::to_string(d.max_torque));
+    if (!positive_finite(d.max_torque))
+      fail(m, "motor '" + d.name + "' has max torque " + std::to_string(d.max_torque));
     if (!positive_finite(d.max_speed)) fail(m, "motor '" + d.name + "' has max speed " + std::to_string(d.max_speed));
   }
   for (const auto& j : m.joints) {
@@ -66,7 +66,8 @@ void validate(const RobotModel& m) {
   for (const auto& c : m.contact_sensors)
     if (!names.insert(c.name + ".contact").second) fail(m, "two contact sensors are named '" + c.name + "'");
   for (std::size_t c = 0; c < m.contact_sensors.size(); ++c)
-    if (std::none_of(m.geoms.begin(), m.geoms.end(), [&](const Geom& g) { return g.contact_sensor == static_cast<int>(c); }))
+    if (std::none_of(m.geoms.begin(), m.geoms.end(),
+                     [&](const Geom& g) { return g.contact_sensor == static_cast<int>(c); }))
       fail(m, "contact sensor '" + m.contact_sensors[c].name + "' has no sensing geometry");
   if (!positive_finite(m.control_period_s)) fail(m, "control period must be > 0");
   if (m.substeps < 1 || m.substeps > 1000) fail(m, "substeps must be in [1, 1000]");

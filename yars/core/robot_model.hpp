@@ -16,13 +16,13 @@ enum class GeomType { Box, Sphere, Capsule, Cylinder };
 
 struct Geom {
   GeomType type = GeomType::Box;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full extents (m); sphere: (radius, 0, 0);
-                                                   // capsule/cylinder: (radius, length without caps, 0)
-  Eigen::Vector3d pos = Eigen::Vector3d::Zero();   // relative to the body frame (m); capsule/cylinder
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();     // box: full extents (m); sphere: (radius, 0, 0);
+                                                      // capsule/cylinder: (radius, length without caps, 0)
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();      // relative to the body frame (m); capsule/cylinder
   Eigen::Matrix3d rot = Eigen::Matrix3d::Identity();  // axis is the local z axis
-  int body = -1;              // index into RobotModel::bodies
-  std::string link;           // URDF link the geometry came from (a merged fixed link keeps its name)
-  int contact_sensor = -1;    // index into RobotModel::contact_sensors, -1 = none
+  int body = -1;                                      // index into RobotModel::bodies
+  std::string link;         // URDF link the geometry came from (a merged fixed link keeps its name)
+  int contact_sensor = -1;  // index into RobotModel::contact_sensors, -1 = none
   // Colour for viewers (r, g, b, a in [0, 1]): the URDF link's visual material, else a default.
   // No effect on the physics.
   Eigen::Vector4d rgba = Eigen::Vector4d(0.7, 0.7, 0.7, 1.0);
@@ -61,9 +61,9 @@ struct Dof {
   double upper = 1;        // [0, upper] if lower < 0 < upper, else [-1, 1] onto [lower, upper]
   double stop_lower = -1;  // rad, ODE joint stops (mechanical limits), outside [lower, upper]
   double stop_upper = 1;
-  bool has_stops = true;   // false for continuous joints
-  double max_torque = 1;   // N m, servo torque limit
-  double max_speed = 1;    // rad/s, servo speed limit
+  bool has_stops = true;  // false for continuous joints
+  double max_torque = 1;  // N m, servo torque limit
+  double max_speed = 1;   // rad/s, servo speed limit
 };
 
 struct ContactSensor {
@@ -82,11 +82,11 @@ struct ServoParams {
 // Ground (and barrier) contact: a spring-damper per contact, converted to ODE soft ERP/CFM for the
 // physics step in use, so the contact behaves the same at every step size.
 struct ContactParams {
-  double mu = 1;            // Coulomb friction coefficient (ODE pyramid approximation)
-  double kp = 1e4;          // N/m
-  double kd = 200;          // N s/m
-  int max_contacts = 4;     // per geometry pair
-  double threshold_n = 0.5; // normal force above which a contact sensor reads 1
+  double mu = 1;             // Coulomb friction coefficient (ODE pyramid approximation)
+  double kp = 1e4;           // N/m
+  double kd = 200;           // N s/m
+  int max_contacts = 4;      // per geometry pair
+  double threshold_n = 0.5;  // normal force above which a contact sensor reads 1
 };
 
 struct FallParams {
@@ -99,16 +99,16 @@ struct RobotModel {
   std::vector<Body> bodies;  // bodies[0] is the root (trunk)
   std::vector<Geom> geoms;
   std::vector<Joint> joints;
-  std::vector<Dof> dofs;     // motor/sensor order
+  std::vector<Dof> dofs;  // motor/sensor order
   std::vector<ContactSensor> contact_sensors;
 
-  double control_period_s = 0.008;  // one Episode::step
-  int substeps = 2;                 // physics steps per control period
-  double gravity = -9.81;           // m/s^2 along world z
-  double erp = 0.2;                 // ODE global ERP (joint error reduction)
-  double cfm = 1e-5;                // ODE global CFM
-  double start_clearance_m = 0.001; // lowest geometry point above the ground at the start
-  double sensor_noise = 0.01;       // Gaussian sigma in normalised units
+  double control_period_s = 0.008;   // one Episode::step
+  int substeps = 2;                  // physics steps per control period
+  double gravity = -9.81;            // m/s^2 along world z
+  double erp = 0.2;                  // ODE global ERP (joint error reduction)
+  double cfm = 1e-5;                 // ODE global CFM
+  double start_clearance_m = 0.001;  // lowest geometry point above the ground at the start
+  double sensor_noise = 0.01;        // Gaussian sigma in normalised units
   bool contact_sensors_enabled = true;
   ServoParams servo;
   ContactParams contact;

@@ -27,8 +27,10 @@ double joint_torque(const EpisodeState& s, int dof) {
     dJointGetHingeAxis(joint, axis);
   } else {
     dJointGetUniversalAnchor(joint, anchor);
-    if (d.axis == 0) dJointGetUniversalAxis1(joint, axis);
-    else dJointGetUniversalAxis2(joint, axis);
+    if (d.axis == 0)
+      dJointGetUniversalAxis1(joint, axis);
+    else
+      dJointGetUniversalAxis2(joint, axis);
   }
   const Eigen::Vector3d com = vec(dBodyGetPosition(s.bodies[j.child_body]));
   const Eigen::Vector3d moment = vec(fb.t2) + (com - vec(anchor)).cross(vec(fb.f2));
@@ -36,9 +38,9 @@ double joint_torque(const EpisodeState& s, int dof) {
 }
 
 bool finite_state(const EpisodeState& s) {
-  constexpr double kMaxSpeed = 100.0;      // m/s; anything faster is a numerical blow-up
-  constexpr double kMaxSpin = 1000.0;      // rad/s
-  constexpr double kMaxDistance = 1.0e4;   // m
+  constexpr double kMaxSpeed = 100.0;     // m/s; anything faster is a numerical blow-up
+  constexpr double kMaxSpin = 1000.0;     // rad/s
+  constexpr double kMaxDistance = 1.0e4;  // m
   for (dBodyID b : s.bodies) {
     const auto p = vec(dBodyGetPosition(b)), v = vec(dBodyGetLinearVel(b)), w = vec(dBodyGetAngularVel(b));
     if (!p.allFinite() || !v.allFinite() || !w.allFinite()) return false;
@@ -52,8 +54,8 @@ bool finite_state(const EpisodeState& s) {
 void accumulate_feedback(EpisodeState& s) {
   const double w = 1.0 / s.substeps;
   for (const ContactFeedback& c : s.contact_feedback)
-    s.paw_force[c.sensor] += w * (c.feedback.f1[0] * c.normal[0] + c.feedback.f1[1] * c.normal[1] +
-                                  c.feedback.f1[2] * c.normal[2]);
+    s.paw_force[c.sensor] +=
+        w * (c.feedback.f1[0] * c.normal[0] + c.feedback.f1[1] * c.normal[1] + c.feedback.f1[2] * c.normal[2]);
   for (int i = 0; i < s.model->n_dof(); ++i) s.joint_torque[i] += w * joint_torque(s, i);
 }
 
@@ -116,10 +118,14 @@ void sense(EpisodeState& s) {
   const bool fell = !diverged && (p[2] < s.fall_min_height_m || tilt > s.fall_max_tilt_rad);
   o.observables.push_back(fell ? 1.0 : 0.0);
 
-  if (diverged) o.status = EpisodeStatus::Diverged;
-  else if (fell) o.status = EpisodeStatus::Fell;
-  else if (s.spec.max_steps != 0 && o.step >= s.spec.max_steps) o.status = EpisodeStatus::StepLimit;
-  else o.status = EpisodeStatus::Running;
+  if (diverged)
+    o.status = EpisodeStatus::Diverged;
+  else if (fell)
+    o.status = EpisodeStatus::Fell;
+  else if (s.spec.max_steps != 0 && o.step >= s.spec.max_steps)
+    o.status = EpisodeStatus::StepLimit;
+  else
+    o.status = EpisodeStatus::Running;
   o.done = o.status != EpisodeStatus::Running;
 }
 

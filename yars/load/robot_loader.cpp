@@ -36,9 +36,7 @@ std::shared_ptr<const RobotModel> load_side_file(const fs::path& yaml) {
   return load_pair(urdf, side);
 }
 
-bool has_extension(const std::string& s, const char* ext) {
-  return fs::path(s).extension() == ext;
-}
+bool has_extension(const std::string& s, const char* ext) { return fs::path(s).extension() == ext; }
 
 }  // namespace
 

@@ -77,8 +77,9 @@ SideFile parse_side_file_unchecked(const std::string& text, const std::filesyste
   SideFile s;
   s.path = path;
   if (root.IsNull()) return s;
-  r.only(root, "", {"robot", "urdf", "control_period_s", "physics", "motors", "servo", "sensors", "contact",
-                    "fall", "capsule_links", "exclude_links"});
+  r.only(root, "",
+         {"robot", "urdf", "control_period_s", "physics", "motors", "servo", "sensors", "contact", "fall",
+          "capsule_links", "exclude_links"});
   RobotModel& d = s.defaults;
   if (root["robot"]) s.robot = root["robot"].as<std::string>();
   if (root["urdf"]) s.urdf = root["urdf"].as<std::string>();

@@ -12,15 +12,15 @@
 namespace yars {
 
 struct SideFile {
-  std::filesystem::path path;                 // where it was read from (for messages); may be empty
-  std::optional<std::string> robot;           // robot name (default: the URDF's <robot name>)
-  std::optional<std::filesystem::path> urdf;  // relative to the side file's directory
+  std::filesystem::path path;                      // where it was read from (for messages); may be empty
+  std::optional<std::string> robot;                // robot name (default: the URDF's <robot name>)
+  std::optional<std::filesystem::path> urdf;       // relative to the side file's directory
   std::optional<std::vector<std::string>> motors;  // URDF joints in channel order
-  std::vector<std::string> capsule_links;     // links whose URDF cylinders are capped cylinders
-  std::vector<std::string> exclude_links;     // links whose mass and geometry are dropped
+  std::vector<std::string> capsule_links;          // links whose URDF cylinders are capped cylinders
+  std::vector<std::string> exclude_links;          // links whose mass and geometry are dropped
   std::vector<ContactSensor> contact_sensors;
-  double stop_margin_rad = 0.0873;            // ODE stops this far outside the command range (5 deg)
-  RobotModel defaults;                        // the scalar parameters (period, physics, servo, ...)
+  double stop_margin_rad = 0.0873;  // ODE stops this far outside the command range (5 deg)
+  RobotModel defaults;              // the scalar parameters (period, physics, servo, ...)
 };
 
 // Parses YAML text; `path` only names the file in messages. Throws isee::InputError naming the

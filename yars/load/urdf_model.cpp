@@ -57,7 +57,8 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::stri
 
 Isometry3d to_eigen(const urdf::Pose& p) {
   Isometry3d t = Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   t.translation() = Vector3d(p.position.x, p.position.y, p.position.z);
   return t;
 }
@@ -66,18 +67,18 @@ Vector3d to_eigen(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
 
 struct LinkNode {
   urdf::LinkConstSharedPtr link;
-  Isometry3d world;       // link frame at the zero configuration
-  int group = -1;         // body group (links rigidly connected by fixed joints)
+  Isometry3d world;  // link frame at the zero configuration
+  int group = -1;    // body group (links rigidly connected by fixed joints)
 };
 
 struct Group {
-  std::string head;       // first link of the group (gives the body its name and orientation)
+  std::string head;  // first link of the group (gives the body its name and orientation)
   Matrix3d rot = Matrix3d::Identity();
   double mass = 0;
-  Vector3d moment = Vector3d::Zero();  // sum m_i c_i (world)
+  Vector3d moment = Vector3d::Zero();                   // sum m_i c_i (world)
   std::vector<std::pair<Matrix3d, Vector3d>> inertias;  // (world inertia about own COM, COM) per link
   std::vector<double> masses;
-  std::vector<Geom> geoms;  // poses in world frame for now
+  std::vector<Geom> geoms;                              // poses in world frame for now
   std::vector<urdf::JointConstSharedPtr> child_joints;  // non-fixed joints leaving the group
   urdf::JointConstSharedPtr parent_joint;               // non-fixed joint entering the group
   int body = -1;
@@ -98,7 +99,8 @@ class Builder {
     check_link_names();
     const auto root = urdf_.getRoot();
     if (!root) fail("has no root link");
-    if (root->name == "world") fail("root link 'world' (a robot fixed to the world) is not supported; robots are free bodies");
+    if (root->name == "world")
+      fail("root link 'world' (a robot fixed to the world) is not supported; robots are free bodies");
     walk(root, Isometry3d::Identity(), new_group(root->name));
     make_bodies();
     make_joints();
@@ -197,8 +199,7 @@ class Builder {
           groups_[g].child_joints.push_back(joint);
           groups_[cg].parent_joint = joint;
           break;
-        default:
-          fail("joint '" + joint->name + "' is of an unsupported type (only revolute, continuous and fixed)");
+        default: fail("joint '" + joint->name + "' is of an unsupported type (only revolute, continuous and fixed)");
       }
       walk(child, child_world, cg);
     }
@@ -229,7 +230,8 @@ class Builder {
       if (g.mass <= 0.0) {
         if (gi == 0) fail("root link '" + g.head + "' (with its fixed children) has no mass");
         if (is_universal_link(g)) continue;
-        fail("link '" + g.head + "' has no mass; give it an <inertial>, attach it with a fixed joint, or make it the "
+        fail("link '" + g.head +
+             "' has no mass; give it an <inertial>, attach it with a fixed joint, or make it the "
              "massless link between two revolute joints with one pivot and perpendicular axes (universal joint)");
       }
       const Vector3d com = g.moment / g.mass;
@@ -338,8 +340,10 @@ class Builder {
     model_.contact_sensors = side_.contact_sensors;
     for (std::size_t i = 0; i < model_.contact_sensors.size(); ++i) {
       const ContactSensor& c = model_.contact_sensors[i];
-      if (!urdf_.getLink(c.link)) fail("contact sensor '" + c.name + "' names link '" + c.link + "', which the URDF does not have");
-      if (excluded(c.link)) fail("contact sensor '" + c.name + "' names link '" + c.link + "', which exclude_links drops");
+      if (!urdf_.getLink(c.link))
+        fail("contact sensor '" + c.name + "' names link '" + c.link + "', which the URDF does not have");
+      if (excluded(c.link))
+        fail("contact sensor '" + c.name + "' names link '" + c.link + "', which exclude_links drops");
       int found = 0;
       for (Geom& g : model_.geoms)
         if (g.link == c.link) {
@@ -347,7 +351,8 @@ class Builder {
           g.contact_sensor = static_cast<int>(i);
           ++found;
         }
-      if (found == 0) fail("contact sensor '" + c.name + "' names link '" + c.link + "', which has no collision geometry");
+      if (found == 0)
+        fail("contact sensor '" + c.name + "' names link '" + c.link + "', which has no collision geometry");
     }
   }
 

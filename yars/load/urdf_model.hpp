@@ -11,7 +11,6 @@
 
 namespace yars {
 
-RobotModel build_robot_model(const std::string& urdf_xml, const std::filesystem::path& urdf_path,
-                             const SideFile& side);
+RobotModel build_robot_model(const std::string& urdf_xml, const std::filesystem::path& urdf_path, const SideFile& side);
 
 }  // namespace yars

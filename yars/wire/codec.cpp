@@ -1,15 +1,14 @@
 #include "yars/wire/codec.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 namespace yars::wire {
 namespace {
 
 std::optional<WireError> check_fraction(const char* field, double v, double max) {
   if (!std::isfinite(v)) return WireError{pb::NON_FINITE, fmt::format("{} is not finite", field)};
-  if (v < 0.0 || v > max)
-    return WireError{pb::BAD_PARAMETER, fmt::format("{} = {} is outside [0, {}]", field, v, max)};
+  if (v < 0.0 || v > max) return WireError{pb::BAD_PARAMETER, fmt::format("{} = {} is outside [0, {}]", field, v, max)};
   return std::nullopt;
 }
 
@@ -55,12 +54,8 @@ std::optional<WireError> from_wire(const pb::Reset& r, EpisodeSpec& spec) {
   const auto& env = r.environment();
   switch (env.terrain()) {
     case pb::Environment::TERRAIN_UNSPECIFIED:
-    case pb::Environment::FLAT:
-      spec.environment.terrain = Terrain::Flat;
-      break;
-    case pb::Environment::BARRIERS:
-      spec.environment.terrain = Terrain::Barriers;
-      break;
+    case pb::Environment::FLAT: spec.environment.terrain = Terrain::Flat; break;
+    case pb::Environment::BARRIERS: spec.environment.terrain = Terrain::Barriers; break;
     default:
       return WireError{pb::BAD_PARAMETER,
                        fmt::format("environment.terrain = {} is unknown", static_cast<int>(env.terrain()))};
@@ -119,12 +114,14 @@ std::optional<WireError> from_wire(const pb::Reset& r, EpisodeSpec& spec) {
   }
   if (r.has_fall_min_height_m()) {
     if (!(r.fall_min_height_m() >= 0.0 && r.fall_min_height_m() <= 10.0))
-      return WireError{pb::BAD_PARAMETER, fmt::format("fall_min_height_m = {} is outside [0, 10]", r.fall_min_height_m())};
+      return WireError{pb::BAD_PARAMETER,
+                       fmt::format("fall_min_height_m = {} is outside [0, 10]", r.fall_min_height_m())};
     spec.fall_min_height_m = r.fall_min_height_m();
   }
   if (r.has_fall_max_tilt_rad()) {
     if (!(r.fall_max_tilt_rad() > 0.0 && r.fall_max_tilt_rad() <= 3.14159266))
-      return WireError{pb::BAD_PARAMETER, fmt::format("fall_max_tilt_rad = {} is outside (0, pi]", r.fall_max_tilt_rad())};
+      return WireError{pb::BAD_PARAMETER,
+                       fmt::format("fall_max_tilt_rad = {} is outside (0, pi]", r.fall_max_tilt_rad())};
     spec.fall_max_tilt_rad = r.fall_max_tilt_rad();
   }
   return std::nullopt;
@@ -163,8 +160,7 @@ void to_wire(const Observation& obs, std::uint64_t episode_id, pb::Observation& 
 
 std::optional<WireError> check_hello(const pb::Hello& hello) {
   if (hello.protocol() != kSimProtocol)
-    return WireError{pb::VERSION_MISMATCH,
-                     fmt::format("protocol '{}' is not '{}'", hello.protocol(), kSimProtocol)};
+    return WireError{pb::VERSION_MISMATCH, fmt::format("protocol '{}' is not '{}'", hello.protocol(), kSimProtocol)};
   if (hello.major() != kSimMajor)
     return WireError{pb::VERSION_MISMATCH, fmt::format("protocol {} major version {} is not supported (this "
                                                        "simulator speaks {}.{})",

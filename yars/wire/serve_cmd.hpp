@@ -4,4 +4,4 @@
 namespace yars::wire {
 // Registers `yars serve`.
 void add_serve_command(isee::Program& program);
-}
+}  // namespace yars::wire

@@ -81,7 +81,8 @@ isee::sim::v1::Reply SimClient::call(isee::sim::v1::Request& request) {
   s.send(zmq::buffer(request.SerializeAsString()), zmq::send_flags::none);
   const auto deadline = std::chrono::steady_clock::now() + timeout_;
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0)
       throw SimClientError(fmt::format("no reply from the simulator within {} ms", timeout_.count()));
     if (poll_in(s, std::min(left, std::chrono::milliseconds(50))) == 0) {
@@ -98,8 +99,8 @@ isee::sim::v1::Reply SimClient::call(isee::sim::v1::Request& request) {
       throw SimClientError(fmt::format("simulator refused the request: {} ({})", reply.error().text(),
                                        isee::sim::v1::ErrorCode_Name(reply.error().code())));
     if (static_cast<int>(reply.results_size()) != request.commands_size())
-      throw SimClientError(fmt::format("simulator answered {} of {} commands", reply.results_size(),
-                                       request.commands_size()));
+      throw SimClientError(
+          fmt::format("simulator answered {} of {} commands", reply.results_size(), request.commands_size()));
     return reply;
   }
 }

@@ -26,7 +26,8 @@ SimServer::SimServer(std::shared_ptr<const RobotModel> model, const ServerOption
   s.set(zmq::sockopt::heartbeat_ivl, 1000);
   s.set(zmq::sockopt::heartbeat_timeout, 3000);
   s.set(zmq::sockopt::router_mandatory, 1);
-  isee::curve::check_message_limit(options.max_message_bytes, options.security.enabled(), "the simulator's message limit");
+  isee::curve::check_message_limit(options.max_message_bytes, options.security.enabled(),
+                                   "the simulator's message limit");
   if (options.security.enabled())
     sockets_->guard = std::make_unique<isee::curve::CurveGuard>(sockets_->context, s, options.security, "sim");
   s.bind(options.bind);
@@ -99,8 +100,8 @@ void SimServer::run() {
       last_reap = now;
     }
   }
-  spdlog::info("stopped after {} requests, {} steps, {} errors", service_.stats().requests,
-               service_.stats().steps, service_.stats().errors);
+  spdlog::info("stopped after {} requests, {} steps, {} errors", service_.stats().requests, service_.stats().steps,
+               service_.stats().errors);
 }
 
 }  // namespace yars::wire

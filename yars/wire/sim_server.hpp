@@ -18,7 +18,7 @@ struct ServerOptions {
   bool realtime = false;                      // pace ticks to the wall clock (125 Hz)
   std::int64_t max_message_bytes = 64 << 20;  // larger messages make ZeroMQ drop the connection
   ServiceLimits limits;
-  isee::curve::ServerSecurity security;       // CURVE + allowlist when enabled, else plaintext
+  isee::curve::ServerSecurity security;  // CURVE + allowlist when enabled, else plaintext
 };
 
 class SimServer {

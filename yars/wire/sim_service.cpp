@@ -11,8 +11,7 @@
 namespace yars::wire {
 namespace {
 
-void set_error(pb::Error& e, pb::ErrorCode code, std::string text, std::uint64_t episode = 0,
-               std::uint64_t step = 0) {
+void set_error(pb::Error& e, pb::ErrorCode code, std::string text, std::uint64_t episode = 0, std::uint64_t step = 0) {
   e.set_code(code);
   e.set_text(std::move(text));
   e.set_episode_id(episode);
@@ -28,10 +27,8 @@ struct Job {
 
 }  // namespace
 
-SimService::SimService(std::shared_ptr<const RobotModel> model, unsigned threads, ServiceLimits limits,
-                       bool realtime)
-    : model_(std::move(model)), robot_(describe(*model_)), pool_(threads), limits_(limits),
-      realtime_(realtime) {}
+SimService::SimService(std::shared_ptr<const RobotModel> model, unsigned threads, ServiceLimits limits, bool realtime)
+    : model_(std::move(model)), robot_(describe(*model_)), pool_(threads), limits_(limits), realtime_(realtime) {}
 
 std::size_t SimService::episode_count() const {
   std::size_t n = 0;
@@ -66,9 +63,9 @@ std::vector<std::string> SimService::handle(const std::vector<Incoming>& incomin
       ++stats_.errors;
       pb::Reply r;
       set_error(*r.mutable_error(), pb::MALFORMED,
-                !incoming[i].refusal.empty()
-                    ? incoming[i].refusal
-                    : fmt::format("request of {} bytes is not a parsable isee.sim.v1.Request", incoming[i].payload.size()));
+                !incoming[i].refusal.empty() ? incoming[i].refusal
+                                             : fmt::format("request of {} bytes is not a parsable isee.sim.v1.Request",
+                                                           incoming[i].payload.size()));
       out[i] = r.SerializeAsString();
     }
   }
@@ -119,8 +116,7 @@ std::vector<pb::Reply> SimService::handle_parsed(const std::vector<std::string>&
     }
     if (static_cast<unsigned>(req.commands_size()) > limits_.max_commands) {
       set_error(*reply.mutable_error(), pb::TOO_MANY_COMMANDS,
-                fmt::format("request has {} commands, the limit is {}", req.commands_size(),
-                            limits_.max_commands));
+                fmt::format("request has {} commands, the limit is {}", req.commands_size(), limits_.max_commands));
       ++stats_.errors;
       continue;
     }
@@ -133,16 +129,15 @@ std::vector<pb::Reply> SimService::handle_parsed(const std::vector<std::string>&
         case pb::Command::kStep: id = cmd.step().episode_id(); break;
         case pb::Command::kClose: id = cmd.close().episode_id(); break;
         default:
-          set_error(*reply.mutable_results(j)->mutable_error(), pb::MALFORMED,
-                    fmt::format("command #{} is empty", j));
+          set_error(*reply.mutable_results(j)->mutable_error(), pb::MALFORMED, fmt::format("command #{} is empty", j));
           ++stats_.errors;
           continue;
       }
       if (cmd.has_reset() && !session.episodes.contains(id)) {
         if (session.episodes.size() >= limits_.max_episodes) {
           set_error(*reply.mutable_results(j)->mutable_error(), pb::TOO_MANY_EPISODES,
-                    fmt::format("{} episodes are open on this connection, the limit is {}",
-                                session.episodes.size(), limits_.max_episodes),
+                    fmt::format("{} episodes are open on this connection, the limit is {}", session.episodes.size(),
+                                limits_.max_episodes),
                     id);
           ++stats_.errors;
           continue;
@@ -207,8 +202,7 @@ std::vector<pb::Reply> SimService::handle_parsed(const std::vector<std::string>&
         }
         if (st.step() != current.step) {
           fail(pb::STEP_MISMATCH,
-               fmt::format("step {} for episode {} whose current step is {}", st.step(), id, current.step),
-               st.step());
+               fmt::format("step {} for episode {} whose current step is {}", st.step(), id, current.step), st.step());
           continue;
         }
         if (current.done) {
@@ -216,14 +210,15 @@ std::vector<pb::Reply> SimService::handle_parsed(const std::vector<std::string>&
           continue;
         }
         if (realtime_) {
-          const auto due = slot->started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                               std::chrono::duration<double>(robot_.control_period_s *
-                                                                             static_cast<double>(current.step + 1)));
+          const auto due =
+              slot->started +
+              std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                  std::chrono::duration<double>(robot_.control_period_s * static_cast<double>(current.step + 1)));
           std::this_thread::sleep_until(due);
         }
         try {
-          const Observation& next =
-              slot->episode->step(std::span<const double>(st.motors().data(), static_cast<std::size_t>(st.motors_size())));
+          const Observation& next = slot->episode->step(
+              std::span<const double>(st.motors().data(), static_cast<std::size_t>(st.motors_size())));
           to_wire(next, id, *result->mutable_observation());
           ++steps;
         } catch (const std::exception& e) {

@@ -17,8 +17,8 @@
 namespace yars::wire {
 
 struct ServiceLimits {
-  unsigned max_episodes = 4096;  // open episodes per connection
-  unsigned max_commands = 4096;  // commands per request
+  unsigned max_episodes = 4096;            // open episodes per connection
+  unsigned max_commands = 4096;            // commands per request
   std::chrono::seconds idle_timeout{600};  // a silent connection's episodes are dropped after this
 };
 
