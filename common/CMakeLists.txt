@@ -13,3 +13,8 @@ target_include_directories(isee_rng INTERFACE ${CMAKE_SOURCE_DIR})
 add_library(isee_security STATIC curve_keys.cpp curve_guard.cpp)
 target_include_directories(isee_security PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(isee_security PUBLIC isee_common cppzmq PkgConfig::ZMQ spdlog::spdlog Threads::Threads)
+
+# isee_episode: the settings of a simulated episode and their one validation (no I/O; used by
+# hinton, yars and evosun alike).
+add_library(isee_episode STATIC episode_settings.cpp)
+target_include_directories(isee_episode PUBLIC ${CMAKE_SOURCE_DIR})

@@ -52,44 +52,48 @@ void read_environment(const Reader& r, const YAML::Node& n, const std::string& p
     else
       r.fail(n["terrain"], p + ".terrain", "'" + *t + "' is not flat or barriers");
   }
-  auto positive = [&](const char* key, std::optional<double>& out, double hi) {
-    if (auto v = r.optional<double>(n, p, key)) {
-      if (*v <= 0 || *v > hi) r.fail(n[key], Reader::join(p, key), "must be in (0, " + std::to_string(hi) + "]");
-      out = *v;
-    }
-  };
-  positive("barrier_height_m", s.barrier_height_m, 1.0);
-  positive("barrier_depth_m", s.barrier_depth_m, 10.0);
-  positive("barrier_spacing_m", s.barrier_spacing_m, 100.0);
+  // Values are judged together with the rest of the settings (check_settings).
+  if (auto v = r.optional<double>(n, p, "barrier_height_m")) s.barrier_height_m = *v;
+  if (auto v = r.optional<double>(n, p, "barrier_depth_m")) s.barrier_depth_m = *v;
+  if (auto v = r.optional<double>(n, p, "barrier_spacing_m")) s.barrier_spacing_m = *v;
   if (auto v = r.optional<double>(n, p, "barrier_first_x_m")) s.barrier_first_x_m = *v;
-  if (auto v = r.optional<std::uint32_t>(n, p, "barrier_count")) {
-    if (*v > 1000) r.fail(n["barrier_count"], p + ".barrier_count", "must be at most 1000");
-    s.barrier_count = *v;
-  }
+  if (auto v = r.optional<std::uint32_t>(n, p, "barrier_count")) s.barrier_count = *v;
 }
 
 void read_randomization(const Reader& r, const YAML::Node& n, const std::string& p, hinton::SimSettings& s) {
   r.expect_map(
       n, p, {"body_mass", "motor_strength", "ground_friction", "start_position_m", "start_yaw_rad", "start_joint_rad"});
-  r.read(n, p, "body_mass", s.rand_body_mass, 0.0, 0.9);
-  r.read(n, p, "motor_strength", s.rand_motor_strength, 0.0, 0.9);
-  r.read(n, p, "ground_friction", s.rand_ground_friction, 0.0, 0.9);
-  r.read(n, p, "start_position_m", s.rand_start_position_m, 0.0, 10.0);
-  r.read(n, p, "start_yaw_rad", s.rand_start_yaw_rad, 0.0, 3.14159266);
-  r.read(n, p, "start_joint_rad", s.rand_start_joint_rad, 0.0, 1.0);
+  r.read(n, p, "body_mass", s.rand_body_mass);
+  r.read(n, p, "motor_strength", s.rand_motor_strength);
+  r.read(n, p, "ground_friction", s.rand_ground_friction);
+  r.read(n, p, "start_position_m", s.rand_start_position_m);
+  r.read(n, p, "start_yaw_rad", s.rand_start_yaw_rad);
+  r.read(n, p, "start_joint_rad", s.rand_start_joint_rad);
 }
 
 // When an episode counts as fallen (and ends): a walking posture an experiment demands.
 void read_fall(const Reader& r, const YAML::Node& n, const std::string& p, hinton::SimSettings& s) {
   r.expect_map(n, p, {"min_height_m", "max_tilt_rad"});
-  if (auto v = r.optional<double>(n, p, "min_height_m")) {
-    if (*v < 0 || *v > 10) r.fail(n["min_height_m"], p + ".min_height_m", "must be in [0, 10]");
-    s.fall_min_height_m = *v;
+  if (auto v = r.optional<double>(n, p, "min_height_m")) s.fall_min_height_m = *v;
+  if (auto v = r.optional<double>(n, p, "max_tilt_rad")) s.fall_max_tilt_rad = *v;
+}
+
+// The one validation of episode settings (common/episode_settings.hpp), reported at the YAML key
+// the value came from, so an experiment runs in process exactly when it runs on the farm.
+void check_settings(const Reader& r, const YAML::Node& n, const std::string& p, const hinton::SimSettings& s) {
+  const auto problems = isee::settings_problems(s);
+  if (problems.empty()) return;
+  const auto& problem = problems.front();
+  std::string section, key = problem.field;
+  if (const auto dot = key.find('.'); dot != std::string::npos) {
+    section = key.substr(0, dot);
+    key = key.substr(dot + 1);
+  } else if (key.rfind("fall_", 0) == 0) {
+    section = "fall";
+    key = key.substr(5);
   }
-  if (auto v = r.optional<double>(n, p, "max_tilt_rad")) {
-    if (!(*v > 0) || *v > 3.14159266) r.fail(n["max_tilt_rad"], p + ".max_tilt_rad", "must be in (0, pi]");
-    s.fall_max_tilt_rad = *v;
-  }
+  const YAML::Node node = section.empty() ? n[key] : n[section][key];
+  r.fail(node ? node : n, Reader::join(section.empty() ? p : p + "." + section, key), problem.message);
 }
 
 void read_evaluation(const Reader& r, const YAML::Node& n, Experiment& e) {
@@ -118,15 +122,10 @@ void read_evaluation(const Reader& r, const YAML::Node& n, Experiment& e) {
   if (n["environment"]) read_environment(r, n["environment"], p + ".environment", s.sim);
   if (n["randomization"]) read_randomization(r, n["randomization"], p + ".randomization", s.sim);
   if (n["fall"]) read_fall(r, n["fall"], p + ".fall", s.sim);
-  if (auto v = r.optional<double>(n, p, "sensor_noise")) {
-    if (*v < 0 || *v > 1) r.fail(n["sensor_noise"], p + ".sensor_noise", "must be in [0, 1]");
-    s.sim.sensor_noise = *v;
-  }
+  if (auto v = r.optional<double>(n, p, "sensor_noise")) s.sim.sensor_noise = *v;
   if (auto v = r.optional<bool>(n, p, "contact_sensors")) s.sim.contact_sensors = *v;
-  if (auto v = r.optional<std::uint32_t>(n, p, "substeps")) {
-    if (*v < 1 || *v > 1000) r.fail(n["substeps"], p + ".substeps", "must be in [1, 1000]");
-    s.sim.substeps = *v;
-  }
+  if (auto v = r.optional<std::uint32_t>(n, p, "substeps")) s.sim.substeps = *v;
+  check_settings(r, n, p, s.sim);
 }
 
 std::vector<std::string> string_list(const Reader& r, const YAML::Node& n, const std::string& p) {

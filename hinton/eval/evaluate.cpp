@@ -84,6 +84,7 @@ std::vector<std::string> validation_errors(const EvalSpec& s) {
     if (!std::isfinite(s.terms[i].weight)) e.push_back("terms[" + std::to_string(i) + "].weight is not finite");
     if (s.terms[i].channel.empty()) e.push_back("terms[" + std::to_string(i) + "].channel is empty");
   }
+  for (const auto& p : isee::settings_problems(s.sim)) e.push_back(p.message);
   return e;
 }
 

@@ -8,22 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "common/episode_settings.hpp"
+
 namespace hinton {
 
-// Episode settings, mirroring isee.sim.v1.Reset (see proto/sim.proto for meanings and units).
-struct SimSettings {
-  enum class Terrain : std::uint8_t { Flat, Barriers };
-  Terrain terrain = Terrain::Flat;
-  std::optional<double> barrier_height_m, barrier_depth_m, barrier_spacing_m, barrier_first_x_m;
-  std::optional<std::uint32_t> barrier_count;
-  double rand_body_mass = 0, rand_motor_strength = 0, rand_ground_friction = 0;
-  double rand_start_position_m = 0, rand_start_yaw_rad = 0, rand_start_joint_rad = 0;
-  std::optional<double> sensor_noise;
-  std::optional<bool> contact_sensors;
-  std::optional<std::uint32_t> substeps;
-  std::optional<double> fall_min_height_m, fall_max_tilt_rad;  // when an episode ends as Fell
-  bool operator==(const SimSettings&) const = default;
-};
+// Episode settings: the one struct of common/episode_settings.hpp (validated by
+// isee::settings_problems; ranges in proto/sim.proto).
+using SimSettings = isee::EpisodeSettings;
 
 struct SimLayout {
   std::string robot;

@@ -35,27 +35,7 @@ void fail(SimObservation& out, std::string text) {
 }  // namespace
 
 yars::EpisodeSpec to_episode_spec(const SimReset& r) {
-  yars::EpisodeSpec spec;
-  spec.seed = r.seed;
-  spec.max_steps = r.max_steps;
-  if (r.settings == nullptr) return spec;
-  const SimSettings& s = *r.settings;
-  spec.environment.terrain =
-      s.terrain == SimSettings::Terrain::Barriers ? yars::Terrain::Barriers : yars::Terrain::Flat;
-  auto& b = spec.environment.barriers;
-  if (s.barrier_height_m) b.height_m = *s.barrier_height_m;
-  if (s.barrier_depth_m) b.depth_m = *s.barrier_depth_m;
-  if (s.barrier_spacing_m) b.spacing_m = *s.barrier_spacing_m;
-  if (s.barrier_first_x_m) b.first_x_m = *s.barrier_first_x_m;
-  if (s.barrier_count) b.count = static_cast<int>(*s.barrier_count);
-  spec.randomization = {s.rand_body_mass,        s.rand_motor_strength, s.rand_ground_friction,
-                        s.rand_start_position_m, s.rand_start_yaw_rad,  s.rand_start_joint_rad};
-  spec.sensor_noise = s.sensor_noise;
-  spec.contact_sensors = s.contact_sensors;
-  if (s.substeps) spec.substeps = static_cast<int>(*s.substeps);
-  spec.fall_min_height_m = s.fall_min_height_m;
-  spec.fall_max_tilt_rad = s.fall_max_tilt_rad;
-  return spec;
+  return yars::episode_spec(r.settings ? *r.settings : SimSettings{}, r.seed, r.max_steps);
 }
 
 LocalSimPort::LocalSimPort(std::shared_ptr<const yars::RobotModel> model, unsigned threads)

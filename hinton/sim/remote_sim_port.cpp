@@ -1,6 +1,6 @@
 #include "hinton/sim/remote_sim_port.hpp"
 
-#include "hinton/wire/eval_codec.hpp"
+#include "proto/settings_codec.hpp"
 
 #include <algorithm>
 
@@ -42,13 +42,7 @@ void encode(const SimReset& r, pb::Reset& out) {
   out.set_seed(r.seed);
   out.set_max_steps(r.max_steps);
   if (r.settings == nullptr) return;
-  const SimSettings& s = *r.settings;
-  hinton::wire::encode(s, *out.mutable_environment(), *out.mutable_randomization());
-  if (s.sensor_noise) out.set_sensor_noise(*s.sensor_noise);
-  if (s.contact_sensors) out.set_contact_sensors(*s.contact_sensors);
-  if (s.substeps) out.set_substeps(*s.substeps);
-  if (s.fall_min_height_m) out.set_fall_min_height_m(*s.fall_min_height_m);
-  if (s.fall_max_tilt_rad) out.set_fall_max_tilt_rad(*s.fall_max_tilt_rad);
+  isee::encode_settings(*r.settings, out);
 }
 
 }  // namespace

@@ -4,11 +4,10 @@
 #include <stdexcept>
 
 #include "hinton/io/net_proto.hpp"
+#include "proto/settings_codec.hpp"
 
 namespace hinton::wire {
 namespace {
-
-namespace spb = isee::sim::v1;
 
 fpb::FitnessTerm::Kind to_wire(TermKind k) {
   switch (k) {
@@ -41,21 +40,6 @@ double finite(double v, const char* field) {
 
 }  // namespace
 
-void encode(const SimSettings& sim, spb::Environment& env, spb::Randomization& rand) {
-  env.set_terrain(sim.terrain == SimSettings::Terrain::Barriers ? spb::Environment::BARRIERS : spb::Environment::FLAT);
-  if (sim.barrier_height_m) env.set_barrier_height_m(*sim.barrier_height_m);
-  if (sim.barrier_depth_m) env.set_barrier_depth_m(*sim.barrier_depth_m);
-  if (sim.barrier_spacing_m) env.set_barrier_spacing_m(*sim.barrier_spacing_m);
-  if (sim.barrier_count) env.set_barrier_count(*sim.barrier_count);
-  if (sim.barrier_first_x_m) env.set_barrier_first_x_m(*sim.barrier_first_x_m);
-  rand.set_body_mass(sim.rand_body_mass);
-  rand.set_motor_strength(sim.rand_motor_strength);
-  rand.set_ground_friction(sim.rand_ground_friction);
-  rand.set_start_position_m(sim.rand_start_position_m);
-  rand.set_start_yaw_rad(sim.rand_start_yaw_rad);
-  rand.set_start_joint_rad(sim.rand_start_joint_rad);
-}
-
 void encode(const EvalSpec& s, fpb::EvalSpec& out) {
   out.set_steps(s.steps);
   out.set_warmup_steps(s.warmup_steps);
@@ -70,13 +54,7 @@ void encode(const EvalSpec& s, fpb::EvalSpec& out) {
     w->set_name(t.name);
     w->set_deadband(t.deadband);
   }
-  const auto& sim = s.sim;
-  encode(sim, *out.mutable_environment(), *out.mutable_randomization());
-  if (sim.sensor_noise) out.set_sensor_noise(*sim.sensor_noise);
-  if (sim.contact_sensors) out.set_contact_sensors(*sim.contact_sensors);
-  if (sim.substeps) out.set_substeps(*sim.substeps);
-  if (sim.fall_min_height_m) out.set_fall_min_height_m(*sim.fall_min_height_m);
-  if (sim.fall_max_tilt_rad) out.set_fall_max_tilt_rad(*sim.fall_max_tilt_rad);
+  isee::encode_settings(s.sim, out);
   out.set_net_updates_per_tick(s.net_updates_per_tick);
 }
 
@@ -94,31 +72,8 @@ EvalSpec decode(const fpb::EvalSpec& w) {
     s.terms.push_back(FitnessTerm{from_wire(t.kind(), i), t.channel(), finite(t.weight(), "spec.terms.weight"),
                                   t.name(), finite(t.deadband(), "spec.terms.deadband")});
   }
-  auto& sim = s.sim;
-  const auto& env = w.environment();
-  if (env.terrain() == spb::Environment::BARRIERS)
-    sim.terrain = SimSettings::Terrain::Barriers;
-  else if (env.terrain() == spb::Environment::FLAT || env.terrain() == spb::Environment::TERRAIN_UNSPECIFIED)
-    sim.terrain = SimSettings::Terrain::Flat;
-  else
-    throw std::invalid_argument("spec.environment.terrain is unknown");
-  if (env.has_barrier_height_m()) sim.barrier_height_m = finite(env.barrier_height_m(), "barrier_height_m");
-  if (env.has_barrier_depth_m()) sim.barrier_depth_m = finite(env.barrier_depth_m(), "barrier_depth_m");
-  if (env.has_barrier_spacing_m()) sim.barrier_spacing_m = finite(env.barrier_spacing_m(), "barrier_spacing_m");
-  if (env.has_barrier_count()) sim.barrier_count = env.barrier_count();
-  if (env.has_barrier_first_x_m()) sim.barrier_first_x_m = finite(env.barrier_first_x_m(), "barrier_first_x_m");
-  const auto& r = w.randomization();
-  sim.rand_body_mass = finite(r.body_mass(), "randomization.body_mass");
-  sim.rand_motor_strength = finite(r.motor_strength(), "randomization.motor_strength");
-  sim.rand_ground_friction = finite(r.ground_friction(), "randomization.ground_friction");
-  sim.rand_start_position_m = finite(r.start_position_m(), "randomization.start_position_m");
-  sim.rand_start_yaw_rad = finite(r.start_yaw_rad(), "randomization.start_yaw_rad");
-  sim.rand_start_joint_rad = finite(r.start_joint_rad(), "randomization.start_joint_rad");
-  if (w.has_sensor_noise()) sim.sensor_noise = finite(w.sensor_noise(), "sensor_noise");
-  if (w.has_contact_sensors()) sim.contact_sensors = w.contact_sensors();
-  if (w.has_substeps()) sim.substeps = w.substeps();
-  if (w.has_fall_min_height_m()) sim.fall_min_height_m = finite(w.fall_min_height_m(), "fall_min_height_m");
-  if (w.has_fall_max_tilt_rad()) sim.fall_max_tilt_rad = finite(w.fall_max_tilt_rad(), "fall_max_tilt_rad");
+  if (const auto problems = isee::decode_settings(w, s.sim); !problems.empty())
+    throw std::invalid_argument("spec." + problems.front().message);
   s.net_updates_per_tick = w.net_updates_per_tick() == 0 ? 1 : w.net_updates_per_tick();
   if (auto errors = validation_errors(s); !errors.empty()) throw std::invalid_argument("spec: " + errors.front());
   return s;

@@ -12,10 +12,6 @@ inline constexpr const char* kFarmProtocol = "isee.farm";
 inline constexpr unsigned kFarmMajor = 1;
 inline constexpr unsigned kFarmMinor = 1;  // 1.1: EvalSpec.fall_min_height_m, fall_max_tilt_rad
 
-// The simulator settings of an evaluation as isee.sim fields (shared by the farm's EvalSpec and
-// the Reset a RemoteSimPort sends).
-void encode(const SimSettings& sim, isee::sim::v1::Environment& env, isee::sim::v1::Randomization& rand);
-
 void encode(const EvalSpec& spec, fpb::EvalSpec& out);
 EvalSpec decode(const fpb::EvalSpec& spec);
 

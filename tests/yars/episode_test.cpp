@@ -141,7 +141,7 @@ TEST_CASE("episode: bad specs are rejected naming the field", "[yars][episode][e
   spec = {};
   spec.environment.terrain = Terrain::Barriers;
   spec.environment.barriers.height_m = 0;
-  CHECK_THROWS_WITH(Episode(m, spec), Catch::Contains("barriers.height_m"));
+  CHECK_THROWS_WITH(Episode(m, spec), Catch::Contains("environment.barrier_height_m"));
   CHECK_THROWS_AS(Episode(nullptr, {}), std::invalid_argument);
 }
 

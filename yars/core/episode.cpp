@@ -12,38 +12,10 @@
 namespace yars {
 namespace {
 
+// The one validation of episode settings (isee::settings_problems), as every peer applies it.
 void check_spec(const EpisodeSpec& spec) {
-  const auto bad = [](const std::string& what) { throw std::invalid_argument("episode spec: " + what); };
-  const Randomization& r = spec.randomization;
-  const auto fraction = [&](const char* name, double v, double max) {
-    if (!std::isfinite(v) || v < 0.0 || v > max)
-      bad(std::string("randomization.") + name + " = " + std::to_string(v) + " is outside [0, " + std::to_string(max) +
-          "]");
-  };
-  fraction("body_mass", r.body_mass, 0.99);
-  fraction("motor_strength", r.motor_strength, 0.99);
-  fraction("ground_friction", r.ground_friction, 0.99);
-  fraction("start_position_m", r.start_position_m, 1e3);
-  fraction("start_yaw_rad", r.start_yaw_rad, M_PI);
-  fraction("start_joint_rad", r.start_joint_rad, 2 * M_PI);
-  if (spec.sensor_noise && !(std::isfinite(*spec.sensor_noise) && *spec.sensor_noise >= 0.0))
-    bad("sensor_noise must be a finite value >= 0");
-  if (spec.fall_min_height_m && !(*spec.fall_min_height_m >= 0.0 && *spec.fall_min_height_m <= 10.0))
-    bad("fall_min_height_m must be in [0, 10]");
-  if (spec.fall_max_tilt_rad && !(*spec.fall_max_tilt_rad > 0.0 && *spec.fall_max_tilt_rad <= M_PI))
-    bad("fall_max_tilt_rad must be in (0, pi]");
-  if (spec.substeps && (*spec.substeps < 1 || *spec.substeps > 1000)) bad("substeps must be in [1, 1000]");
-  if (spec.environment.terrain == Terrain::Barriers) {
-    const BarrierSpec& b = spec.environment.barriers;
-    const auto positive = [&](const char* name, double v) {
-      if (!std::isfinite(v) || v <= 0.0) bad(std::string("barriers.") + name + " must be > 0");
-    };
-    positive("height_m", b.height_m);
-    positive("depth_m", b.depth_m);
-    positive("spacing_m", b.spacing_m);
-    if (b.count < 0 || b.count > 10000) bad("barriers.count must be in [0, 10000]");
-    if (!std::isfinite(b.first_x_m)) bad("barriers.first_x_m must be finite");
-  }
+  if (const auto problems = isee::settings_problems(settings_of(spec)); !problems.empty())
+    throw std::invalid_argument("episode spec: " + problems.front().message);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/episode_settings.hpp"
+
 namespace yars {
 
 enum class Terrain { Flat, Barriers };
@@ -58,6 +60,11 @@ struct EpisodeSpec {
   std::optional<double> fall_max_tilt_rad;  // trunk z axis tilted more than this from vertical (rad, (0, pi])
   std::optional<int> substeps;              // physics steps per control tick; default from the robot file
 };
+
+// The episode of `settings` (what a client asked for: unset values are the robot's or these
+// defaults) and the inverse, for the one validation of isee::settings_problems.
+EpisodeSpec episode_spec(const isee::EpisodeSettings& settings, std::uint64_t seed, std::uint32_t max_steps);
+isee::EpisodeSettings settings_of(const EpisodeSpec& spec);
 
 enum class EpisodeStatus { Running, StepLimit, Fell, Diverged };
 

@@ -3,21 +3,10 @@
 #include <fmt/format.h>
 #include <cmath>
 
+#include "proto/settings_codec.hpp"
+
 namespace yars::wire {
 namespace {
-
-std::optional<WireError> check_fraction(const char* field, double v, double max) {
-  if (!std::isfinite(v)) return WireError{pb::NON_FINITE, fmt::format("{} is not finite", field)};
-  if (v < 0.0 || v > max) return WireError{pb::BAD_PARAMETER, fmt::format("{} = {} is outside [0, {}]", field, v, max)};
-  return std::nullopt;
-}
-
-std::optional<WireError> check_positive(const char* field, double v, double max) {
-  if (!std::isfinite(v)) return WireError{pb::NON_FINITE, fmt::format("{} is not finite", field)};
-  if (v <= 0.0 || v > max)
-    return WireError{pb::BAD_PARAMETER, fmt::format("{} = {} is outside (0, {}]", field, v, max)};
-  return std::nullopt;
-}
 
 pb::Channel channel(const ChannelInfo& c) {
   pb::Channel out;
@@ -47,83 +36,12 @@ pb::RobotDescription to_wire(const RobotDescription& d) {
 }
 
 std::optional<WireError> from_wire(const pb::Reset& r, EpisodeSpec& spec) {
-  spec = EpisodeSpec{};
-  spec.seed = r.seed();
-  spec.max_steps = r.max_steps();
-
-  const auto& env = r.environment();
-  switch (env.terrain()) {
-    case pb::Environment::TERRAIN_UNSPECIFIED:
-    case pb::Environment::FLAT: spec.environment.terrain = Terrain::Flat; break;
-    case pb::Environment::BARRIERS: spec.environment.terrain = Terrain::Barriers; break;
-    default:
-      return WireError{pb::BAD_PARAMETER,
-                       fmt::format("environment.terrain = {} is unknown", static_cast<int>(env.terrain()))};
+  isee::EpisodeSettings settings;
+  if (const auto problems = isee::decode_settings(r, settings); !problems.empty()) {
+    const auto& p = problems.front();
+    return WireError{p.non_finite ? pb::NON_FINITE : pb::BAD_PARAMETER, p.message};
   }
-  auto& b = spec.environment.barriers;
-  if (env.has_barrier_height_m()) {
-    if (auto e = check_positive("environment.barrier_height_m", env.barrier_height_m(), 1.0)) return e;
-    b.height_m = env.barrier_height_m();
-  }
-  if (env.has_barrier_depth_m()) {
-    if (auto e = check_positive("environment.barrier_depth_m", env.barrier_depth_m(), 10.0)) return e;
-    b.depth_m = env.barrier_depth_m();
-  }
-  if (env.has_barrier_spacing_m()) {
-    if (auto e = check_positive("environment.barrier_spacing_m", env.barrier_spacing_m(), 100.0)) return e;
-    b.spacing_m = env.barrier_spacing_m();
-  }
-  if (env.has_barrier_count()) {
-    if (env.barrier_count() > 1000)
-      return WireError{pb::BAD_PARAMETER,
-                       fmt::format("environment.barrier_count = {} is above 1000", env.barrier_count())};
-    b.count = static_cast<int>(env.barrier_count());
-  }
-  if (env.has_barrier_first_x_m()) {
-    const double x = env.barrier_first_x_m();
-    if (!std::isfinite(x)) return WireError{pb::NON_FINITE, "environment.barrier_first_x_m is not finite"};
-    if (std::abs(x) > 1000.0)
-      return WireError{pb::BAD_PARAMETER, fmt::format("environment.barrier_first_x_m = {} is out of range", x)};
-    b.first_x_m = x;
-  }
-
-  const auto& rnd = r.randomization();
-  auto& out = spec.randomization;
-  if (auto e = check_fraction("randomization.body_mass", rnd.body_mass(), 0.9)) return e;
-  if (auto e = check_fraction("randomization.motor_strength", rnd.motor_strength(), 0.9)) return e;
-  if (auto e = check_fraction("randomization.ground_friction", rnd.ground_friction(), 0.9)) return e;
-  if (auto e = check_fraction("randomization.start_position_m", rnd.start_position_m(), 10.0)) return e;
-  if (auto e = check_fraction("randomization.start_yaw_rad", rnd.start_yaw_rad(), 3.14159266)) return e;
-  if (auto e = check_fraction("randomization.start_joint_rad", rnd.start_joint_rad(), 1.0)) return e;
-  out.body_mass = rnd.body_mass();
-  out.motor_strength = rnd.motor_strength();
-  out.ground_friction = rnd.ground_friction();
-  out.start_position_m = rnd.start_position_m();
-  out.start_yaw_rad = rnd.start_yaw_rad();
-  out.start_joint_rad = rnd.start_joint_rad();
-
-  if (r.has_sensor_noise()) {
-    if (auto e = check_fraction("sensor_noise", r.sensor_noise(), 1.0)) return e;
-    spec.sensor_noise = r.sensor_noise();
-  }
-  if (r.has_contact_sensors()) spec.contact_sensors = r.contact_sensors();
-  if (r.has_substeps()) {
-    if (r.substeps() < 1 || r.substeps() > 1000)
-      return WireError{pb::BAD_PARAMETER, fmt::format("substeps = {} is outside [1, 1000]", r.substeps())};
-    spec.substeps = static_cast<int>(r.substeps());
-  }
-  if (r.has_fall_min_height_m()) {
-    if (!(r.fall_min_height_m() >= 0.0 && r.fall_min_height_m() <= 10.0))
-      return WireError{pb::BAD_PARAMETER,
-                       fmt::format("fall_min_height_m = {} is outside [0, 10]", r.fall_min_height_m())};
-    spec.fall_min_height_m = r.fall_min_height_m();
-  }
-  if (r.has_fall_max_tilt_rad()) {
-    if (!(r.fall_max_tilt_rad() > 0.0 && r.fall_max_tilt_rad() <= 3.14159266))
-      return WireError{pb::BAD_PARAMETER,
-                       fmt::format("fall_max_tilt_rad = {} is outside (0, pi]", r.fall_max_tilt_rad())};
-    spec.fall_max_tilt_rad = r.fall_max_tilt_rad();
-  }
+  spec = episode_spec(settings, r.seed(), r.max_steps());
   return std::nullopt;
 }
 

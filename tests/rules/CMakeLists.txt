@@ -1,0 +1,9 @@
+# Rules the build enforces on the tree's structure.
+add_test(NAME "rules: no file under */core/ includes ZeroMQ, protobuf, SQLite, spdlog or CLI11"
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-core-includes ${CMAKE_SOURCE_DIR})
+set_tests_properties("rules: no file under */core/ includes ZeroMQ, protobuf, SQLite, spdlog or CLI11"
+                     PROPERTIES LABELS rules TIMEOUT 60)
+# The check itself catches a violation (a core that includes ZeroMQ), so it cannot pass vacuously.
+add_test(NAME "rules: the core-include check refuses a core that includes ZeroMQ"
+         COMMAND sh -c "d=$(mktemp -d) && mkdir -p $d/evosun/core $d/hinton/core $d/yars/core $d/hinton/eval $d/common && touch $d/common/episode_settings.hpp $d/common/episode_settings.cpp && printf '#include <zmq.hpp>\\n' > $d/yars/core/bad.cpp && ! ${CMAKE_SOURCE_DIR}/scripts/check-core-includes $d; r=$?; rm -rf $d; exit $r")
+set_tests_properties("rules: the core-include check refuses a core that includes ZeroMQ" PROPERTIES LABELS rules TIMEOUT 60)
