@@ -61,6 +61,7 @@ std::vector<SettingsProblem> settings_problems(const EpisodeSettings& s) {
     c.outside("substeps", *s.substeps, "[1, " + std::to_string(lim::kMaxSubsteps) + "]");
   if (s.fall_min_height_m) c.fraction("fall_min_height_m", *s.fall_min_height_m, lim::kMaxFallHeightM);
   if (s.fall_max_tilt_rad) c.positive("fall_max_tilt_rad", *s.fall_max_tilt_rad, lim::kPi, "pi");
+  if (s.gravity_scale) c.fraction("gravity_scale", *s.gravity_scale, lim::kMaxGravityScale);
   return c.problems;
 }
 

@@ -26,6 +26,7 @@ struct EpisodeSettings {
   std::optional<bool> contact_sensors;                         // unset = the robot's
   std::optional<std::uint32_t> substeps;                       // physics steps per tick; unset = the robot's
   std::optional<double> fall_min_height_m, fall_max_tilt_rad;  // when an episode ends as Fell; unset = the robot's
+  std::optional<double> gravity_scale;  // multiplies the robot's gravity (tropism, other worlds); unset = 1
   bool operator==(const EpisodeSettings&) const = default;
 };
 
@@ -49,6 +50,7 @@ inline constexpr double kPi = 3.14159265358979323846;  // start yaw, fall tilt
 inline constexpr double kMaxSensorNoise = 1.0;
 inline constexpr std::uint32_t kMaxSubsteps = 1000;
 inline constexpr double kMaxFallHeightM = 10.0;
+inline constexpr double kMaxGravityScale = 10.0;
 }  // namespace settings_limits
 
 }  // namespace isee

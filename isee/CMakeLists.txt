@@ -3,7 +3,7 @@ add_executable(isee main.cpp cli/run_cmd.cpp cli/stats_cmd.cpp cli/control_cmd.c
 target_include_directories(isee PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(isee PRIVATE evosun_run evosun_wire hinton_sim yars_load isee_common isee_security isee_proto cppzmq PkgConfig::ZMQ)
 # Analysis of walking behaviour (thesis chapter 4): pure functions over trajectories.
-add_library(isee_analysis STATIC analysis/speed.cpp analysis/spectrum.cpp analysis/net_params.cpp analysis/export_c.cpp analysis/simplify.cpp analysis/svg_plot.cpp analysis/gait_check.cpp)
+add_library(isee_analysis STATIC analysis/speed.cpp analysis/spectrum.cpp analysis/net_params.cpp analysis/export_c.cpp analysis/simplify.cpp analysis/svg_plot.cpp analysis/gait_check.cpp analysis/net_size.cpp)
 target_include_directories(isee_analysis PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(isee_analysis PUBLIC PkgConfig::KISSFFT hinton_core)
 target_link_libraries(isee PRIVATE isee_analysis)

@@ -2,7 +2,7 @@
 // isee::EpisodeSettings <-> the isee.sim fields of a message that carries them: isee.sim.v1.Reset
 // (a controller resetting an episode) and isee.farm.v1.EvalSpec (a server sending a task). Both
 // messages hold the same fields under the same names (environment, randomization, sensor_noise,
-// contact_sensors, substeps, fall_min_height_m, fall_max_tilt_rad), so one template is the one codec
+// contact_sensors, substeps, fall_min_height_m, fall_max_tilt_rad, gravity_scale), so one template is the one codec
 // of the settings for every peer. Decoding judges the values with isee::settings_problems(), the
 // one validation every reader of settings shares.
 #include <vector>
@@ -35,6 +35,7 @@ void encode_settings(const EpisodeSettings& s, Message& out) {
   if (s.substeps) out.set_substeps(*s.substeps);
   if (s.fall_min_height_m) out.set_fall_min_height_m(*s.fall_min_height_m);
   if (s.fall_max_tilt_rad) out.set_fall_max_tilt_rad(*s.fall_max_tilt_rad);
+  if (s.gravity_scale) out.set_gravity_scale(*s.gravity_scale);
 }
 
 // Fills `s` and returns every problem (an unknown terrain, then settings_problems()); `s` is
@@ -68,6 +69,7 @@ std::vector<SettingsProblem> decode_settings(const Message& in, EpisodeSettings&
   if (in.has_substeps()) s.substeps = in.substeps();
   if (in.has_fall_min_height_m()) s.fall_min_height_m = in.fall_min_height_m();
   if (in.has_fall_max_tilt_rad()) s.fall_max_tilt_rad = in.fall_max_tilt_rad();
+  if (in.has_gravity_scale()) s.gravity_scale = in.gravity_scale();
   for (auto& p : settings_problems(s)) problems.push_back(std::move(p));
   return problems;
 }

@@ -98,9 +98,10 @@ void check_settings(const Reader& r, const YAML::Node& n, const std::string& p, 
 
 void read_evaluation(const Reader& r, const YAML::Node& n, Experiment& e) {
   const std::string p = "evaluation";
-  r.expect_map(n, p,
-               {"steps", "warmup_steps", "trials", "seeding", "combine", "net_updates_per_tick", "fitness",
-                "environment", "randomization", "sensor_noise", "contact_sensors", "substeps", "fall"});
+  r.expect_map(
+      n, p,
+      {"steps", "warmup_steps", "trials", "seeding", "combine", "net_updates_per_tick", "fitness", "environment",
+       "randomization", "sensor_noise", "contact_sensors", "substeps", "fall", "gravity_scale"});
   auto& s = e.evaluation;
   r.read(n, p, "steps", s.steps, 1u, 10'000'000u);
   r.read(n, p, "warmup_steps", s.warmup_steps, 0u, 10'000'000u);
@@ -125,6 +126,7 @@ void read_evaluation(const Reader& r, const YAML::Node& n, Experiment& e) {
   if (auto v = r.optional<double>(n, p, "sensor_noise")) s.sim.sensor_noise = *v;
   if (auto v = r.optional<bool>(n, p, "contact_sensors")) s.sim.contact_sensors = *v;
   if (auto v = r.optional<std::uint32_t>(n, p, "substeps")) s.sim.substeps = *v;
+  if (auto v = r.optional<double>(n, p, "gravity_scale")) s.sim.gravity_scale = *v;
   check_settings(r, n, p, s.sim);
 }
 

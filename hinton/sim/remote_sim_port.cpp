@@ -60,12 +60,26 @@ RemoteSimPort::RemoteSimPort(const std::string& endpoint, std::chrono::milliseco
 }
 
 void RemoteSimPort::reset(std::span<const SimReset> resets, std::span<SimObservation> out) {
-  for (std::size_t begin = 0; begin < resets.size(); begin += max_commands_) {
-    const std::size_t end = std::min(resets.size(), begin + max_commands_);
+  // A simulator ignores fields newer than its minor version: refuse what it would silently drop
+  // (the episode's status Error), and send the rest.
+  const auto minor = client_.welcome().minor();
+  std::vector<std::size_t> sent;
+  for (std::size_t i = 0; i < resets.size(); ++i) {
+    if (minor < 2 && resets[i].settings && resets[i].settings->gravity_scale) {
+      out[i] = SimObservation{};
+      out[i].done = true;
+      out[i].status = SimStatus::Error;
+      out[i].error = "gravity_scale needs an isee.sim 1.2 simulator; this one speaks 1." + std::to_string(minor);
+    } else {
+      sent.push_back(i);
+    }
+  }
+  for (std::size_t begin = 0; begin < sent.size(); begin += max_commands_) {
+    const std::size_t end = std::min(sent.size(), begin + max_commands_);
     pb::Request req;
-    for (std::size_t i = begin; i < end; ++i) encode(resets[i], *req.add_commands()->mutable_reset());
+    for (std::size_t k = begin; k < end; ++k) encode(resets[sent[k]], *req.add_commands()->mutable_reset());
     const auto reply = client_.call(req);
-    for (std::size_t i = begin; i < end; ++i) decode(reply.results(static_cast<int>(i - begin)), out[i]);
+    for (std::size_t k = begin; k < end; ++k) decode(reply.results(static_cast<int>(k - begin)), out[sent[k]]);
   }
 }
 

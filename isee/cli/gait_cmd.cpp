@@ -7,6 +7,7 @@
 #include "common/json_text.hpp"
 #include "common/paths.hpp"
 #include "hinton/io/net_json.hpp"
+#include "isee/analysis/net_size.hpp"
 #include "isee/cli/commands.hpp"
 #include "isee/cli/gait_run.hpp"
 
@@ -39,6 +40,14 @@ std::string run_json(std::uint64_t seed, const std::string& status, const analys
          "]}";
 }
 
+std::string size_json(const analysis::NetSize& s) {
+  return "{\"thesis_neurons\": " + std::to_string(s.thesis_neurons()) +
+         ", \"used_inputs\": " + std::to_string(s.used_inputs) + ", \"hidden\": " + std::to_string(s.hidden) +
+         ", \"outputs\": " + std::to_string(s.outputs) +
+         ", \"hidden_and_outputs\": " + std::to_string(s.hidden_and_outputs()) +
+         ", \"synapses\": " + std::to_string(s.synapses) + "}";
+}
+
 }  // namespace
 
 void add_gait_command(Program& program) {
@@ -68,13 +77,14 @@ void add_gait_command(Program& program) {
     if (a->json) {
       std::printf(
           "{\"net\": %s, \"runs\": [%s], \"step\": {\"substeps\": %u, \"speed_cm_s\": %s, \"halved_substeps\": %u, "
-          "\"halved_speed_cm_s\": %s, \"change\": %s, \"ok\": %s}, \"pass\": %s}\n",
+          "\"halved_speed_cm_s\": %s, \"change\": %s, \"ok\": %s}, \"size\": %s, \"pass\": %s}\n",
           json_string(a->net).c_str(), runs_json.c_str(), v.substeps, json_number(v.speed_cm_s).c_str(), 2 * v.substeps,
           json_number(v.halved_speed_cm_s).c_str(), json_number(v.change).c_str(), v.step_ok ? "true" : "false",
-          v.pass ? "true" : "false");
+          size_json(analysis::net_size(net)).c_str(), v.pass ? "true" : "false");
     } else {
       std::printf("physics step halved (%u -> %u substeps): %.2f -> %.2f cm/s (%+.1f%%, limit 5%%) %s\n", v.substeps,
                   2 * v.substeps, v.speed_cm_s, v.halved_speed_cm_s, 100 * v.change, v.step_ok ? "ok" : "FAIL");
+      std::printf("size: %s\n", analysis::describe_size(analysis::net_size(net)).c_str());
       std::printf("%s\n", v.pass ? "a gait: every check passed" : "NOT a gait: a check failed");
     }
     return v.pass ? kExitOk : kExitFailure;

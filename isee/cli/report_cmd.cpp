@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "evosun/store/run_store.hpp"
+#include "isee/analysis/net_size.hpp"
 #include "isee/cli/best_controller.hpp"
 #include "isee/cli/commands.hpp"
 #include "isee/cli/gait_run.hpp"
@@ -59,13 +60,14 @@ json gait_json(const GaitVerdict& v) {
 }
 
 json size_json(const hinton::NetSpec& net) {
-  std::size_t in = 0, hidden = 0, out = 0;
-  for (const auto& n : net.neurons) {
-    in += n.role == hinton::Role::Input;
-    hidden += n.role == hinton::Role::Hidden;
-    out += n.role == hinton::Role::Output;
-  }
-  return {{"inputs", in}, {"hidden", hidden}, {"outputs", out}, {"synapses", net.synapses.size()}};
+  const auto s = analysis::net_size(net);
+  return {{"inputs", s.inputs},
+          {"used_inputs", s.used_inputs},
+          {"hidden", s.hidden},
+          {"outputs", s.outputs},
+          {"synapses", s.synapses},
+          {"thesis_neurons", s.thesis_neurons()},
+          {"hidden_and_outputs", s.hidden_and_outputs()}};
 }
 
 struct ReportArgs {

@@ -11,6 +11,7 @@
 #include "hinton/eval/evaluate.hpp"
 #include "hinton/io/net_json.hpp"
 #include "hinton/sim/local_sim_port.hpp"
+#include "isee/analysis/net_size.hpp"
 #include "isee/analysis/simplify.hpp"
 #include "isee/cli/commands.hpp"
 #include "isee/cli/course.hpp"
@@ -85,19 +86,24 @@ void add_simplify_command(Program& program) {
     const auto speeds = run_course({original, simplified}, *course);
     hinton::save_net_file(simplified, *out);
     const double mean_dev = n_dev ? sum_dev / static_cast<double>(n_dev) : 0.0;
+    const auto before_size = analysis::net_size(original), after_size = analysis::net_size(simplified);
     if (*json) {
       std::printf(
-          "{\"before\": {\"hidden\": %zu, \"synapses\": %zu}, \"after\": {\"hidden\": %zu, \"synapses\": %zu}, "
+          "{\"before\": {\"hidden\": %zu, \"synapses\": %zu, \"thesis_neurons\": %zu, \"hidden_and_outputs\": %zu}, "
+          "\"after\": {\"hidden\": %zu, \"synapses\": %zu, \"thesis_neurons\": %zu, \"hidden_and_outputs\": %zu}, "
           "\"removed\": {\"dead_ends\": %zu, \"silent\": %zu, \"short_cuts\": %zu}, \"max_output_deviation\": %s, "
           "\"mean_output_deviation\": %s, \"speed_before_cm_s\": %s, \"speed_after_cm_s\": %s}\n",
-          count_hidden(original), original.synapses.size(), count_hidden(simplified), simplified.synapses.size(),
-          counts.dead_ends, counts.silent, counts.short_cuts, json_number(max_dev).c_str(),
-          json_number(mean_dev).c_str(), json_number(speeds[0].mean_cm_s).c_str(),
-          json_number(speeds[1].mean_cm_s).c_str());
+          count_hidden(original), original.synapses.size(), before_size.thesis_neurons(),
+          before_size.hidden_and_outputs(), count_hidden(simplified), simplified.synapses.size(),
+          after_size.thesis_neurons(), after_size.hidden_and_outputs(), counts.dead_ends, counts.silent,
+          counts.short_cuts, json_number(max_dev).c_str(), json_number(mean_dev).c_str(),
+          json_number(speeds[0].mean_cm_s).c_str(), json_number(speeds[1].mean_cm_s).c_str());
     } else {
       std::printf("hidden neurons %zu -> %zu, synapses %zu -> %zu (dead ends %zu, silent %zu, short cuts %zu)\n",
                   count_hidden(original), count_hidden(simplified), original.synapses.size(),
                   simplified.synapses.size(), counts.dead_ends, counts.silent, counts.short_cuts);
+      std::printf("size before: %s\nsize after:  %s\n", analysis::describe_size(before_size).c_str(),
+                  analysis::describe_size(after_size).c_str());
       std::printf("motor output deviation: max %.3g, mean %.3g; speed %.2f -> %.2f cm/s\n", max_dev, mean_dev,
                   speeds[0].mean_cm_s, speeds[1].mean_cm_s);
     }

@@ -89,8 +89,11 @@ TEST_CASE("isee simplify reduces a padded trot and verifies it still walks", "[a
   std::stringstream rs;
   rs << rep.rdbuf();
   const auto report = rs.str();
-  CHECK_THAT(report, Catch::Contains("\"before\": {\"hidden\": 7, \"synapses\": 19}"));
-  CHECK_THAT(report, Catch::Contains("\"after\": {\"hidden\": 4, \"synapses\": 15}"));
+  // Sizes both ways: the padded trot uses no input, so the thesis count is hidden + outputs here.
+  CHECK_THAT(report, Catch::Contains("\"before\": {\"hidden\": 7, \"synapses\": 19, \"thesis_neurons\": 19, "
+                                     "\"hidden_and_outputs\": 19}"));
+  CHECK_THAT(report, Catch::Contains("\"after\": {\"hidden\": 4, \"synapses\": 15, \"thesis_neurons\": 16, "
+                                     "\"hidden_and_outputs\": 16}"));
   CHECK_THAT(report, Catch::Contains("\"dead_ends\": 1, \"silent\": 1, \"short_cuts\": 1"));
   const double before = std::stod(report.substr(report.find("\"speed_before_cm_s\": ") + 21));
   const double after = std::stod(report.substr(report.find("\"speed_after_cm_s\": ") + 20));

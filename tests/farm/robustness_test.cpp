@@ -256,3 +256,22 @@ TEST_CASE("a Welcome's heartbeat and liveness are clamped so that their product 
   CHECK(view.heartbeat.count() == hinton::wire::kMaxHeartbeatMs);
   CHECK(view.liveness == hinton::wire::kMaxLiveness);
 }
+
+TEST_CASE("a run whose tasks use an isee.farm 1.2 field refuses a 1.1 worker, which would drop it",
+          "[farm][robustness]") {
+  auto spec = point_spec();
+  spec.sim.gravity_scale = 0.5;
+  evosun::FarmEvaluator farm(fast_options(), spec, false, 2);
+  auto old = hello("w");
+  old.mutable_hello()->set_minor(1);
+  const auto replies = farm.handle_offline("r", {old.SerializeAsString()});
+  REQUIRE(replies.size() == 1);
+  const auto m = parse(replies[0].second);
+  REQUIRE(m.has_error());
+  CHECK(m.error().code() == fpb::VERSION_MISMATCH);
+  CHECK_THAT(m.error().text(), Catch::Contains("gravity_scale") && Catch::Contains("1.1"));
+  // The same worker at 1.2 is welcome.
+  const auto ok = farm.handle_offline("r", {hello("w").SerializeAsString()});
+  REQUIRE_FALSE(ok.empty());
+  CHECK(parse(ok[0].second).has_welcome());
+}

@@ -156,6 +156,8 @@ std::vector<Field> fields() {
        [](auto& s, double v) { s.fall_min_height_m = v; }, 10.0, 10.5},
       {"fall_max_tilt_rad", [](double v) { return "  fall: {max_tilt_rad: " + num(v) + "}\n"; },
        [](auto& s, double v) { s.fall_max_tilt_rad = v; }, 3.14159, 0.0},
+      {"gravity_scale", [](double v) { return "  gravity_scale: " + num(v) + "\n"; },
+       [](auto& s, double v) { s.gravity_scale = v; }, 10.0, 10.5},
   };
 }
 
@@ -234,6 +236,7 @@ TEST_CASE("episode settings: the sim codec round-trips every field", "[settings]
   s.substeps = 3;
   s.fall_min_height_m = 0.07;
   s.fall_max_tilt_rad = 1.0;
+  s.gravity_scale = 0.4;
   isee::sim::v1::Reset reset;
   isee::encode_settings(s, reset);
   EpisodeSettings back;

@@ -107,3 +107,30 @@ TEST_CASE("randomisation: heavier bodies and weaker motors change the standing h
   }
   CHECK(forces.size() == 4);  // the weight differs per seed
 }
+
+TEST_CASE("gravity_scale: without gravity the robot keeps its start height, with half it settles slower",
+          "[yars][environment]") {
+  const auto m = test::aibo();
+  auto z_after = [&](std::optional<double> scale, int ticks) {
+    EpisodeSpec spec;
+    spec.gravity_scale = scale;
+    Episode e(m, spec);
+    const double z0 = e.observation().observables[2];
+    std::vector<double> cmd(m->dofs.size(), 0.0);
+    for (int k = 0; k < ticks; ++k) e.step(cmd);
+    return z0 - e.observation().observables[2];  // how far the trunk sank
+  };
+  CHECK(std::abs(z_after(0.0, 10)) < 1e-9);
+  // Standing still for 2 s, the robot drops through its start clearance and then presses into the
+  // ground contact and its servos by an amount that goes with the weight it carries.
+  const double full = z_after(std::nullopt, 250), half = z_after(0.5, 250);
+  const double gap = m->start_clearance_m;
+  CHECK(full - gap > 1e-4);
+  const double ratio = (half - gap) / (full - gap);
+  CHECK(ratio > 0.35);
+  CHECK(ratio < 0.65);
+  CHECK(z_after(1.0, 250) == full);  // 1 is the default
+  EpisodeSpec bad;
+  bad.gravity_scale = 11;
+  CHECK_THROWS_WITH(Episode(m, bad), Catch::Contains("gravity_scale = 11 is outside [0, 10]"));
+}

@@ -241,7 +241,7 @@ std::size_t contact_capacity(const EpisodeState& s) {
 
 void build_world(EpisodeState& s) {
   const RobotModel& m = *s.model;
-  dWorldSetGravity(s.ode.world(), 0, 0, m.gravity);
+  dWorldSetGravity(s.ode.world(), 0, 0, m.gravity * s.spec.gravity_scale.value_or(1.0));
   dWorldSetERP(s.ode.world(), m.erp);
   dWorldSetCFM(s.ode.world(), m.cfm);
   dWorldSetContactSurfaceLayer(s.ode.world(), 0.0);

@@ -22,6 +22,7 @@ EpisodeSpec episode_spec(const isee::EpisodeSettings& s, std::uint64_t seed, std
   if (s.substeps) spec.substeps = static_cast<int>(*s.substeps);
   spec.fall_min_height_m = s.fall_min_height_m;
   spec.fall_max_tilt_rad = s.fall_max_tilt_rad;
+  spec.gravity_scale = s.gravity_scale;
   return spec;
 }
 
@@ -50,6 +51,7 @@ isee::EpisodeSettings settings_of(const EpisodeSpec& spec) {
   if (spec.substeps) s.substeps = static_cast<std::uint32_t>(*spec.substeps);
   s.fall_min_height_m = spec.fall_min_height_m;
   s.fall_max_tilt_rad = spec.fall_max_tilt_rad;
+  s.gravity_scale = spec.gravity_scale;
   return s;
 }
 

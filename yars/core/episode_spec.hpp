@@ -59,6 +59,7 @@ struct EpisodeSpec {
   std::optional<double> fall_min_height_m;  // trunk centre of mass below this (m, >= 0)
   std::optional<double> fall_max_tilt_rad;  // trunk z axis tilted more than this from vertical (rad, (0, pi])
   std::optional<int> substeps;              // physics steps per control tick; default from the robot file
+  std::optional<double> gravity_scale;      // multiplies the robot file's gravity; default 1
 };
 
 // The episode of `settings` (what a client asked for: unset values are the robot's or these

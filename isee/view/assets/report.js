@@ -135,8 +135,9 @@
     if (!best) { sec.appendChild(el('p', { class: 'muted', text: 'No generation evaluated yet.' })); return sec; }
     var s = best.size;
     sec.appendChild(el('p', { text: 'Generation ' + best.generation + ': ' + best.members + ', fitness ' + fmt(best.fitness, 6) +
-      ' over ' + best.trials + ' trial(s). ' + s.hidden + ' hidden and ' + s.outputs + ' output neurons (' + s.inputs +
-      ' inputs), ' + s.synapses + ' synapses.' }));
+      ' over ' + best.trials + ' trial(s). Size: ' + s.thesis_neurons + ' neurons as the thesis counts (' + s.used_inputs +
+      ' used inputs + ' + s.hidden + ' hidden + ' + s.outputs + ' outputs), ' + s.hidden_and_outputs + ' hidden + outputs, ' +
+      s.synapses + ' synapses.' }));
     var sp = best.speed;
     sec.appendChild(el('h3', { text: 'isee speed: ' + fmt(sp.mean_cm_s, 4) + ' cm/s (min ' + fmt(sp.min_cm_s, 4) + ', max ' +
       fmt(sp.max_cm_s, 4) + '), ' + sp.reached + ' of ' + sp.runs.length + ' runs covered 1 m' }));
