@@ -13,7 +13,7 @@ add_dependencies(isee evosun hinton yars)
 
 # Pages for a person to look at (isee replay, report, dashboard): the data of a replay, HTML
 # templates and scripts from isee/view/assets compiled in, the libraries inlined from Debian.
-set(ISEE_VIEW_ASSETS replay.html viewer.css errors.js replay.js report.html report.css report.js dashboard.html dashboard.js)
+set(ISEE_VIEW_ASSETS page.html viewer.css errors.js replay.js report.css report.js dashboard.js)
 list(TRANSFORM ISEE_VIEW_ASSETS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/view/assets/ OUTPUT_VARIABLE asset_paths)
 list(JOIN ISEE_VIEW_ASSETS "," asset_names)  # a ;-list would be split by the shell
 add_custom_command(

@@ -155,13 +155,13 @@ class LiveState {
 };
 
 std::string dashboard_page() {
-  return view::fill_template(std::string(view::asset("dashboard.html")),
-                             {{"TITLE", "isee dashboard"},
-                              {"CSS", "<style>\n" + std::string(view::asset("viewer.css")) +
-                                          std::string(view::asset("report.css")) + "</style>"},
-                              {"ERRORS", "<script>\n" + std::string(view::asset("errors.js")) + "</script>"},
-                              {"LIBS", view::library_scripts()},
-                              {"APP", view::app_script({"replay.js", "report.js", "dashboard.js"})}});
+  return view::page({"isee dashboard",
+                     "isee dashboard",
+                     "isee-page isee-report isee-dashboard",
+                     "<main id=\"report\"><p class=\"muted\">Waiting for the first answer of the dashboard…</p></main>",
+                     {"viewer.css", "report.css"},
+                     {"replay.js", "report.js", "dashboard.js"},
+                     ""});
 }
 
 }  // namespace

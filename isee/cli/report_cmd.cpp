@@ -112,18 +112,14 @@ void add_report_command(Program& program) {
                            settings);
       report["best"] = b;
     }
-    const std::string title = "isee report: " + history.record.run_id;
-    const std::string page = view::fill_template(
-        std::string(view::asset("report.html")),
-        {{"TITLE", view::html_escape(title)},
-         {"CSS",
-          "<style>\n" + std::string(view::asset("viewer.css")) + std::string(view::asset("report.css")) + "</style>"},
-         {"ERRORS", "<script>\n" + std::string(view::asset("errors.js")) + "</script>"},
-         {"LIBS", view::library_scripts()},
-         {"APP", view::app_script({"replay.js", "report.js"})},
-         {"DATA", "<script type=\"application/json\" id=\"isee-report-data\">" + view::script_json(report) +
-                      "</script>\n" + "<script type=\"application/json\" id=\"isee-replay-data\">" +
-                      view::script_json(replay) + "</script>"}});
+    const std::string page =
+        view::page({"isee report: " + history.record.run_id,
+                    "isee report",
+                    "isee-page isee-report",
+                    "<main id=\"report\"></main>",
+                    {"viewer.css", "report.css"},
+                    {"replay.js", "report.js"},
+                    view::json_element("isee-report-data", report) + view::json_element("isee-replay-data", replay)});
     write_text_file(a->out, page);
     spdlog::info("report of {} ({} generations, {:.1f} MB) -> {}", history.record.run_id, history.generations.size(),
                  page.size() / 1e6, a->out);

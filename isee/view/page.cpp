@@ -127,21 +127,39 @@ std::string html_escape(std::string_view text) {
   return out;
 }
 
-std::string app_script(std::initializer_list<std::string_view> names) {
+std::string app_script(const std::vector<std::string_view>& names) {
   std::string out;
   for (auto name : names) out += "<script>\n" + script_safe(std::string(asset(name))) + "</script>\n";
   return out;
 }
 
+std::string page(const PageParts& p) {
+  std::string css;
+  for (auto name : p.styles) css += asset(name);
+  return fill_template(std::string(asset("page.html")),
+                       {{"TITLE", html_escape(p.title)},
+                        {"GENERATOR", html_escape(p.generator)},
+                        {"BODY_CLASS", html_escape(p.body_class)},
+                        {"CSS", "<style>\n" + css + "</style>"},
+                        {"ERRORS", "<script>\n" + std::string(asset("errors.js")) + "</script>"},
+                        {"LIBS", library_scripts()},
+                        {"BODY", p.body},
+                        {"DATA", p.data},
+                        {"APP", app_script(p.scripts)}});
+}
+
+std::string json_element(const std::string& id, const nlohmann::json& json) {
+  return "<script type=\"application/json\" id=\"" + id + "\">" + script_json(json) + "</script>\n";
+}
+
 std::string replay_page(const nlohmann::json& replay) {
-  return fill_template(
-      std::string(asset("replay.html")),
-      {{"TITLE", html_escape(replay.value("title", "isee replay"))},
-       {"CSS", "<style>\n" + std::string(asset("viewer.css")) + "</style>"},
-       {"ERRORS", "<script>\n" + std::string(asset("errors.js")) + "</script>"},
-       {"LIBS", library_scripts()},
-       {"APP", app_script({"replay.js"})},
-       {"DATA", "<script type=\"application/json\" id=\"isee-replay-data\">" + script_json(replay) + "</script>"}});
+  return page({replay.value("title", "isee replay"),
+               "isee replay",
+               "isee-page",
+               "<div id=\"replay\" data-isee-replay=\"isee-replay-data\"></div>",
+               {"viewer.css"},
+               {"replay.js"},
+               json_element("isee-replay-data", replay)});
 }
 
 }  // namespace isee::view

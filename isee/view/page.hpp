@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace isee::view {
 
@@ -30,7 +31,23 @@ std::string fill_template(std::string page, const std::map<std::string, std::str
 std::string html_escape(std::string_view text);
 
 // The named assets (scripts) as one <script> element each.
-std::string app_script(std::initializer_list<std::string_view> names);
+std::string app_script(const std::vector<std::string_view>& names);
+
+// One page of the template assets/page.html: every page (replay, report, dashboard) has the same
+// head (error capture first, styles, inlined libraries) and differs in its body and scripts.
+struct PageParts {
+  std::string title;                      // plain text
+  std::string generator;                  // e.g. "isee replay"
+  std::string body_class;                 // e.g. "isee-page"
+  std::string body;                       // HTML
+  std::vector<std::string_view> styles;   // asset names, e.g. {"viewer.css"}
+  std::vector<std::string_view> scripts;  // asset names, run after the data, in order
+  std::string data;                       // <script type="application/json"> elements (script_json)
+};
+std::string page(const PageParts& parts);
+
+// A <script type="application/json" id="ID"> element holding `json`.
+std::string json_element(const std::string& id, const nlohmann::json& json);
 
 // The standalone replay page of replay_data().
 std::string replay_page(const nlohmann::json& replay);

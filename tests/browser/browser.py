@@ -320,3 +320,20 @@ if __name__ == "__main__":
         sys.exit(1 if problems else 0)
     finally:
         drv.quit()
+
+
+def check(condition, message):
+    """Fails the test with `message` (an AssertionError) unless `condition` holds."""
+    if not condition:
+        raise AssertionError(message)
+
+
+def test_args(doc):
+    """The command line every page test takes: --bin-dir (the built binaries), --source-dir (the
+    tree), --shots DIR (also save the screenshots made for docs/viewing.md there)."""
+    import argparse
+    ap = argparse.ArgumentParser(description=doc)
+    ap.add_argument("--bin-dir", required=True)
+    ap.add_argument("--source-dir", required=True)
+    ap.add_argument("--shots", help="also save the screenshots for the docs here")
+    return ap.parse_args()

@@ -5,7 +5,6 @@ ledger, its generation and curves grow while the run goes on, /api/state answers
 docs/viewing-dashboard.png when --shots is given.
 
 Usage: dashboard_test.py --bin-dir BUILD/bin --source-dir SRC [--shots DIR]"""
-import argparse
 import json
 import os
 import re
@@ -19,11 +18,8 @@ import urllib.request
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import browser  # noqa: E402
+from browser import check  # noqa: E402
 
-
-def check(condition, message):
-    if not condition:
-        raise AssertionError(message)
 
 
 def wait_line(path, pattern, proc, timeout, what):
@@ -46,11 +42,7 @@ def get(url):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--bin-dir", required=True)
-    ap.add_argument("--source-dir", required=True)
-    ap.add_argument("--shots")
-    a = ap.parse_args()
+    a = browser.test_args(__doc__)
     isee = os.path.join(a.bin_dir, "isee")
     work = tempfile.mkdtemp(prefix="isee-browser-dashboard-")
     procs = []

@@ -5,7 +5,6 @@ recorded at those ticks (to 1e-6 m); screenshots at the two times differ and nei
 playing advances the time. Also writes docs/viewing-replay.png when --shots is given.
 
 Usage: replay_test.py --bin-dir BUILD/bin --source-dir SRC [--shots DIR]"""
-import argparse
 import csv
 import json
 import os
@@ -16,11 +15,8 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import browser  # noqa: E402
+from browser import check  # noqa: E402
 
-
-def check(condition, message):
-    if not condition:
-        raise AssertionError(message)
 
 
 def trace_rows(path):
@@ -29,11 +25,7 @@ def trace_rows(path):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--bin-dir", required=True)
-    ap.add_argument("--source-dir", required=True)
-    ap.add_argument("--shots", help="also save the screenshots for the docs here")
-    a = ap.parse_args()
+    a = browser.test_args(__doc__)
     gait = os.path.join(a.source_dir, "examples/gaits/evolved.json")
     work = tempfile.mkdtemp(prefix="isee-browser-replay-")
     try:

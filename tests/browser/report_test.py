@@ -4,7 +4,6 @@ per generation), the throughput chart, the best controller's results and its emb
 with no script error. Also writes docs/viewing-report.png when --shots is given.
 
 Usage: report_test.py --bin-dir BUILD/bin --source-dir SRC [--shots DIR]"""
-import argparse
 import os
 import shutil
 import subprocess
@@ -13,19 +12,12 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import browser  # noqa: E402
+from browser import check  # noqa: E402
 
-
-def check(condition, message):
-    if not condition:
-        raise AssertionError(message)
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--bin-dir", required=True)
-    ap.add_argument("--source-dir", required=True)
-    ap.add_argument("--shots")
-    a = ap.parse_args()
+    a = browser.test_args(__doc__)
     isee = os.path.join(a.bin_dir, "isee")
     work = tempfile.mkdtemp(prefix="isee-browser-report-")
     try:
