@@ -7,3 +7,6 @@ set_tests_properties("rules: no file under */core/ includes ZeroMQ, protobuf, SQ
 add_test(NAME "rules: the core-include check refuses a core that includes ZeroMQ"
          COMMAND sh -c "d=$(mktemp -d) && mkdir -p $d/evosun/core $d/hinton/core $d/yars/core $d/hinton/eval $d/common && touch $d/common/episode_settings.hpp $d/common/episode_settings.cpp && printf '#include <zmq.hpp>\\n' > $d/yars/core/bad.cpp && ! ${CMAKE_SOURCE_DIR}/scripts/check-core-includes $d; r=$?; rm -rf $d; exit $r")
 set_tests_properties("rules: the core-include check refuses a core that includes ZeroMQ" PROPERTIES LABELS rules TIMEOUT 60)
+add_test(NAME "rules: every ctest entry has its own TIMEOUT"
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check-test-timeouts ${CMAKE_BINARY_DIR})
+set_tests_properties("rules: every ctest entry has its own TIMEOUT" PROPERTIES LABELS rules TIMEOUT 120)
