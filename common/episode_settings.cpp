@@ -39,6 +39,13 @@ class Checker {
 
 }  // namespace
 
+std::optional<std::string> field_newer_than(const EpisodeSettings& s, unsigned minor) {
+  // Only fields newer than this rule are listed: the fall_ fields (1.1) predate it, and 1.0 peers
+  // are not refused for them.
+  if (s.gravity_scale && minor < 2) return "gravity_scale (1.2)";
+  return std::nullopt;
+}
+
 std::vector<SettingsProblem> settings_problems(const EpisodeSettings& s) {
   namespace lim = settings_limits;
   Checker c;

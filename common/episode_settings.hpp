@@ -39,6 +39,12 @@ struct SettingsProblem {
 // Every problem of `settings`, in field order; empty if it is valid.
 std::vector<SettingsProblem> settings_problems(const EpisodeSettings& settings);
 
+// The first field `settings` sets that a peer of protocol minor version `minor` (isee.sim and
+// isee.farm 1.x: they add settings fields together) does not know and would silently ignore, e.g.
+// "gravity_scale (1.2)"; nullopt when the peer knows every field that is set. Senders refuse such
+// peers instead of running a different experiment than asked.
+std::optional<std::string> field_newer_than(const EpisodeSettings& settings, unsigned minor);
+
 // The documented ranges (also in proto/sim.proto and docs/protocols/sim.md).
 namespace settings_limits {
 inline constexpr double kMaxBarrierHeightM = 1.0, kMaxBarrierDepthM = 10.0, kMaxBarrierSpacingM = 100.0;

@@ -140,10 +140,10 @@ struct FarmEvaluator::Impl {
     if (h.worker_id().empty()) return send_error(routing, fpb::BAD_REQUEST, "hello.worker_id is empty");
     // A worker ignores fields newer than its minor version: one that would drop a setting of this
     // run's tasks must not evaluate them.
-    if (spec.sim.gravity_scale && h.minor() < 2)
+    if (const auto newer = isee::field_newer_than(spec.sim, h.minor()))
       return send_error(
           routing, fpb::VERSION_MISMATCH,
-          "this run's tasks use gravity_scale (isee.farm 1.2); the worker speaks 1." + std::to_string(h.minor()));
+          "this run's tasks use " + *newer + "; the worker speaks isee.farm 1." + std::to_string(h.minor()));
     if (h.capacity() == 0) return send_error(routing, fpb::BAD_REQUEST, "hello.capacity must be at least 1");
     if (h.robot() != options.robot)
       return send_error(routing, fpb::BAD_REQUEST,

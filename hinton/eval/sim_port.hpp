@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/episode_settings.hpp"
+#include "common/input_error.hpp"
 
 namespace hinton {
 
@@ -21,6 +22,14 @@ struct SimLayout {
   double control_period_s = 0.008;
   std::vector<std::string> sensors, motors, observables;
 };
+
+// Position of a channel in one of the layout's lists; isee::InputError naming it when the
+// simulator has none (e.g. a robot without the Aibo's legs).
+inline std::size_t observable_index(const std::vector<std::string>& names, const std::string& name) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return i;
+  throw isee::InputError("the simulator has no observable '" + name + "'");
+}
 
 enum class SimStatus : std::uint8_t { Running, StepLimit, Fell, Diverged, Error };
 

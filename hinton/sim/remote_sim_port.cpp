@@ -65,11 +65,12 @@ void RemoteSimPort::reset(std::span<const SimReset> resets, std::span<SimObserva
   const auto minor = client_.welcome().minor();
   std::vector<std::size_t> sent;
   for (std::size_t i = 0; i < resets.size(); ++i) {
-    if (minor < 2 && resets[i].settings && resets[i].settings->gravity_scale) {
+    const auto newer = resets[i].settings ? isee::field_newer_than(*resets[i].settings, minor) : std::nullopt;
+    if (newer) {
       out[i] = SimObservation{};
       out[i].done = true;
       out[i].status = SimStatus::Error;
-      out[i].error = "gravity_scale needs an isee.sim 1.2 simulator; this one speaks 1." + std::to_string(minor);
+      out[i].error = *newer + " needs a newer simulator: this one speaks isee.sim 1." + std::to_string(minor);
     } else {
       sent.push_back(i);
     }

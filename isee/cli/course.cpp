@@ -10,11 +10,6 @@
 #include "yars/load/robot_loader.hpp"
 
 namespace isee::cli {
-std::size_t observable_index(const std::vector<std::string>& names, const std::string& name) {
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return i;
-  throw InputError("the simulator has no observable '" + name + "'");
-}
 
 hinton::GaitSettings gait_settings_of(const hinton::NetSpec& net) {
   try {

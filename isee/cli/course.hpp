@@ -19,8 +19,7 @@ hinton::GaitSettings gait_settings_of(const hinton::NetSpec& net);
 // Fills what the caller left unset in `spec` from the file's settings.
 void apply_gait(const hinton::GaitSettings& gait, hinton::EvalSpec& spec);
 
-// Position of an observable in the simulator's list; InputError naming it if it has none.
-std::size_t observable_index(const std::vector<std::string>& observables, const std::string& name);
+using hinton::observable_index;  // hinton/eval/sim_port.hpp
 
 struct CourseOptions {
   std::string robot;  // empty: the network file's robot, else aibo

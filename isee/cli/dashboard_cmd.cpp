@@ -58,7 +58,7 @@ bool is_loopback(const std::string& host) { return host == "localhost" || host =
 // counts between polls.
 class LiveState {
  public:
-  LiveState(const DashboardArgs& a)
+  explicit LiveState(const DashboardArgs& a)
       : args_(a),
         client_(a.server, curve::load_client_security(a.server_key, a.curve_secret), std::chrono::milliseconds(3000)) {}
 

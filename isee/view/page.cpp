@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -94,7 +95,7 @@ std::string fill_template(std::string page, const std::map<std::string, std::str
   // searched for marks.
   static constexpr std::string_view kOpen = "<!--ISEE:", kClose = "-->";
   std::string out;
-  std::map<std::string, bool> used;
+  std::set<std::string> used;
   std::size_t from = 0;
   for (std::size_t at; (at = page.find(kOpen, from)) != std::string::npos;) {
     const auto end = page.find(kClose, at + kOpen.size());
@@ -103,7 +104,7 @@ std::string fill_template(std::string page, const std::map<std::string, std::str
     const auto part = parts.find(key);
     if (part == parts.end()) throw std::logic_error("page template mark <!--ISEE:" + key + "--> has no content");
     out.append(page, from, at - from).append(part->second);
-    used[key] = true;
+    used.insert(key);
     from = end + kClose.size();
   }
   out.append(page, from, std::string::npos);

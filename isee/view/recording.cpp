@@ -16,14 +16,10 @@ Recording record_episode(std::shared_ptr<const yars::RobotModel> model, const hi
   rec.seed = task.spec.trial_seeds[0];
   hinton::LocalSimPort port(model, 1);
   rec.layout = port.layout();
-  bool have_barriers = false;
+  rec.barriers = yars::barrier_boxes(yars::episode_spec(task.spec.sim, rec.seed, task.spec.steps).environment);
   // Poses arrive from the port after each reset/step, the trace right after from the evaluator;
   // both carry the observation's step, which indexes the tick.
   port.set_observer([&](std::uint64_t, const yars::Episode& episode) {
-    if (!have_barriers) {
-      rec.barriers = yars::barrier_boxes(episode.spec().environment);
-      have_barriers = true;
-    }
     const auto step = episode.observation().step;
     if (rec.poses.size() <= step) rec.poses.resize(step + 1);
     rec.poses[step] = episode.body_poses();

@@ -64,12 +64,6 @@ std::vector<float> column(const Recording& r, std::size_t index) {
   return out;
 }
 
-std::size_t index_of(const std::vector<std::string>& names, const std::string& name) {
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw InputError("the simulator has no observable '" + name + "'");
-  return static_cast<std::size_t>(it - names.begin());
-}
-
 json series(const std::string& name, const std::vector<float>& data) {
   return {{"name", name}, {"data", encode(data)}};
 }
@@ -78,9 +72,9 @@ json charts_json(const Recording& r, const hinton::NetSpec& net, const std::vect
   const auto& obs = r.layout.observables;
   json charts = json::array();
   json trunk = json::array();
-  for (const char* n : {"x", "y", "z"}) trunk.push_back(series(n, column(r, index_of(obs, n))));
+  for (const char* n : {"x", "y", "z"}) trunk.push_back(series(n, column(r, hinton::observable_index(obs, n))));
   {
-    const auto ivx = index_of(obs, "vx"), ivy = index_of(obs, "vy");
+    const auto ivx = hinton::observable_index(obs, "vx"), ivy = hinton::observable_index(obs, "vy");
     std::vector<float> speed;
     for (const auto& row : r.observables) speed.push_back(static_cast<float>(std::hypot(row[ivx], row[ivy])));
     trunk.push_back(series("speed", speed));
@@ -93,14 +87,15 @@ json charts_json(const Recording& r, const hinton::NetSpec& net, const std::vect
     for (const auto& row : r.motors) cmd.push_back(static_cast<float>(row.at(m)));
     motors.push_back(series(r.layout.motors[m], cmd));
   }
-  for (const auto& dof : r.model->dofs) angles.push_back(series(dof.name, column(r, index_of(obs, dof.name + ".q"))));
+  for (const auto& dof : r.model->dofs)
+    angles.push_back(series(dof.name, column(r, hinton::observable_index(obs, dof.name + ".q"))));
   charts.push_back({{"title", "Motor commands"}, {"unit", "normalised"}, {"series", motors}});
   charts.push_back({{"title", "Joint angles"}, {"unit", "rad"}, {"series", angles}});
 
   if (!r.model->contact_sensors.empty()) {
     json forces = json::array();
     for (const auto& c : r.model->contact_sensors)
-      forces.push_back(series(c.name, column(r, index_of(obs, c.name + ".paw_force"))));
+      forces.push_back(series(c.name, column(r, hinton::observable_index(obs, c.name + ".paw_force"))));
     charts.push_back({{"title", "Paw forces"}, {"unit", "N"}, {"series", forces}});
   }
 
@@ -174,7 +169,7 @@ nlohmann::json replay_data(const Recording& r, const hinton::NetSpec& net, const
   json contacts = json::array();
   const auto& obs = r.layout.observables;
   for (const auto& c : m.contact_sensors) {
-    const auto k = index_of(obs, c.name + ".paw_force");
+    const auto k = hinton::observable_index(obs, c.name + ".paw_force");
     std::vector<std::uint8_t> on;
     for (const auto& row : r.observables) on.push_back(row.at(k) > m.contact.threshold_n ? 1 : 0);
     contacts.push_back({{"paw", c.name}, {"on", encode(on)}});

@@ -68,3 +68,12 @@ TEST_CASE("isee report of a directory without a run says so", "[cli][view]") {
   CHECK(o.code == 1);
   CHECK_THAT(o.err, Catch::Contains("holds no run"));
 }
+
+TEST_CASE("isee dashboard refuses an --http that is not HOST:PORT, naming it", "[cli][view]") {
+  for (const char* bad : {"nonsense", "127.0.0.1:99999", ":8080", "127.0.0.1:port"}) {
+    INFO(bad);
+    const auto o = run("isee", std::string("dashboard --server ipc:///tmp/isee-no-such-control --http ") + bad);
+    CHECK(o.code == 1);
+    CHECK_THAT(o.err, Catch::Contains(std::string("--http '") + bad + "' is not HOST:PORT"));
+  }
+}

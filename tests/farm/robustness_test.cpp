@@ -269,7 +269,7 @@ TEST_CASE("a run whose tasks use an isee.farm 1.2 field refuses a 1.1 worker, wh
   const auto m = parse(replies[0].second);
   REQUIRE(m.has_error());
   CHECK(m.error().code() == fpb::VERSION_MISMATCH);
-  CHECK_THAT(m.error().text(), Catch::Contains("gravity_scale") && Catch::Contains("1.1"));
+  CHECK_THAT(m.error().text(), Catch::Contains("gravity_scale (1.2)") && Catch::Contains("isee.farm 1.1"));
   // The same worker at 1.2 is welcome.
   const auto ok = farm.handle_offline("r", {hello("w").SerializeAsString()});
   REQUIRE_FALSE(ok.empty());

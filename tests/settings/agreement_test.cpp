@@ -248,3 +248,14 @@ TEST_CASE("episode settings: the sim codec round-trips every field", "[settings]
   CHECK(back == s);
   CHECK(yars::settings_of(yars::episode_spec(s, 1, 2)) == s);
 }
+
+TEST_CASE("episode settings: a peer too old for a field that is set is named, one that knows them all is not",
+          "[settings]") {
+  EpisodeSettings s;
+  s.fall_max_tilt_rad = 1.0;  // 1.1, before the rule
+  CHECK_FALSE(isee::field_newer_than(s, 0));
+  s.gravity_scale = 1.0;  // set, even to its default: the sender asked for it
+  CHECK(isee::field_newer_than(s, 1) == std::optional<std::string>("gravity_scale (1.2)"));
+  CHECK_FALSE(isee::field_newer_than(s, 2));
+  CHECK_FALSE(isee::field_newer_than(s, 7));
+}
