@@ -14,6 +14,11 @@ add_library(isee_security STATIC curve_keys.cpp curve_guard.cpp)
 target_include_directories(isee_security PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(isee_security PUBLIC isee_common cppzmq PkgConfig::ZMQ spdlog::spdlog Threads::Threads)
 
+# isee_transport: the ZeroMQ poll and the server and client socket builders every daemon shares.
+add_library(isee_transport STATIC transport.cpp)
+target_include_directories(isee_transport PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(isee_transport PUBLIC isee_security)
+
 # isee_episode: the settings of a simulated episode and their one validation (no I/O; used by
 # hinton, yars and evosun alike).
 add_library(isee_episode STATIC episode_settings.cpp)

@@ -24,6 +24,7 @@ COPY examples /src/examples
 COPY tests /src/tests
 COPY bench /src/bench
 COPY fuzz /src/fuzz
+COPY conformance /src/conformance
 RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release -DISEE_DATA_DIR=/usr/share/isee \
  && cmake --build /build -j"$(nproc)" --target evosun hinton yars isee
 COPY deploy/runtime-packages /src/deploy/runtime-packages

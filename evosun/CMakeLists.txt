@@ -14,10 +14,15 @@ add_library(evosun_core STATIC
   core/structure_mutation.cpp
   core/variation.cpp)
 target_include_directories(evosun_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(evosun_core PUBLIC isee_rng)
-# Only hinton/core/net_spec.hpp (a plain struct header) is used; link hinton_core when it exists
-# so consumers of evosun_core get one consistent hinton.
-if(TARGET hinton_core)
-  target_link_libraries(evosun_core PUBLIC hinton_core)
-endif()
+# The genome is hinton's NetSpec (hinton/core/net_spec.hpp, a plain struct).
+target_link_libraries(evosun_core PUBLIC isee_rng hinton_core)
 
+# Adapters around the core: experiment files, the run database, in-process runs, the farm server.
+add_subdirectory(config)
+add_subdirectory(store)
+add_subdirectory(run)
+add_subdirectory(wire)
+
+# The evosun executable (the server daemon).
+add_executable(evosun main.cpp)
+target_link_libraries(evosun PRIVATE evosun_wire evosun_run isee_common)

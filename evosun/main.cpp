@@ -78,8 +78,7 @@ int main(int argc, char** argv) {
     farm.lease = std::chrono::milliseconds(static_cast<long long>(lease_s * 1000));
     farm.run_id = session.store.record().run_id;
     farm.robot = session.experiment.robot;
-    evosun::FarmEvaluator evaluator(farm, session.experiment.evaluation, session.experiment.sum_trials,
-                                    session.experiment.evolution.trials);
+    evosun::FarmEvaluator evaluator(farm, session.experiment.evaluation);
     evosun::RunControl ctl(control, session, evaluator, g_interrupts, control_security);
     if (farm.security.enabled())
       spdlog::info("CURVE on {}: {} worker key(s) admitted; control endpoint {}", evaluator.endpoint(),

@@ -23,7 +23,7 @@ evaluation:
 populations:
   - name: fore_leg
     start: networks/leg-empty-ports.json
-    params: &leg {target_size: 20, min_size: 6, max_size: 60, keep_best: 1, cost_neuron: 0, cost_synapse: 0,
+    params: &leg {port_wiring: interneuron, target_size: 20, min_size: 6, max_size: 60, keep_best: 1, cost_neuron: 0, cost_synapse: 0,
                   p_insert_neuron: 0.05, connectivity: 0.5, p_insert_synapse: 0.05, p_delete_neuron: 0.05,
                   p_delete_synapse: 0.05, max_hidden: 8, p_bias: 0.3, sigma_bias: 0.2, p_weight: 0.5,
                   sigma_weight: 0.5}

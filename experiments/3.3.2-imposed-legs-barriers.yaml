@@ -24,7 +24,7 @@ evaluation:
 populations:
   - name: fore_leg
     start: networks/leg-fig3.6-fore.json
-    params: &leg {target_size: 20, min_size: 6, max_size: 60, keep_best: 1, cost_neuron: 0, cost_synapse: 0,
+    params: &leg {port_wiring: interneuron, target_size: 20, min_size: 6, max_size: 60, keep_best: 1, cost_neuron: 0, cost_synapse: 0,
                   p_insert_neuron: 0.01, connectivity: 0.3, p_insert_synapse: 0.005, p_delete_neuron: 0.02,
                   p_delete_synapse: 0.01, max_hidden: 8, p_bias: 0.3, sigma_bias: 0.05, p_weight: 0.3,
                   sigma_weight: 0.1}

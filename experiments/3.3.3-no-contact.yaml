@@ -1,9 +1,14 @@
-# Thesis 3.3.3: imposed leg networks without contact sensors (Fig. 3.9) on a frozen CPG (the
-# thesis's initial weights, 2.55 Hz): the experiment that produced the thesis's walking gait.
+# Thesis 3.3.3: imposed leg networks without contact sensors (Fig. 3.9) on the CPG with the
+# thesis's initial weights (2.55 Hz): the experiment that produced the thesis's walking gait. As in
+# the thesis, the CPG's own weights stay while its biases and the synapses from the legs'
+# interneurons adapt (freeze: ports; thesis 4.2.3, Fig. 4.5).
 # Three populations co-evolve (fore leg, hind leg, coordination module; the contralateral legs
-# share one network, thesis 3.2); the CPG module is fully frozen, and only one leg population
-# changes partner per generation (pairing: alternating), and parents are ranked by the running
-# mix of their measurements (fitness_memory: 0.8), so one hard draw does not erase a good gait.
+# share one network, thesis 3.2); each leg module hears the CPG only through its interneuron
+# @leg_<leg> (port_wiring: interneuron, thesis 3.2 and Fig. 3.3; 3.3.3-no-contact-open.yaml is the
+# variant without that rule and with a fully frozen CPG, which produced
+# examples/gaits/evolved.json); only one population changes partner per generation (pairing:
+# alternating), and parents are ranked by the running mix of their measurements
+# (fitness_memory: 0.8), so one hard draw does not erase a good gait.
 # Bred for the real world: 1% sensor noise, body masses +-10% and motor strength +-20% drawn per
 # episode, two trials per generation.
 # Fitness: eq. 3.1 (signed) with eq. 3.2's penalty on direction changes of the motor commands
@@ -36,7 +41,7 @@ evaluation:
 populations:
   - name: fore_leg
     start: networks/leg-fig3.9-fore.json
-    params: &leg {target_size: 20, min_size: 6, max_size: 60, keep_best: 1, cost_neuron: 0, cost_synapse: 0,
+    params: &leg {port_wiring: interneuron, target_size: 20, min_size: 6, max_size: 60, keep_best: 1, cost_neuron: 0, cost_synapse: 0,
                   p_insert_neuron: 0.02, connectivity: 0.3, p_insert_synapse: 0.01, p_delete_neuron: 0.02,
                   p_delete_synapse: 0.01, max_hidden: 8, fitness_memory: 0.8, p_bias: 0.4, sigma_bias: 0.1, p_weight: 0.5,
                   sigma_weight: 0.2}
@@ -44,8 +49,11 @@ populations:
     start: networks/leg-fig3.9-hind.json
     params: *leg
   - name: cpg
-    start: networks/cpg-so2-ports.json
-    params: {freeze: full, target_size: 1, min_size: 1, max_size: 2, keep_best: 1}
+    start: networks/cpg-so2-ports-adapting.json
+    # The CPG adapts (thesis 4.2.3): its oscillator weights stay, its biases and the return
+    # synapses from the legs' interneurons evolve, in small steps.
+    params: {freeze: ports, target_size: 4, min_size: 2, max_size: 8, keep_best: 1, fitness_memory: 0.8,
+             cost_neuron: 0, cost_synapse: 0, p_bias: 0.3, sigma_bias: 0.01, p_weight: 0.5, sigma_weight: 0.05}
 blueprint:
   - {population: fore_leg, instance: rf, substitutions: {leg: rf}}
   - {population: fore_leg, instance: lf, substitutions: {leg: lf}}

@@ -5,10 +5,6 @@
 # with AddressSanitizer and UndefinedBehaviorSanitizer (`cmake --build B --target fuzzers`).
 option(ISEE_FUZZ "Build libFuzzer targets (needs clang: CC=clang CXX=clang++)" OFF)
 
-if(NOT (TARGET evosun_wire AND TARGET yars_wire AND TARGET evosun_config))
-  return()
-endif()
-
 set(isee_fuzz_targets sim_service farm_server worker_frame control net_json experiment)
 set(isee_fuzz_libs_sim_service yars_wire)
 set(isee_fuzz_libs_farm_server evosun_wire hinton_wire)

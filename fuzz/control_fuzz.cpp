@@ -44,7 +44,7 @@ struct Daemon {
 
   Daemon()
       : session(start(dir)),
-        farm(farm_options(), farmtest::point_spec(), false, 1),
+        farm(farm_options(), farmtest::point_spec()),
         control("inproc://fuzz-control", session, farm, interrupts) {}
   ~Daemon() { fs::remove_all(dir); }
 };

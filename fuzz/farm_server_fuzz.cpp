@@ -47,7 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (frames.size() > 256) return 0;
   auto options = farmtest::fast_options();
   options.bind = "inproc://fuzz-farm";  // its own context: nothing leaves the process
-  evosun::FarmEvaluator farm(options, farmtest::point_spec(), false, 2);
+  evosun::FarmEvaluator farm(options, farmtest::point_spec());
   const auto& tasks = generation();
   farm.load_offline(tasks);
   std::set<std::uint64_t> ids;

@@ -1,10 +1,12 @@
 #pragma once
-// isee::EpisodeSettings <-> the isee.sim fields of a message that carries them: isee.sim.v1.Reset
-// (a controller resetting an episode) and isee.farm.v1.EvalSpec (a server sending a task). Both
-// messages hold the same fields under the same names (environment, randomization, sensor_noise,
-// contact_sensors, substeps, fall_min_height_m, fall_max_tilt_rad, gravity_scale), so one template is the one codec
-// of the settings for every peer. Decoding judges the values with isee::settings_problems(), the
-// one validation every reader of settings shares.
+// isee::EpisodeSettings <-> isee.sim.v1.EpisodeSettings, the one message of the settings, as the
+// two messages that carry it hold it: isee.sim.v1.Reset (a controller resetting an episode) and
+// isee.farm.v1.EvalSpec (a server sending a task). Since 1.3 both carry the message (`settings`);
+// up to 1.2 they held its fields flat, under the same names, and a 1.3 writer still writes those
+// too so that older readers understand it. The flat form is frozen at 1.2: a new setting goes
+// into the message, the struct, its validation and this file's encode/decode, nowhere else.
+// Decoding judges the values with isee::settings_problems(), the one validation every reader of
+// settings shares.
 #include <vector>
 
 #include "common/episode_settings.hpp"
@@ -12,8 +14,12 @@
 
 namespace isee {
 
+namespace detail {
+
+// The settings of isee.sim 1.2, in a message holding them under their names: EpisodeSettings, or
+// Reset and EvalSpec (flat, for readers of 1.0-1.2).
 template <class Message>
-void encode_settings(const EpisodeSettings& s, Message& out) {
+void encode_v12_fields(const EpisodeSettings& s, Message& out) {
   namespace spb = isee::sim::v1;
   auto& env = *out.mutable_environment();
   env.set_terrain(s.terrain == EpisodeSettings::Terrain::Barriers ? spb::Environment::BARRIERS
@@ -38,13 +44,9 @@ void encode_settings(const EpisodeSettings& s, Message& out) {
   if (s.gravity_scale) out.set_gravity_scale(*s.gravity_scale);
 }
 
-// Fills `s` and returns every problem (an unknown terrain, then settings_problems()); `s` is
-// meaningful only when none.
 template <class Message>
-std::vector<SettingsProblem> decode_settings(const Message& in, EpisodeSettings& s) {
+void decode_v12_fields(const Message& in, EpisodeSettings& s, std::vector<SettingsProblem>& problems) {
   namespace spb = isee::sim::v1;
-  s = EpisodeSettings{};
-  std::vector<SettingsProblem> problems;
   const auto& env = in.environment();
   if (env.terrain() == spb::Environment::BARRIERS)
     s.terrain = EpisodeSettings::Terrain::Barriers;
@@ -70,6 +72,40 @@ std::vector<SettingsProblem> decode_settings(const Message& in, EpisodeSettings&
   if (in.has_fall_min_height_m()) s.fall_min_height_m = in.fall_min_height_m();
   if (in.has_fall_max_tilt_rad()) s.fall_max_tilt_rad = in.fall_max_tilt_rad();
   if (in.has_gravity_scale()) s.gravity_scale = in.gravity_scale();
+}
+
+}  // namespace detail
+
+// The message itself.
+inline void encode_settings_message(const EpisodeSettings& s, isee::sim::v1::EpisodeSettings& out) {
+  detail::encode_v12_fields(s, out);
+  // Settings newer than 1.2 are written here (and only here).
+}
+
+inline void decode_settings_message(const isee::sim::v1::EpisodeSettings& in, EpisodeSettings& s,
+                                    std::vector<SettingsProblem>& problems) {
+  detail::decode_v12_fields(in, s, problems);
+  // Settings newer than 1.2 are read here (and only here).
+}
+
+// Into a Reset or an EvalSpec: the message, and the 1.2 fields flat for older readers.
+template <class Carrier>
+void encode_settings(const EpisodeSettings& s, Carrier& out) {
+  encode_settings_message(s, *out.mutable_settings());
+  detail::encode_v12_fields(s, out);
+}
+
+// From a Reset or an EvalSpec: its `settings`, or (a writer of 1.0-1.2) its flat fields. Fills
+// `s` and returns every problem (an unknown terrain, then settings_problems()); `s` is
+// meaningful only when none.
+template <class Carrier>
+std::vector<SettingsProblem> decode_settings(const Carrier& in, EpisodeSettings& s) {
+  s = EpisodeSettings{};
+  std::vector<SettingsProblem> problems;
+  if (in.has_settings())
+    decode_settings_message(in.settings(), s, problems);
+  else
+    detail::decode_v12_fields(in, s, problems);
   for (auto& p : settings_problems(s)) problems.push_back(std::move(p));
   return problems;
 }

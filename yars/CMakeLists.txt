@@ -6,9 +6,9 @@
 add_library(yars_core STATIC
   core/robot_model.cpp core/robot_description.cpp core/ode_thread.cpp core/ode_world.cpp
   core/build_world.cpp core/actuate.cpp core/collide.cpp core/sense.cpp core/episode.cpp
-  core/sine_gait.cpp core/episode_settings.cpp)
+  core/sine_gait.cpp core/episode_settings.cpp core/thread_pool.cpp)
 target_include_directories(yars_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(yars_core PUBLIC PkgConfig::ODE Eigen3::Eigen isee_rng isee_episode)
+target_link_libraries(yars_core PUBLIC PkgConfig::ODE Eigen3::Eigen isee_rng isee_episode Threads::Threads)
 
 add_library(yars_load STATIC load/side_file.cpp load/urdf_model.cpp load/robot_loader.cpp)
 target_include_directories(yars_load PUBLIC ${CMAKE_SOURCE_DIR})

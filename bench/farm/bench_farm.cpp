@@ -16,6 +16,7 @@
 #include "common/paths.hpp"
 #include "evosun/config/experiment.hpp"
 #include "evosun/core/evolution.hpp"
+#include "evosun/run/inline_evaluator.hpp"
 #include "evosun/wire/farm_evaluator.hpp"
 #include "hinton/sim/local_sim_port.hpp"
 #include "hinton/sim/remote_sim_port.hpp"
@@ -77,7 +78,7 @@ int main(int argc, char** argv) {
   // 1. Dispatch rate.
   {
     evosun::FarmOptions o;
-    evosun::FarmEvaluator farm(o, experiment.evaluation, false, 1);
+    evosun::FarmEvaluator farm(o, experiment.evaluation);
     std::atomic<bool> stop{false};
     std::thread w1(trivial_worker, farm.endpoint(), "t1", std::ref(stop));
     std::thread w2(trivial_worker, farm.endpoint(), "t2", std::ref(stop));
@@ -100,7 +101,7 @@ int main(int argc, char** argv) {
   double inline_rate = 0;
   {
     hinton::LocalSimPort port(model, threads);
-    evosun::InlineEvaluator inline_eval(port, experiment.evaluation, false, 1);
+    evosun::InlineEvaluator inline_eval(port, experiment.evaluation);
     const auto t0 = Clock::now();
     inline_eval.evaluate(tasks);
     inline_rate = static_cast<double>(tasks.size()) / seconds_since(t0);
@@ -111,7 +112,7 @@ int main(int argc, char** argv) {
     std::vector<std::thread> sim_threads, worker_threads;
     std::atomic<bool> stop{false};
     evosun::FarmOptions o;
-    evosun::FarmEvaluator farm(o, experiment.evaluation, false, 1);
+    evosun::FarmEvaluator farm(o, experiment.evaluation);
     for (unsigned i = 0; i < threads; ++i) {
       yars::wire::ServerOptions so;
       so.bind = "tcp://127.0.0.1:*";

@@ -95,7 +95,7 @@ evosun::EvolutionConfig load_config(std::size_t population) {
     o.run_id = "farm-load";
     hinton::EvalSpec spec;
     spec.steps = 10;
-    evosun::FarmEvaluator farm(o, spec, false, 1);
+    evosun::FarmEvaluator farm(o, spec);
     const std::string ep = farm.endpoint() + "\n";
     (void)!::write(endpoint_fd, ep.data(), ep.size());
     ::close(endpoint_fd);
@@ -104,7 +104,7 @@ evosun::EvolutionConfig load_config(std::size_t population) {
     const auto t0 = Clock::now();
     while (std::chrono::duration<double>(Clock::now() - t0).count() < a.seconds) {
       const auto tasks = evo.tasks();
-      const auto results = farm.evaluate(tasks);
+      const auto results = evosun::credited_results(tasks, farm.evaluate(tasks), {});
       rep.tasks += tasks.size();
       for (std::size_t i = 0; i < results.size(); ++i) {
         if (results[i].task != tasks[i].id || results[i].fitness != fitness_of(tasks[i].id)) ++rep.wrong_fitness;

@@ -1,5 +1,3 @@
-if(TARGET yars_wire)
-  add_executable(bench_sim_transport bench_sim_transport.cpp)
-  target_link_libraries(bench_sim_transport PRIVATE yars_wire)
-  add_dependencies(bench bench_sim_transport)
-endif()
+add_executable(bench_sim_transport bench_sim_transport.cpp)
+target_link_libraries(bench_sim_transport PRIVATE yars_wire)
+add_dependencies(bench bench_sim_transport)

@@ -25,8 +25,7 @@ struct Experiment {
   std::uint64_t seed = 1;
   Budget budget;
   EvolutionConfig evolution;
-  hinton::EvalSpec evaluation;  // trial_seeds come from each task
-  bool sum_trials = false;      // combine trials by sum instead of mean
+  hinton::EvalSpec evaluation;  // trial_seeds come from each task; combine = how trials make a fitness
   unsigned workers = 2;         // default worker count of `isee run`
 };
 

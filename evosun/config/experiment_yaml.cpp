@@ -116,7 +116,7 @@ void read_evaluation(const Reader& r, const YAML::Node& n, Experiment& e) {
   }
   if (auto v = r.optional<std::string>(n, p, "combine")) {
     if (*v != "mean" && *v != "sum") r.fail(n["combine"], p + ".combine", "'" + *v + "' is not mean or sum");
-    e.sum_trials = *v == "sum";
+    s.combine = *v == "sum" ? hinton::Combine::Sum : hinton::Combine::Mean;
   }
   r.read(n, p, "net_updates_per_tick", s.net_updates_per_tick, 1u, 100u);
   if (n["fitness"]) read_fitness(r, n["fitness"], p + ".fitness", s.terms);
@@ -194,8 +194,14 @@ void read_population(const Reader& r, const YAML::Node& n, const std::string& p,
       if constexpr (std::is_same_v<T, Freeze>) {
         if (auto v = r.optional<std::string>(params, pp, key)) {
           const auto f = parse_freeze(*v);
-          if (!f) r.fail(params[key], pp + "." + key, "'" + *v + "' is not none, structure or full");
+          if (!f) r.fail(params[key], pp + "." + key, "'" + *v + "' is not none, structure, full or ports");
           field = *f;
+        }
+      } else if constexpr (std::is_same_v<T, PortWiring>) {
+        if (auto v = r.optional<std::string>(params, pp, key)) {
+          const auto w = parse_port_wiring(*v);
+          if (!w) r.fail(params[key], pp + "." + key, "'" + *v + "' is not open or interneuron");
+          field = *w;
         }
       } else {
         r.read(params, pp, key, field);

@@ -10,13 +10,28 @@ std::string_view freeze_name(Freeze freeze) {
     case Freeze::None: return "none";
     case Freeze::Structure: return "structure";
     case Freeze::Full: return "full";
+    case Freeze::Ports: return "ports";
   }
   return "?";
 }
 
 std::optional<Freeze> parse_freeze(std::string_view name) {
-  for (Freeze f : {Freeze::None, Freeze::Structure, Freeze::Full})
+  for (Freeze f : {Freeze::None, Freeze::Structure, Freeze::Full, Freeze::Ports})
     if (freeze_name(f) == name) return f;
+  return std::nullopt;
+}
+
+std::string_view port_wiring_name(PortWiring wiring) {
+  switch (wiring) {
+    case PortWiring::Open: return "open";
+    case PortWiring::Interneuron: return "interneuron";
+  }
+  return "?";
+}
+
+std::optional<PortWiring> parse_port_wiring(std::string_view name) {
+  for (PortWiring w : {PortWiring::Open, PortWiring::Interneuron})
+    if (port_wiring_name(w) == name) return w;
   return std::nullopt;
 }
 
@@ -83,7 +98,11 @@ std::vector<std::string> validation_errors(const Ens3Params& p) {
   check_non_negative(errors, "cost_neuron", p.cost_neuron);
   check_non_negative(errors, "cost_synapse", p.cost_synapse);
   if (freeze_name(p.freeze) == "?")
-    errors.push_back("freeze = " + std::to_string(static_cast<int>(p.freeze)) + ": must be none, structure or full");
+    errors.push_back("freeze = " + std::to_string(static_cast<int>(p.freeze)) +
+                     ": must be none, structure, full or ports");
+  if (port_wiring_name(p.port_wiring) == "?")
+    errors.push_back("port_wiring = " + std::to_string(static_cast<int>(p.port_wiring)) +
+                     ": must be open or interneuron");
   return errors;
 }
 

@@ -15,10 +15,25 @@ namespace evosun {
 //   Structure: weights and biases change, neurons and synapses are never inserted or deleted.
 //   Full:      no variation and no selection: the members stay as they are (age + 1) and only
 //              serve as partners of the other populations (e.g. a hand-designed CPG module).
-enum class Freeze : std::uint8_t { None, Structure, Full };
+//   Ports:     as Structure, but of the weights only those from the module's input ports change:
+//              a module whose own wiring is fixed adapts its biases and what it hears from the
+//              other modules (thesis 4.2.3: the CPG's weights stayed, its biases and the synapses
+//              from the interneurons changed).
+enum class Freeze : std::uint8_t { None, Structure, Full, Ports };
 
-std::string_view freeze_name(Freeze freeze);                // "none", "structure", "full"
+std::string_view freeze_name(Freeze freeze);                // "none", "structure", "full", "ports"
 std::optional<Freeze> parse_freeze(std::string_view name);  // inverse of freeze_name
+
+// What an INPUT port (a neuron named '@...' that stands for another module's neuron, see
+// blueprint.hpp) may feed when variation adds synapses.
+//   Open:        any neuron of the module (the CPG may drive a motor directly).
+//   Interneuron: only the module's own HIDDEN ports, its interneuron (thesis 3.2, Fig. 3.3: each
+//                leg module talks to the CPG through its one interneuron), so every synapse
+//                between two modules of the assembled controller has an interneuron at one end.
+enum class PortWiring : std::uint8_t { Open, Interneuron };
+
+std::string_view port_wiring_name(PortWiring wiring);                // "open", "interneuron"
+std::optional<PortWiring> parse_port_wiring(std::string_view name);  // inverse of port_wiring_name
 
 struct Ens3Params {
   // Selection (eq. for b_i in docs/ens3.md).
@@ -50,6 +65,7 @@ struct Ens3Params {
   double cost_neuron = 2.5;
   double cost_synapse = 4.5;
   Freeze freeze = Freeze::None;
+  PortWiring port_wiring = PortWiring::Open;
 
   bool operator==(const Ens3Params&) const = default;
 };
@@ -62,7 +78,7 @@ std::vector<std::string> validation_errors(const Ens3Params& params);
 
 // Visits every field as f(name, field&) in declaration order, so adapters (YAML, docs test) can
 // address fields by name without a second list that could drift. Field types: std::size_t,
-// double, Freeze.
+// double, Freeze, PortWiring.
 template <class P, class F>
 void for_each_param(P& params, F&& f) {
   f("target_size", params.target_size);
@@ -87,6 +103,7 @@ void for_each_param(P& params, F&& f) {
   f("cost_neuron", params.cost_neuron);
   f("cost_synapse", params.cost_synapse);
   f("freeze", params.freeze);
+  f("port_wiring", params.port_wiring);
 }
 
 }  // namespace evosun

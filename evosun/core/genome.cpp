@@ -70,6 +70,11 @@ std::vector<std::string> genome_errors(const Genome& genome) {
   return errors;
 }
 
+bool may_connect(const hinton::Neuron& source, const hinton::Neuron& target, PortWiring wiring) {
+  if (wiring == PortWiring::Open || source.role != hinton::Role::Input || !is_port(source)) return true;
+  return target.role == hinton::Role::Hidden && is_port(target);
+}
+
 std::vector<std::string> start_genome_errors(const Genome& genome, const Ens3Params& params) {
   auto errors = genome_errors(genome);
   const std::size_t hidden = count_hidden(genome);
@@ -87,6 +92,20 @@ std::vector<std::string> start_genome_errors(const Genome& genome, const Ens3Par
     if (std::abs(s.weight) > params.limit_weight)
       errors.push_back("synapse " + std::to_string(s.source) + " -> " + std::to_string(s.target) +
                        ": |weight| exceeds limit_weight = " + std::to_string(params.limit_weight));
+  // The rule holds from the start, so every descendant keeps it (variation only adds what it allows).
+  if (params.port_wiring != PortWiring::Open) {
+    std::unordered_map<std::uint32_t, const hinton::Neuron*> by_id;
+    for (const auto& n : genome.neurons) by_id.emplace(n.id, &n);
+    for (const auto& s : genome.synapses) {
+      const auto source = by_id.find(s.source), target = by_id.find(s.target);
+      if (source == by_id.end() || target == by_id.end()) continue;  // genome_errors names it
+      if (!may_connect(*source->second, *target->second, params.port_wiring))
+        errors.push_back("synapse " + std::to_string(s.source) + " (" + source->second->name + ") -> " +
+                         std::to_string(s.target) +
+                         ": port_wiring = " + std::string(port_wiring_name(params.port_wiring)) +
+                         " lets an input port feed only the module's interneuron (a HIDDEN neuron named '@...')");
+    }
+  }
   return errors;
 }
 

@@ -19,6 +19,9 @@ std::size_t count_hidden(const Genome& genome);
 // HIDDEN port neuron: the assembly of the controller depends on it.
 bool is_port(const hinton::Neuron& neuron);
 
+// Whether `wiring` lets variation add a synapse source -> target (PortWiring in ens3_params.hpp).
+bool may_connect(const hinton::Neuron& source, const hinton::Neuron& target, PortWiring wiring);
+
 // Id for a new neuron: max id + 1 (0 for an empty genome), hence unique within the genome.
 std::uint32_t next_neuron_id(const Genome& genome);
 

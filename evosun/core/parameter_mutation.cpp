@@ -1,6 +1,7 @@
 // Variation operators 1-2: Gaussian changes of weights and biases (ISEE EvoObject).
 #include <algorithm>
 #include <cmath>
+#include <unordered_set>
 
 #include "evosun/core/variation.hpp"
 
@@ -16,7 +17,12 @@ double reflect_toward_zero(double value, double delta, double limit) {
 }
 
 void mutate_weights(Genome& genome, const Ens3Params& params, isee::Rng& rng) {
+  std::unordered_set<std::uint32_t> input_ports;  // Freeze::Ports: only their synapses change
+  if (params.freeze == Freeze::Ports)
+    for (const auto& n : genome.neurons)
+      if (n.role == hinton::Role::Input && is_port(n)) input_ports.insert(n.id);
   for (auto& s : genome.synapses) {
+    if (params.freeze == Freeze::Ports && !input_ports.contains(s.source)) continue;
     if (!rng.chance(params.p_weight)) continue;
     s.weight = reflect_toward_zero(s.weight, rng.normal(0.0, params.sigma_weight), params.limit_weight);
   }

@@ -31,6 +31,7 @@ void insert_synapses(Genome& genome, const Ens3Params& params, isee::Rng& rng) {
     for (std::size_t target = 0; target < n; ++target) {
       if (genome.synapses.size() >= params.max_synapses) return;
       if (genome.neurons[target].role == Role::Input || present[source * n + target]) continue;
+      if (!may_connect(genome.neurons[source], genome.neurons[target], params.port_wiring)) continue;
       if (!rng.chance(params.p_insert_synapse)) continue;
       genome.synapses.push_back({genome.neurons[source].id, genome.neurons[target].id, new_weight(params, rng)});
     }
@@ -48,6 +49,8 @@ bool add_connected_neuron(Genome& genome, const Ens3Params& params, isee::Rng& r
   bool has_input = false;
   bool has_output = false;
   for (std::size_t i = 0; i < n_before && room(); ++i) {
+    // The new neuron is no port, so a port may not feed it under PortWiring::Interneuron.
+    if (!may_connect(genome.neurons[i], genome.neurons[n_before], params.port_wiring)) continue;
     if (!rng.chance(params.connectivity)) continue;
     genome.synapses.push_back({genome.neurons[i].id, id, new_weight(params, rng)});
     has_input = true;

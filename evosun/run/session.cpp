@@ -106,10 +106,6 @@ int drive_session(Session& s, RunEvaluator& evaluator, const std::atomic<int>& i
     return 0;
   }
   const auto& rec = s.store.record();
-  evaluator.set_cancel([&] {
-    if (extra.poll) extra.poll();
-    return interrupts.load() > 0;
-  });
   spdlog::info("run {}: robot {}, {} population(s), {}, generation {}{}", rec.run_id, s.experiment.robot,
                s.evolution->state().populations.size(), who, s.evolution->generation(),
                rec.generations ? ", until generation " + std::to_string(*rec.generations) : ", until stopped");
@@ -120,12 +116,17 @@ int drive_session(Session& s, RunEvaluator& evaluator, const std::atomic<int>& i
     if (extra.at_boundary && interrupts.load() == 0) extra.at_boundary();
     return interrupts.load() > 0;
   };
+  hooks.stop_evaluation = [&] {
+    if (extra.poll) extra.poll();
+    return interrupts.load() > 0;
+  };
   hooks.on_generation = [&](const RunProgress& p) {
     const auto note = evaluator.progress_note();
     spdlog::info("{}{}", progress_line(p), note.empty() ? "" : " | " + note);
     if (extra.on_generation) extra.on_generation(p);
   };
-  const auto end = run_generations(*s.evolution, evaluator, s.store, budget_of(rec), hooks);
+  const auto end =
+      run_generations(*s.evolution, evaluator, trial_combining(s.experiment), s.store, budget_of(rec), hooks);
   s.store.add_event(s.evolution->generation(), end == RunEnd::Budget ? "budget_reached" : "stopped", "");
   if (end == RunEnd::Stopped)
     spdlog::info("stopped at generation {}; continue with: isee resume {}", s.evolution->generation(), s.dir);

@@ -73,6 +73,8 @@ std::string encode_checkpoint(const EvolutionState& s) {
       using T = std::decay_t<decltype(field)>;
       if constexpr (std::is_same_v<T, Freeze>)
         p->set_freeze(std::string(freeze_name(field)));
+      else if constexpr (std::is_same_v<T, PortWiring>)
+        (*p->mutable_params())[key] = static_cast<double>(static_cast<int>(field));
       else
         (*p->mutable_params())[key] = static_cast<double>(field);
     });
@@ -115,6 +117,13 @@ EvolutionState decode_checkpoint(const std::string& bytes) {
         const auto f = parse_freeze(p.freeze());
         if (!f) throw isee::InputError("checkpoint population '" + p.name() + "': unknown freeze '" + p.freeze() + "'");
         field = *f;
+      } else if constexpr (std::is_same_v<T, PortWiring>) {
+        const auto it = p.params().find(key);
+        if (it == p.params().end()) return;  // a checkpoint from before the rule: open wiring
+        if (it->second != 0.0 && it->second != 1.0)
+          throw isee::InputError("checkpoint population '" + p.name() + "': unknown port_wiring " +
+                                 std::to_string(it->second));
+        field = it->second == 0.0 ? PortWiring::Open : PortWiring::Interneuron;
       } else {
         const auto it = p.params().find(key);
         if (it == p.params().end() && added_later(key)) return;  // keeps its default

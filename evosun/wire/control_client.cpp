@@ -2,8 +2,8 @@
 
 #include <zmq.hpp>
 
-#include "common/curve_guard.hpp"
 #include "common/input_error.hpp"
+#include "common/transport.hpp"
 #include "evosun/wire/run_control.hpp"
 
 namespace evosun {
@@ -24,31 +24,24 @@ ControlClient::ControlClient(std::string endpoint, isee::curve::ClientSecurity s
 ControlClient::~ControlClient() = default;
 
 fpb::ControlReply ControlClient::ask(fpb::ControlRequest::Command command) {
-  zmq::socket_t req(impl_->context, zmq::socket_type::req);
-  req.set(zmq::sockopt::linger, 0);
-  req.set(zmq::sockopt::maxmsgsize, std::int64_t{64} << 20);  // a status of many workers fits easily
-  isee::curve::make_curve_client(req, security_);
-  req.connect(endpoint_);
+  // A status of many workers fits easily in 64 MiB.
+  zmq::socket_t req = isee::transport::connect_client(impl_->context, zmq::socket_type::req, endpoint_,
+                                                      std::int64_t{64} << 20, security_);
   fpb::ControlRequest r;
   r.set_protocol(kControlProtocol);
   r.set_major(kControlMajor);
   r.set_minor(kControlMinor);
   r.set_command(command);
   req.send(zmq::buffer(r.SerializeAsString()), zmq::send_flags::none);
-  zmq::pollitem_t item{req.handle(), 0, ZMQ_POLLIN, 0};
-  int ready = 0;
+  bool ready = false;
   const auto deadline = std::chrono::steady_clock::now() + timeout_;
-  while (ready == 0) {
+  while (!ready) {
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) break;
-    try {
-      ready = zmq::poll(&item, 1, left);
-    } catch (const zmq::error_t& e) {
-      if (e.num() != EINTR) throw;
-    }
+    ready = isee::transport::wait_readable(req, left);
   }
-  if (ready == 0)
+  if (!ready)
     throw isee::InputError("no answer from " + endpoint_ + " within " + std::to_string(timeout_.count()) +
                            " ms (is it evosun's --control endpoint?" +
                            (security_.enabled() ? " Are these keys the right ones?)" : " Secured with CURVE?)"));

@@ -4,12 +4,11 @@
 
 #include <deque>
 #include <map>
-#include <set>
 #include <unordered_map>
 #include <zmq.hpp>
 #include <zmq_addon.hpp>
 
-#include "common/curve_guard.hpp"
+#include "common/transport.hpp"
 #include "hinton/wire/eval_codec.hpp"
 
 namespace evosun {
@@ -18,23 +17,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 namespace fpb = isee::farm::v1;
 
-enum class Slot : std::uint8_t { Pending, Leased, Done };
-
-struct Entry {
-  Slot slot = Slot::Pending;
-  std::uint32_t attempt = 0;   // attempts issued so far
-  std::uint32_t failures = 0;  // ERROR results
-  std::string worker;          // lease holder
-  Clock::time_point deadline;
-  hinton::EvalResult result;
-  std::string result_worker;
-};
-
 struct Worker {
   std::string routing;
   std::string host;  // the peer's address as ZeroMQ reports it (TCP), else "local"
   unsigned capacity = 1;
-  std::set<std::size_t> leased;  // entry indices
   Clock::time_point last_heard, last_sent;
   std::uint64_t results = 0;
 };
@@ -44,26 +30,18 @@ struct Worker {
 struct FarmEvaluator::Impl {
   FarmOptions options;
   hinton::EvalSpec spec;
-  bool sum_trials;
-  std::size_t trials;
-  zmq::context_t context{1};
-  std::unique_ptr<isee::curve::CurveGuard> guard;  // outlives the router (see curve_guard.hpp)
-  zmq::socket_t router{context, zmq::socket_type::router};
-  std::string endpoint;
+  std::unique_ptr<isee::transport::ServerSocket> server;
+  zmq::socket_t* router = nullptr;                          // server's socket
   std::map<std::string, Worker> workers;                    // by worker id
   std::unordered_map<std::string, std::string> by_routing;  // routing id -> worker id
   // Connections of workers declared dead or replaced by a reconnect (routing id -> worker id):
   // results still arriving on them are judged by the ledger. Bounded: oldest forgotten first.
   std::unordered_map<std::string, std::string> retired;
   std::deque<std::string> retired_order;
-  std::vector<EvalTask> tasks;
   std::vector<std::string> wire_tasks;  // ServerMessage{task} serialised once per generation
-  std::vector<Entry> entries;
-  std::unordered_map<std::uint64_t, std::size_t> by_task;
-  std::deque<std::size_t> pending;
-  std::size_t done = 0;
   std::vector<RunEvent> events;
-  FarmCounters counters;
+  TaskLedger ledger;  // made in the constructor, with the options and this event sink
+  std::uint64_t worker_deaths = 0, malformed = 0;
   bool paused = false;
   // Set by handle_offline: replies are collected here instead of sent.
   std::vector<std::pair<std::string, std::string>>* outbox = nullptr;
@@ -82,8 +60,8 @@ struct FarmEvaluator::Impl {
       return true;
     }
     try {
-      router.send(zmq::buffer(w.routing), zmq::send_flags::sndmore);
-      router.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
+      router->send(zmq::buffer(w.routing), zmq::send_flags::sndmore);
+      router->send(zmq::buffer(bytes), zmq::send_flags::dontwait);
       w.last_sent = Clock::now();
       return true;
     } catch (const zmq::error_t& e) {  // EHOSTUNREACH: the connection is gone
@@ -97,19 +75,9 @@ struct FarmEvaluator::Impl {
     m.mutable_error()->set_text(text);
     if (outbox) return outbox->emplace_back(routing, m.SerializeAsString()), void();
     try {
-      router.send(zmq::buffer(routing), zmq::send_flags::sndmore);
-      router.send(zmq::buffer(m.SerializeAsString()), zmq::send_flags::dontwait);
+      router->send(zmq::buffer(routing), zmq::send_flags::sndmore);
+      router->send(zmq::buffer(m.SerializeAsString()), zmq::send_flags::dontwait);
     } catch (const zmq::error_t&) {}
-  }
-
-  void requeue(std::size_t i, const std::string& why) {
-    Entry& e = entries[i];
-    if (e.slot != Slot::Leased) return;
-    e.slot = Slot::Pending;
-    pending.push_front(i);
-    ++counters.reissued;
-    event("task_reissued",
-          "task " + std::to_string(tasks[i].id) + " (attempt " + std::to_string(e.attempt) + ") " + why);
   }
 
   // `id` by value: callers pass the worker id held by by_routing, which the erase below frees
@@ -117,7 +85,7 @@ struct FarmEvaluator::Impl {
   void drop_worker(std::string id, const std::string& why) {
     auto it = workers.find(id);
     if (it == workers.end()) return;
-    for (auto i : it->second.leased) requeue(i, "of worker " + id + " (" + why + ")");
+    ledger.release_worker(id, why);
     by_routing.erase(it->second.routing);
     retire(it->second.routing, id);
     workers.erase(it);
@@ -153,8 +121,7 @@ struct FarmEvaluator::Impl {
     if (!fresh && w.routing != routing) {  // reconnected: it dropped what it had queued
       by_routing.erase(w.routing);
       retire(w.routing, h.worker_id());
-      for (auto i : w.leased) requeue(i, "of reconnected worker " + h.worker_id());
-      w.leased.clear();
+      ledger.release_worker(h.worker_id(), "reconnected");
     }
     w.routing = routing;
     w.host = std::move(host);
@@ -177,41 +144,16 @@ struct FarmEvaluator::Impl {
   // `w` is null for a result on a retired connection: a worker declared dead whose connection
   // survived (a healed partition), or one replaced by a reconnect, still has its result judged.
   void on_result(Worker* w, const std::string& worker_id, const fpb::Result& r) {
-    const auto it = by_task.find(r.task_id());
-    if (it == by_task.end()) {
-      ++counters.stale;
-      return;
-    }
-    const std::size_t i = it->second;
-    Entry& e = entries[i];
-    if (w) w->leased.erase(i);
-    if (e.slot == Slot::Done) {
-      ++counters.duplicates;
-      return;
-    }
     hinton::EvalResult res;
     try {
       res = hinton::wire::decode(r);
     } catch (const std::exception& ex) {
-      ++counters.malformed;
+      ++malformed;
       event("bad_result", worker_id + ": " + ex.what());
-      if (e.slot == Slot::Leased && e.worker == worker_id) requeue(i, "after a bad result");
+      ledger.reject(r.task_id(), worker_id, "after a bad result", w != nullptr);
       return;
     }
-    if (res.status == hinton::EvalStatus::Aborted || res.status == hinton::EvalStatus::Error) {
-      if (res.status == hinton::EvalStatus::Error && ++e.failures >= options.max_attempts)
-        throw std::runtime_error("task " + std::to_string(tasks[i].id) + " failed " + std::to_string(e.failures) +
-                                 " times, last on worker " + worker_id + ": " + res.error);
-      if (e.slot == Slot::Leased && e.worker == worker_id)
-        requeue(i, std::string("after status ") + std::string(hinton::eval_status_name(res.status)) + ": " + res.error);
-      return;
-    }
-    e.slot = Slot::Done;
-    e.result = std::move(res);
-    e.result_worker = worker_id;
-    ++done;
-    if (w) ++w->results;
-    ++counters.results;
+    if (ledger.submit(worker_id, std::move(res), w != nullptr) == TaskLedger::Verdict::Accepted && w) ++w->results;
   }
 
   // Where a message came from, for the operator's view: ZeroMQ knows it for TCP peers only.
@@ -223,7 +165,7 @@ struct FarmEvaluator::Impl {
   void handle(const std::string& routing, const zmq::message_t& payload) {
     fpb::WorkerMessage m;
     if (!m.ParseFromArray(payload.data(), static_cast<int>(payload.size()))) {
-      ++counters.malformed;
+      ++malformed;
       return send_error(
           routing, fpb::MALFORMED,
           "message of " + std::to_string(payload.size()) + " bytes is not a parsable isee.farm.v1.WorkerMessage");
@@ -245,16 +187,10 @@ struct FarmEvaluator::Impl {
   }
 
   void receive(std::chrono::milliseconds wait) {
-    zmq::pollitem_t item{router.handle(), 0, ZMQ_POLLIN, 0};
-    try {
-      if (zmq::poll(&item, 1, wait) == 0) return;
-    } catch (const zmq::error_t& e) {
-      if (e.num() == EINTR) return;  // a signal (Ctrl-C): the caller checks its stop flag
-      throw;
-    }
+    if (!isee::transport::wait_readable(*router, wait)) return;  // a signal too: the caller checks its stop flag
     for (int n = 0; n < 10000; ++n) {
       std::vector<zmq::message_t> frames;
-      if (!zmq::recv_multipart(router, std::back_inserter(frames), zmq::recv_flags::dontwait)) return;
+      if (!zmq::recv_multipart(*router, std::back_inserter(frames), zmq::recv_flags::dontwait)) return;
       on_message(frames);
     }
   }
@@ -262,7 +198,7 @@ struct FarmEvaluator::Impl {
   // One received message: the routing id, then exactly one payload frame.
   void on_message(const std::vector<zmq::message_t>& frames) {
     if (frames.size() != 2) {
-      ++counters.malformed;
+      ++malformed;
       if (!frames.empty()) send_error(frames[0].to_string(), fpb::MALFORMED, "expected one payload frame");
       return;
     }
@@ -270,20 +206,17 @@ struct FarmEvaluator::Impl {
   }
 
   void load(std::span<const EvalTask> generation) {
-    tasks.assign(generation.begin(), generation.end());
-    entries.assign(tasks.size(), Entry{});
-    wire_tasks.assign(tasks.size(), std::string{});
-    by_task.clear();
-    pending.clear();
-    done = 0;
-    for (std::size_t i = 0; i < tasks.size(); ++i) {
+    std::vector<std::uint64_t> ids;
+    ids.reserve(generation.size());
+    wire_tasks.assign(generation.size(), std::string{});
+    for (std::size_t i = 0; i < generation.size(); ++i) {
       fpb::ServerMessage m;
-      hinton::wire::encode(to_hinton_task(tasks[i], spec), *m.mutable_task());
-      m.mutable_task()->set_generation(tasks[i].generation);
+      hinton::wire::encode(to_hinton_task(generation[i], spec), *m.mutable_task());
+      m.mutable_task()->set_generation(generation[i].generation);
       wire_tasks[i] = m.SerializeAsString();
-      by_task[tasks[i].id] = i;
-      pending.push_back(i);
+      ids.push_back(generation[i].id);
     }
+    ledger.load(ids);
   }
 
   // Deals pending tasks out one at a time in turn, so every worker gets its share of a
@@ -291,31 +224,22 @@ struct FarmEvaluator::Impl {
   void dispatch() {
     if (paused) return;
     bool gave = true;
-    while (!pending.empty() && gave) {
+    while (gave) {
       gave = false;
       for (auto& [id, w] : workers) {
-        if (pending.empty()) break;
-        if (w.leased.size() >= w.capacity) continue;
-        const std::size_t i = pending.front();
-        pending.pop_front();
-        Entry& e = entries[i];
-        if (e.slot != Slot::Pending) {
-          gave = true;
-          continue;
-        }
+        if (ledger.leased_by(id) >= w.capacity) continue;
+        const auto i = ledger.take_pending();
+        if (!i) return;
         // Protobuf merges concatenated messages, so the attempt and lease are appended to the
         // task serialised once per generation instead of re-encoding the network every time.
         fpb::ServerMessage lease;
-        lease.mutable_task()->set_attempt(++e.attempt);
+        lease.mutable_task()->set_attempt(ledger.next_attempt(*i));
         lease.mutable_task()->set_lease_ms(static_cast<std::uint32_t>(options.lease.count()));
-        if (!send_bytes(w, wire_tasks[i] + lease.SerializeAsString())) {
-          pending.push_front(i);
+        if (!send_bytes(w, wire_tasks[*i] + lease.SerializeAsString())) {
+          ledger.put_back(*i);
           continue;
         }
-        e.slot = Slot::Leased;
-        e.worker = id;
-        e.deadline = Clock::now() + options.lease;
-        w.leased.insert(i);
+        ledger.lease(*i, id, Clock::now());
         gave = true;
       }
     }
@@ -334,51 +258,45 @@ struct FarmEvaluator::Impl {
       }
     }
     for (const auto& id : dead) {
-      ++counters.worker_deaths;
+      ++worker_deaths;
       drop_worker(id, "silent for " + std::to_string((options.heartbeat * options.liveness).count()) + " ms");
     }
-    for (std::size_t i = 0; i < entries.size(); ++i)
-      if (entries[i].slot == Slot::Leased && now > entries[i].deadline) {
-        auto w = workers.find(entries[i].worker);
-        if (w != workers.end()) w->second.leased.erase(i);
-        requeue(i, "lease expired");
-      }
+    ledger.expire(now);
   }
 };
 
-FarmEvaluator::FarmEvaluator(FarmOptions options, hinton::EvalSpec spec, bool sum_trials, std::size_t trials)
-    : impl_(std::make_unique<Impl>()) {
+FarmEvaluator::FarmEvaluator(FarmOptions options, hinton::EvalSpec spec) : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.options = std::move(options);
   s.spec = std::move(spec);
-  s.sum_trials = sum_trials;
-  s.trials = trials;
-  s.router.set(zmq::sockopt::linger, 0);
-  s.router.set(zmq::sockopt::router_mandatory, 1);
-  s.router.set(zmq::sockopt::maxmsgsize, s.options.max_message_bytes);
-  s.router.set(zmq::sockopt::heartbeat_ivl, 1000);
-  s.router.set(zmq::sockopt::heartbeat_timeout, 3000);
-  isee::curve::check_message_limit(s.options.max_message_bytes, s.options.security.enabled(),
-                                   "the farm's message limit");
-  if (s.options.security.enabled())
-    s.guard = std::make_unique<isee::curve::CurveGuard>(s.context, s.router, s.options.security, "farm");
-  s.router.bind(s.options.bind);
-  s.endpoint = s.router.get(zmq::sockopt::last_endpoint);
+  s.ledger = TaskLedger(LedgerOptions{s.options.lease, s.options.max_attempts},
+                        [&s](std::string kind, std::string text) { s.event(std::move(kind), std::move(text)); });
+  isee::transport::ServerSocketOptions so;
+  so.bind = s.options.bind;
+  so.max_message_bytes = s.options.max_message_bytes;
+  so.security = s.options.security;
+  so.domain = "farm";
+  so.limit_name = "the farm's message limit";
+  s.server = std::make_unique<isee::transport::ServerSocket>(so);
+  s.router = &s.server->socket();
 }
 
 FarmEvaluator::~FarmEvaluator() = default;
 
-const std::string& FarmEvaluator::endpoint() const { return impl_->endpoint; }
+const std::string& FarmEvaluator::endpoint() const { return impl_->server->endpoint(); }
 void FarmEvaluator::set_spec(hinton::EvalSpec spec) { impl_->spec = std::move(spec); }
 void FarmEvaluator::set_paused(bool paused) { impl_->paused = paused; }
 bool FarmEvaluator::paused() const { return impl_->paused; }
-const FarmCounters& FarmEvaluator::counters() const { return impl_->counters; }
+FarmCounters FarmEvaluator::counters() const {
+  const auto& l = impl_->ledger.counters();
+  return FarmCounters{l.results, l.duplicates, l.stale, l.reissued, impl_->worker_deaths, impl_->malformed};
+}
 
 std::vector<WorkerInfo> FarmEvaluator::workers() const {
   std::vector<WorkerInfo> out;
   const auto now = Clock::now();
   for (const auto& [id, w] : impl_->workers)
-    out.push_back(WorkerInfo{id, w.host, w.capacity, w.leased.size(),
+    out.push_back(WorkerInfo{id, w.host, w.capacity, impl_->ledger.leased_by(id),
                              std::chrono::duration<double>(now - w.last_heard).count(), w.results});
   return out;
 }
@@ -398,13 +316,13 @@ void FarmEvaluator::serve_idle(std::chrono::milliseconds duration) {
   }
 }
 
-std::vector<EvalResult> FarmEvaluator::evaluate(std::span<const EvalTask> tasks) {
+std::vector<TaskOutcome> FarmEvaluator::evaluate(std::span<const EvalTask> tasks, const StopCheck& stop) {
   Impl& s = *impl_;
   s.load(tasks);
   auto last_house = Clock::now();
-  while (s.done < tasks.size()) {
-    if (cancelled_ && cancelled_()) {
-      for (auto& [id, w] : s.workers) w.leased.clear();
+  while (!s.ledger.complete()) {
+    if (stop && stop()) {
+      s.ledger.clear_leases();
       throw EvaluationCancelled();
     }
     s.dispatch();
@@ -414,12 +332,8 @@ std::vector<EvalResult> FarmEvaluator::evaluate(std::span<const EvalTask> tasks)
       last_house = Clock::now();
     }
   }
-  for (auto& [id, w] : s.workers) w.leased.clear();
-  std::vector<EvalResult> out;
-  out.reserve(tasks.size());
-  for (std::size_t i = 0; i < tasks.size(); ++i)
-    out.push_back(to_evosun_result(tasks[i], s.entries[i].result, s.sum_trials, s.trials));
-  return out;
+  s.ledger.clear_leases();
+  return s.ledger.outcomes();
 }
 
 void FarmEvaluator::load_offline(std::span<const EvalTask> tasks) { impl_->load(tasks); }
@@ -441,14 +355,6 @@ std::vector<std::pair<std::string, std::string>> FarmEvaluator::handle_offline(c
   return out;
 }
 
-std::size_t FarmEvaluator::done_offline() const { return impl_->done; }
-
-std::vector<TaskRecord> FarmEvaluator::records(const std::vector<Population>& populations) const {
-  std::vector<TaskRecord> out;
-  for (std::size_t i = 0; i < impl_->tasks.size(); ++i)
-    out.push_back(
-        evaluation_record(impl_->tasks[i], impl_->entries[i].result, populations, impl_->entries[i].result_worker));
-  return out;
-}
+std::size_t FarmEvaluator::done_offline() const { return impl_->ledger.done(); }
 
 }  // namespace evosun

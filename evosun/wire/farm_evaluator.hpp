@@ -1,15 +1,16 @@
 #pragma once
-// FarmEvaluator: the server side of isee.farm. Binds a ROUTER; workers connect, say Hello with an
-// id of their own and their capacity, and lease tasks. A task ledger (pending -> leased -> done)
-// reissues the tasks of dead or silent workers and of expired leases; the first valid result of a
-// task wins, duplicates and stale results are dropped and counted. Results depend only on the
-// tasks, so a run is the same with 1 or N workers and whatever order results arrive in.
+// FarmEvaluator: the server side of isee.farm, the socket adapter around the TaskLedger. Binds a
+// ROUTER; workers connect, say Hello with an id of their own and their capacity, and lease tasks.
+// The ledger (pending -> leased -> done, evosun/run/task_ledger.hpp) reissues the tasks of dead or
+// silent workers and of expired leases; the first valid result of a task wins, duplicates and
+// stale results are dropped and counted. Results depend only on the tasks, so a run is the same
+// with 1 or N workers and whatever order results arrive in.
 #include <chrono>
 #include <memory>
 #include <string>
 
 #include "common/curve_keys.hpp"
-#include "evosun/run/inline_evaluator.hpp"
+#include "evosun/run/task_ledger.hpp"
 
 namespace evosun {
 
@@ -40,13 +41,13 @@ struct FarmCounters {
 
 class FarmEvaluator final : public RunEvaluator {
  public:
-  FarmEvaluator(FarmOptions options, hinton::EvalSpec spec, bool sum_trials, std::size_t trials);
+  FarmEvaluator(FarmOptions options, hinton::EvalSpec spec);
   ~FarmEvaluator() override;
 
   const std::string& endpoint() const;
 
-  std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks) override;
-  std::vector<TaskRecord> records(const std::vector<Population>& populations) const override;
+  using RunEvaluator::evaluate;
+  std::vector<TaskOutcome> evaluate(std::span<const EvalTask> tasks, const StopCheck& stop) override;
   std::vector<RunEvent> drain_events() override;
   std::string progress_note() const override;
 
@@ -58,7 +59,7 @@ class FarmEvaluator final : public RunEvaluator {
   void serve_idle(std::chrono::milliseconds duration);
 
   std::vector<WorkerInfo> workers() const;
-  const FarmCounters& counters() const;
+  FarmCounters counters() const;
 
   // The socket loop's code without the socket, for fuzz targets and tests: load_offline loads a
   // generation's tasks as evaluate() does; handle_offline handles one received message (the

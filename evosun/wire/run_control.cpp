@@ -11,8 +11,8 @@
 #include <zmq.hpp>
 
 #include "common/app.hpp"
-#include "common/curve_guard.hpp"
 #include "common/json_text.hpp"
+#include "common/transport.hpp"
 #include "proto/farm.pb.h"
 
 namespace evosun {
@@ -20,16 +20,26 @@ namespace {
 
 namespace fpb = isee::farm::v1;
 
+isee::transport::ServerSocketOptions control_socket(const std::string& bind,
+                                                    const isee::curve::ServerSecurity& security) {
+  isee::transport::ServerSocketOptions o;
+  o.type = zmq::socket_type::rep;
+  o.bind = bind;
+  o.max_message_bytes = std::int64_t{1} << 16;  // a control request is a few bytes
+  o.security = security;
+  o.domain = "control";
+  o.limit_name = "the control endpoint's message limit";
+  return o;
+}
+
 }  // namespace
 
 struct RunControl::Impl {
   Session& session;
   FarmEvaluator& farm;
   std::atomic<int>& interrupts;
-  zmq::context_t context{1};
-  std::unique_ptr<isee::curve::CurveGuard> guard;  // outlives the socket (see curve_guard.hpp)
-  zmq::socket_t rep{context, zmq::socket_type::rep};
-  std::string endpoint;
+  isee::transport::ServerSocket server;
+  zmq::socket_t& rep = server.socket();
   bool pending_reload = false;
   std::string last_stats_json = "[]";
   double evals_per_s = 0;
@@ -37,23 +47,17 @@ struct RunControl::Impl {
   double best_so_far = 0;
   bool have_best = false;
 
-  Impl(Session& s, FarmEvaluator& f, std::atomic<int>& i) : session(s), farm(f), interrupts(i) {}
+  Impl(Session& s, FarmEvaluator& f, std::atomic<int>& i, const isee::transport::ServerSocketOptions& o)
+      : session(s), farm(f), interrupts(i), server(o) {}
 };
 
 RunControl::RunControl(const std::string& bind, Session& session, FarmEvaluator& farm, std::atomic<int>& interrupts,
                        const isee::curve::ServerSecurity& security)
-    : impl_(std::make_unique<Impl>(session, farm, interrupts)) {
-  impl_->rep.set(zmq::sockopt::linger, 0);
-  impl_->rep.set(zmq::sockopt::maxmsgsize, std::int64_t{1} << 16);
-  if (security.enabled())
-    impl_->guard = std::make_unique<isee::curve::CurveGuard>(impl_->context, impl_->rep, security, "control");
-  impl_->rep.bind(bind);
-  impl_->endpoint = impl_->rep.get(zmq::sockopt::last_endpoint);
-}
+    : impl_(std::make_unique<Impl>(session, farm, interrupts, control_socket(bind, security))) {}
 
 RunControl::~RunControl() = default;
 
-const std::string& RunControl::endpoint() const { return impl_->endpoint; }
+const std::string& RunControl::endpoint() const { return impl_->server.endpoint(); }
 
 std::string RunControl::status_json() const {
   const Impl& s = *impl_;

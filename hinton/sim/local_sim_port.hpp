@@ -7,7 +7,7 @@
 
 #include "hinton/eval/sim_port.hpp"
 #include "yars/core/episode.hpp"
-#include "yars/wire/thread_pool.hpp"
+#include "yars/core/thread_pool.hpp"
 
 namespace hinton {
 
@@ -29,7 +29,7 @@ class LocalSimPort final : public SimPort {
  private:
   std::shared_ptr<const yars::RobotModel> model_;
   SimLayout layout_;
-  yars::wire::ThreadPool pool_;
+  yars::ThreadPool pool_;
   std::map<std::uint64_t, std::unique_ptr<yars::Episode>> episodes_;
   std::uint64_t next_id_ = 1;
   EpisodeObserver observer_;

@@ -10,7 +10,7 @@ namespace fpb = isee::farm::v1;
 
 inline constexpr const char* kFarmProtocol = "isee.farm";
 inline constexpr unsigned kFarmMajor = 1;
-inline constexpr unsigned kFarmMinor = 2;  // 1.1: EvalSpec.fall_min_height_m, fall_max_tilt_rad; 1.2: gravity_scale
+inline constexpr unsigned kFarmMinor = 3;  // 1.1: EvalSpec.fall_*; 1.2: gravity_scale; 1.3: EvalSpec.settings
 
 void encode(const EvalSpec& spec, fpb::EvalSpec& out);
 EvalSpec decode(const fpb::EvalSpec& spec);

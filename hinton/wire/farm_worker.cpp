@@ -2,12 +2,12 @@
 
 #include <spdlog/spdlog.h>
 
-#include <deque>
-#include <map>
+#include <atomic>
+#include <exception>
 #include <thread>
 #include <zmq.hpp>
 
-#include "common/curve_guard.hpp"
+#include "common/transport.hpp"
 #include "hinton/wire/eval_codec.hpp"
 #include "hinton/wire/server_frame.hpp"
 
@@ -16,23 +16,21 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct Leased {
-  fpb::Task task;
-};
-
 }  // namespace
 
 struct FarmWorker::Impl {
   WorkerOptions options;
   SimPort& port;
+  std::string robot;  // read once: the evaluation thread owns the port
   zmq::context_t context{1};
   std::unique_ptr<zmq::socket_t> socket;
   Clock::time_point last_heard;
   Clock::time_point last_sent;
   ServerView view;
   std::size_t busy = 0;
+  std::uint64_t evaluations = 0;  // names each evaluation's wake-up endpoint
 
-  Impl(WorkerOptions o, SimPort& p) : options(std::move(o)), port(p) {
+  Impl(WorkerOptions o, SimPort& p) : options(std::move(o)), port(p), robot(p.layout().robot) {
     view.heartbeat = options.heartbeat;
     view.liveness = options.liveness;
   }
@@ -41,13 +39,10 @@ struct FarmWorker::Impl {
     // Results still queued on the old connection get one heartbeat to leave: if the link comes
     // back (a healed partition) the server judges them instead of evaluating the tasks again.
     if (socket) socket->set(zmq::sockopt::linger, static_cast<int>(view.heartbeat.count()));
-    socket = std::make_unique<zmq::socket_t>(context, zmq::socket_type::dealer);
-    socket->set(zmq::sockopt::linger, 0);
-    socket->set(zmq::sockopt::maxmsgsize, options.max_message_bytes);
-    isee::curve::make_curve_client(*socket, options.security);
-    socket->connect(options.server);
+    socket = std::make_unique<zmq::socket_t>(isee::transport::connect_client(
+        context, zmq::socket_type::dealer, options.server, options.max_message_bytes, options.security));
     fpb::WorkerMessage m;
-    *m.mutable_hello() = make_farm_hello(options.worker_id, options.capacity, port.layout().robot);
+    *m.mutable_hello() = make_farm_hello(options.worker_id, options.capacity, robot);
     send(m);
     view.welcomed = false;
     view.hello_needed = false;
@@ -59,7 +54,7 @@ struct FarmWorker::Impl {
   void rejoin_if_needed() {
     if (!view.hello_needed) return;
     fpb::WorkerMessage m;
-    *m.mutable_hello() = make_farm_hello(options.worker_id, options.capacity, port.layout().robot);
+    *m.mutable_hello() = make_farm_hello(options.worker_id, options.capacity, robot);
     send(m);
     view.hello_needed = false;
     spdlog::info("the server did not know this connection any more; hello again");
@@ -70,23 +65,25 @@ struct FarmWorker::Impl {
     last_sent = Clock::now();
   }
 
-  // Handles every waiting message; returns false when none was waiting.
-  bool receive_one(std::chrono::milliseconds wait) {
-    zmq::pollitem_t item{socket->handle(), 0, ZMQ_POLLIN, 0};
-    try {
-      if (zmq::poll(&item, 1, wait) == 0) return false;
-    } catch (const zmq::error_t& e) {
-      if (e.num() == EINTR) return false;  // a signal: the caller checks its stop flag
-      throw;
+  // Applies every message waiting on the socket.
+  void receive_waiting() {
+    for (;;) {
+      zmq::message_t msg;
+      if (!socket->recv(msg, zmq::recv_flags::dontwait)) return;
+      last_heard = Clock::now();
+      apply_server_frame(std::string_view(static_cast<const char*>(msg.data()), msg.size()), view);
     }
-    zmq::message_t msg;
-    if (!socket->recv(msg, zmq::recv_flags::dontwait)) return false;
-    last_heard = Clock::now();
-    apply_server_frame(std::string_view(static_cast<const char*>(msg.data()), msg.size()), view);
-    return true;
   }
 
-  void heartbeat_if_due() {
+  // Waits up to `wait` for the server, then applies what came.
+  void receive(std::chrono::milliseconds wait) {
+    if (isee::transport::wait_readable(*socket, wait)) receive_waiting();
+  }
+
+  // The connection's upkeep, also while an evaluation runs: a heartbeat when one is due, a Hello
+  // again when the server asked for one.
+  void keep_alive() {
+    rejoin_if_needed();
     if (Clock::now() - last_sent < view.heartbeat) return;
     fpb::WorkerMessage m;
     m.mutable_heartbeat()->set_busy(static_cast<std::uint32_t>(busy));
@@ -94,6 +91,52 @@ struct FarmWorker::Impl {
   }
 
   bool server_silent() const { return Clock::now() - last_heard > view.heartbeat * view.liveness; }
+
+  // Evaluates `tasks` on a thread of its own while this thread serves the connection, so the
+  // server hears from this worker however long the batch takes, and tasks leased meanwhile are
+  // queued. `stop` is asked here only; the evaluation sees an atomic flag. Rethrows what the
+  // evaluation threw (a failed simulator), and a FarmRefused of the server once the evaluation
+  // has stopped.
+  std::vector<EvalResult> evaluate_serving(const std::vector<EvalTask>& tasks, const std::function<bool()>& stop) {
+    const std::string wake = "inproc://evaluation-done-" + std::to_string(++evaluations);
+    zmq::socket_t done(context, zmq::socket_type::pair);
+    done.bind(wake);
+    std::atomic<bool> stopping{false};
+    std::vector<EvalResult> results;
+    std::exception_ptr failure;
+    std::thread evaluation([&] {
+      zmq::socket_t signal(context, zmq::socket_type::pair);
+      signal.connect(wake);
+      EvaluateOptions opt;
+      opt.max_concurrent_episodes = options.max_concurrent_episodes;
+      opt.clock = [] { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); };
+      opt.cancelled = [&] { return stopping.load(std::memory_order_relaxed); };
+      try {
+        results = evaluate(tasks, port, opt);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      signal.send(zmq::str_buffer("done"), zmq::send_flags::none);
+    });
+    std::exception_ptr refused;
+    for (bool finished = false; !finished;) {
+      zmq::pollitem_t items[] = {{socket->handle(), 0, ZMQ_POLLIN, 0}, {done.handle(), 0, ZMQ_POLLIN, 0}};
+      isee::transport::poll(items, std::min(view.heartbeat, std::chrono::milliseconds(100)));
+      finished = (items[1].revents & ZMQ_POLLIN) != 0;
+      if (!refused) try {
+          if (items[0].revents & ZMQ_POLLIN) receive_waiting();
+          keep_alive();
+        } catch (const FarmRefused&) {
+          refused = std::current_exception();
+          stopping.store(true);
+        }
+      if (!stopping.load() && stop()) stopping.store(true);
+    }
+    evaluation.join();
+    if (refused) std::rethrow_exception(refused);
+    if (failure) std::rethrow_exception(failure);
+    return results;
+  }
 };
 
 FarmWorker::FarmWorker(WorkerOptions options, SimPort& port) : impl_(std::make_unique<Impl>(std::move(options), port)) {
@@ -107,8 +150,7 @@ void FarmWorker::run(const std::function<bool()>& stop) {
   auto backoff = w.options.heartbeat;
   w.connect();
   while (!stop()) {
-    w.receive_one(std::min(w.view.heartbeat, std::chrono::milliseconds(100)));
-    while (w.receive_one(std::chrono::milliseconds(0))) {}
+    w.receive(std::min(w.view.heartbeat, std::chrono::milliseconds(100)));
     if (w.server_silent()) {
       spdlog::warn("server {} silent for {} ms; reconnecting in {} ms", w.options.server,
                    (w.view.heartbeat * w.view.liveness).count(), backoff.count());
@@ -120,9 +162,8 @@ void FarmWorker::run(const std::function<bool()>& stop) {
       w.connect();
       continue;
     }
-    w.rejoin_if_needed();
     if (w.view.welcomed) backoff = w.options.heartbeat;
-    w.heartbeat_if_due();
+    w.keep_alive();
     if (w.view.queue.empty()) continue;
 
     // Evaluate everything leased so far as one batch.
@@ -146,16 +187,6 @@ void FarmWorker::run(const std::function<bool()>& stop) {
       }
     }
     w.busy = batch.size();
-    EvaluateOptions opt;
-    opt.max_concurrent_episodes = w.options.max_concurrent_episodes;
-    opt.clock = [] { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); };
-    // Polled every tick: keeps the heartbeat going and queues tasks that arrive meanwhile.
-    opt.cancelled = [&] {
-      w.heartbeat_if_due();
-      while (w.receive_one(std::chrono::milliseconds(0))) {}
-      w.rejoin_if_needed();
-      return stop();
-    };
     std::vector<EvalResult> evaluated;
     // One Result per leased task, echoing its attempt (bad tasks were answered ERROR above).
     auto send_results = [&] {
@@ -168,7 +199,9 @@ void FarmWorker::run(const std::function<bool()>& stop) {
       }
     };
     try {
-      evaluated = evaluate(tasks, w.port, opt);
+      evaluated = w.evaluate_serving(tasks, stop);
+    } catch (const FarmRefused&) {
+      throw;
     } catch (const std::exception& e) {  // the simulator connection failed: report, let the server reissue
       spdlog::error("evaluation failed: {}", e.what());
       evaluated.assign(tasks.size(), EvalResult{});

@@ -1,7 +1,9 @@
 #pragma once
 // The worker side of isee.farm: connect to an evolution server, say Hello, evaluate the tasks it
-// leases (all queued tasks together, so their episodes share simulator batches), heartbeat while
-// evaluating, reconnect with back-off when the server goes silent.
+// leases (all queued tasks together, so their episodes share simulator batches), reconnect with
+// back-off when the server goes silent. The evaluation runs on a thread of its own while this
+// thread keeps the connection (heartbeats, newly leased tasks, a Hello again when needed): the
+// evaluation loop does no I/O of the farm.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -38,7 +40,8 @@ class FarmWorker {
   ~FarmWorker();
 
   // Serves until `stop` returns true (polled at least every heartbeat) or the server refuses
-  // this worker for good (version mismatch, wrong robot): then throws std::runtime_error.
+  // this worker for good (version mismatch, wrong robot): then throws FarmRefused
+  // (server_frame.hpp). A failing simulator throws too, after the batch was answered ABORTED.
   void run(const std::function<bool()>& stop);
 
   const WorkerStats& stats() const { return stats_; }

@@ -31,7 +31,7 @@ FrameOutcome apply_server_frame(std::string_view frame, ServerView& view) {
       break;
     case fpb::ServerMessage::kError:
       if (m.error().code() == fpb::VERSION_MISMATCH || m.error().code() == fpb::BAD_REQUEST)
-        throw std::runtime_error("the server refused this worker: " + m.error().text());
+        throw FarmRefused("the server refused this worker: " + m.error().text());
       if (m.error().code() == fpb::NO_HELLO) {
         view.hello_needed = true;
         view.welcomed = false;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -29,8 +30,13 @@ inline constexpr std::uint32_t kMaxLiveness = 100;
 
 enum class FrameOutcome { Unparsable, Applied };
 
-// Applies one frame. Throws std::runtime_error when the server refuses this worker for good
-// (VERSION_MISMATCH, BAD_REQUEST); everything else a server sends is applied or ignored.
+// The server refused this worker for good (VERSION_MISMATCH, BAD_REQUEST): retrying cannot help.
+struct FarmRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Applies one frame. Throws FarmRefused when the server refuses this worker for good; everything
+// else a server sends is applied or ignored.
 FrameOutcome apply_server_frame(std::string_view frame, ServerView& view);
 
 }  // namespace hinton::wire

@@ -10,6 +10,7 @@
 #include "hinton/sim/local_sim_port.hpp"
 #include "hinton/sim/remote_sim_port.hpp"
 #include "hinton/wire/farm_worker.hpp"
+#include "hinton/wire/server_frame.hpp"
 #include "hinton/wire/worker_cmd.hpp"
 #include "yars/load/robot_loader.hpp"
 
@@ -72,8 +73,9 @@ void add_worker_command(isee::Program& program) {
           } catch (const yars::wire::SimClientError& e) {
             if (g_stop.load()) break;
             spdlog::warn("simulator {}: {}; retrying in {} ms", args->sim, e.what(), backoff.count());
+          } catch (const FarmRefused&) {
+            throw;  // for good: a restart would be refused again
           } catch (const std::runtime_error& e) {
-            if (std::string(e.what()).find("refused this worker") != std::string::npos) throw;
             if (g_stop.load()) break;
             spdlog::warn("{}; restarting in {} ms", e.what(), backoff.count());
           }

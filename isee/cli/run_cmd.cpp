@@ -16,6 +16,7 @@
 
 #include "common/curve_keys.hpp"
 #include "common/paths.hpp"
+#include "evosun/run/inline_evaluator.hpp"
 #include "evosun/run/session.hpp"
 #include "hinton/sim/local_sim_port.hpp"
 #include "isee/cli/commands.hpp"
@@ -67,8 +68,7 @@ std::vector<std::string> key_flags(const std::string& dir, const std::string& da
 int run_inline(evosun::Session& session) {
   const unsigned threads = std::max(1u, session.store.record().workers);
   hinton::LocalSimPort port(yars::load_robot(session.experiment.robot), threads);
-  evosun::InlineEvaluator evaluator(port, session.experiment.evaluation, session.experiment.sum_trials,
-                                    session.experiment.evolution.trials);
+  evosun::InlineEvaluator evaluator(port, session.experiment.evaluation);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   return evosun::drive_session(session, evaluator, g_interrupts, std::to_string(threads) + " thread(s) in process");

@@ -1,4 +1,2 @@
-if(TARGET isee)
-  isee_add_test(test_cli LABELS "cli" SOURCES binaries_test.cpp eval_cmd_test.cpp pick_gait_test.cpp shipped_gaits_test.cpp view_cmd_test.cpp LIBS isee_common)
-  add_dependencies(test_cli isee evosun hinton yars)
-endif()
+isee_add_test(test_cli LABELS "cli" SOURCES binaries_test.cpp eval_cmd_test.cpp pick_gait_test.cpp shipped_gaits_test.cpp view_cmd_test.cpp LIBS isee_common)
+add_dependencies(test_cli isee evosun hinton yars)

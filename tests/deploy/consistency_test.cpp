@@ -242,9 +242,8 @@ TEST_CASE("the build stage gets every source directory the build configures", "[
   int checked = 0;
   for (std::sregex_iterator it(cmake.begin(), cmake.end(), kSubdir), end; it != end; ++it) {
     const auto dir = (*it)[1].str();
-    const bool guarded = cmake.find("EXISTS ${CMAKE_SOURCE_DIR}/" + dir + "/") != std::string::npos;
     INFO("add_subdirectory(" << dir << ")");
-    CHECK((copied.count(dir) == 1 || guarded));  // a guarded directory may stay out of the image
+    CHECK(copied.count(dir) == 1);  // the tree is built whole: a missing directory fails the build
     ++checked;
   }
   CHECK(checked >= 5);

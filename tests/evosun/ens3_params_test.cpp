@@ -71,12 +71,15 @@ TEST_CASE("validation_errors names every bad field", "[evosun][params]") {
 }
 
 TEST_CASE("freeze names round-trip and for_each_param visits every field once", "[evosun][params]") {
-  for (Freeze f : {Freeze::None, Freeze::Structure, Freeze::Full}) CHECK(parse_freeze(freeze_name(f)) == f);
+  for (Freeze f : {Freeze::None, Freeze::Structure, Freeze::Full, Freeze::Ports})
+    CHECK(parse_freeze(freeze_name(f)) == f);
   CHECK(!parse_freeze("partial"));
+  for (PortWiring w : {PortWiring::Open, PortWiring::Interneuron}) CHECK(parse_port_wiring(port_wiring_name(w)) == w);
+  CHECK(!parse_port_wiring("closed"));
   Ens3Params p = default_ens3_params();
   std::vector<std::string> names;
   for_each_param(p, [&](std::string_view name, auto&) { names.emplace_back(name); });
-  CHECK(names.size() == 22);
+  CHECK(names.size() == 23);
   std::sort(names.begin(), names.end());
   CHECK(std::adjacent_find(names.begin(), names.end()) == names.end());
   // Writing through the visitor changes the struct (adapters set fields by name).

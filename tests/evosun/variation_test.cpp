@@ -366,3 +366,102 @@ TEST_CASE("insert_neurons: trial rate p_insert_neuron and synapse rate connectiv
   const double expected = 4 * 0.6 / (1 - std::pow(0.4, 4)) + 0.6 + 2 * 0.6 / (1 - std::pow(0.4, 2));
   CHECK(double(synapses) / kept == Approx(expected).epsilon(0.05));
 }
+
+namespace {
+
+// A leg module as the thesis draws it: a sensor, the CPG's port (an INPUT alias), the leg's
+// interneuron (a HIDDEN port), a plain hidden neuron and a motor.
+Genome leg_module() {
+  Genome g;
+  g.neurons = {{0, Role::Input, 0.0, "rf1.angle", ""},
+               {1, Role::Input, 0.0, "@cpg_rf", ""},
+               {2, Role::Hidden, 0.0, "@leg_rf", ""},
+               {3, Role::Hidden, 0.0, "", ""},
+               {4, Role::Output, 0.0, "rf1.cmd", ""}};
+  g.synapses = {{1, 2, 1.0}, {2, 3, 1.0}, {3, 4, 1.0}};
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("port_wiring interneuron: an input port feeds only the module's interneuron, whatever variation adds",
+          "[evosun][variation][ports]") {
+  Ens3Params p = default_ens3_params();
+  p.p_insert_neuron = 0.5;
+  p.p_insert_synapse = 0.5;
+  p.connectivity = 0.8;
+  p.p_delete_neuron = p.p_delete_synapse = 0.05;
+  p.cost_neuron = p.cost_synapse = 0.0;
+  p.port_wiring = PortWiring::Interneuron;
+  CHECK(start_genome_errors(leg_module(), p).empty());
+  // Open wiring reaches the motor and plain neurons from the port within a few rounds; the rule never does.
+  bool open_reached_others = false;
+  for (PortWiring wiring : {PortWiring::Open, PortWiring::Interneuron}) {
+    p.port_wiring = wiring;
+    Genome g = leg_module();
+    for (int round = 0; round < 200; ++round) {
+      isee::Rng rng(isee::derive_seed(5, {std::uint64_t(round)}));
+      vary(g, p, rng);
+      REQUIRE(genome_errors(g).empty());
+      for (const auto& s : g.synapses) {
+        if (s.source != 1) continue;
+        const bool to_interneuron = s.target == 2;
+        if (wiring == PortWiring::Interneuron) REQUIRE(to_interneuron);
+        if (wiring == PortWiring::Open && !to_interneuron) open_reached_others = true;
+      }
+    }
+    CHECK(start_genome_errors(g, p).empty());
+  }
+  CHECK(open_reached_others);
+}
+
+TEST_CASE("port_wiring interneuron: a start network that breaks the rule is refused, naming the synapse",
+          "[evosun][variation][ports][errors]") {
+  Genome g = leg_module();
+  g.synapses.push_back({1, 4, 0.5});  // the CPG straight to the motor
+  Ens3Params p = default_ens3_params();
+  CHECK(start_genome_errors(g, p).empty());  // open wiring: fine
+  p.port_wiring = PortWiring::Interneuron;
+  const auto errors = start_genome_errors(g, p);
+  REQUIRE(errors.size() == 1);
+  CHECK_THAT(errors[0], Catch::Contains("synapse 1 (@cpg_rf) -> 4") && Catch::Contains("port_wiring = interneuron"));
+  // Sensors may feed anything, and the interneuron may feed anything.
+  CHECK(may_connect(g.neurons[0], g.neurons[4], PortWiring::Interneuron));
+  CHECK(may_connect(g.neurons[2], g.neurons[4], PortWiring::Interneuron));
+  CHECK_FALSE(may_connect(g.neurons[1], g.neurons[3], PortWiring::Interneuron));
+  CHECK(may_connect(g.neurons[1], g.neurons[2], PortWiring::Interneuron));
+}
+
+TEST_CASE("freeze ports: topology and the module's own weights stay, biases and input-port weights change",
+          "[evosun][variation][ports]") {
+  // A CPG module: two oscillator neurons (hidden ports) with their own synapses, and two input
+  // ports (the legs' interneurons) feeding them.
+  Genome cpg;
+  cpg.neurons = {{0, Role::Hidden, 0.01, "@cpg_rf", ""},
+                 {1, Role::Hidden, 0.0, "@cpg_lh", ""},
+                 {2, Role::Input, 0.0, "@leg_rf", ""},
+                 {3, Role::Input, 0.0, "@leg_lh", ""}};
+  cpg.synapses = {{0, 0, 1.04}, {1, 0, 0.14}, {0, 1, -0.14}, {1, 1, 1.04}, {2, 0, 0.05}, {3, 1, 0.05}};
+  Ens3Params p = default_ens3_params();
+  p.freeze = Freeze::Ports;
+  p.p_weight = 1.0;
+  p.p_bias = 1.0;
+  Genome g = cpg;
+  for (int round = 0; round < 10; ++round) {
+    isee::Rng rng(isee::derive_seed(9, {std::uint64_t(round)}));
+    vary(g, p, rng);
+  }
+  REQUIRE(g.neurons.size() == cpg.neurons.size());
+  REQUIRE(g.synapses.size() == cpg.synapses.size());
+  for (std::size_t i = 0; i < g.synapses.size(); ++i) {
+    CHECK(g.synapses[i].source == cpg.synapses[i].source);
+    CHECK(g.synapses[i].target == cpg.synapses[i].target);
+    const bool from_port = cpg.synapses[i].source >= 2;
+    if (from_port)
+      CHECK(g.synapses[i].weight != cpg.synapses[i].weight);
+    else
+      CHECK(g.synapses[i].weight == cpg.synapses[i].weight);  // the oscillator itself stays
+  }
+  CHECK(g.neurons[0].bias != cpg.neurons[0].bias);
+  CHECK(g.neurons[1].bias != cpg.neurons[1].bias);
+}

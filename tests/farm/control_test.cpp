@@ -59,7 +59,7 @@ TEST_CASE("status, pause, reload and stop through the control endpoint", "[farm]
   auto session = evosun::start_session(args);
   auto options = fast_options();
   options.run_id = session.store.record().run_id;
-  evosun::FarmEvaluator farm(options, session.experiment.evaluation, false, 1);
+  evosun::FarmEvaluator farm(options, session.experiment.evaluation);
   std::atomic<int> interrupts{0};
   evosun::RunControl ctl("tcp://127.0.0.1:*", session, farm, interrupts);
   WorkerThread worker(farm.endpoint(), "w", 4);

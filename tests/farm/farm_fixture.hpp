@@ -6,6 +6,8 @@
 #include <thread>
 #include <vector>
 
+#include "evosun/run/inline_evaluator.hpp"
+#include "evosun/run/run_loop.hpp"
 #include "evosun/wire/farm_evaluator.hpp"
 #include "hinton/wire/farm_worker.hpp"
 #include "tests/eval/fake_sim.hpp"

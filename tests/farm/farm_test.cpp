@@ -15,13 +15,13 @@ namespace {
 // Runs `generations` generations with `evaluator`; returns the final state.
 evosun::EvolutionState evolve(evosun::RunEvaluator& evaluator, int generations) {
   evosun::Evolution evo(point_config(), 77);
-  for (int g = 0; g < generations; ++g) evosun::run_generation(evo, evaluator);
+  for (int g = 0; g < generations; ++g) evosun::run_generation(evo, evaluator, {});
   return evo.state();
 }
 
 evosun::EvolutionState inline_reference(int generations) {
   evaltest::FakeSim sim;
-  evosun::InlineEvaluator inline_eval(sim, point_spec(), false, 2);
+  evosun::InlineEvaluator inline_eval(sim, point_spec());
   return evolve(inline_eval, generations);
 }
 
@@ -30,7 +30,7 @@ evosun::EvolutionState inline_reference(int generations) {
 TEST_CASE("a farm of 1 or 3 workers gives the inline result bit for bit", "[farm]") {
   const auto reference = inline_reference(4);
   for (int n_workers : {1, 3}) {
-    evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 2);
+    evosun::FarmEvaluator farm(fast_options(), point_spec());
     std::vector<std::unique_ptr<WorkerThread>> workers;
     for (int w = 0; w < n_workers; ++w)
       workers.push_back(std::make_unique<WorkerThread>(farm.endpoint(), "w" + std::to_string(w), 5));
@@ -45,7 +45,7 @@ TEST_CASE("a farm of 1 or 3 workers gives the inline result bit for bit", "[farm
 
 TEST_CASE("a worker that goes silent mid-generation has its tasks reissued", "[farm]") {
   const auto reference = inline_reference(2);
-  evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 2);
+  evosun::FarmEvaluator farm(fast_options(), point_spec());
   // A zombie: says hello with a large capacity, takes tasks, then never answers or heartbeats.
   zmq::context_t ctx;
   zmq::socket_t zombie(ctx, zmq::socket_type::dealer);
@@ -69,7 +69,7 @@ TEST_CASE("a worker that goes silent mid-generation has its tasks reissued", "[f
 TEST_CASE("an expired lease is reissued and the first result wins", "[farm]") {
   auto options = fast_options();
   options.lease = std::chrono::milliseconds(300);
-  evosun::FarmEvaluator farm(options, point_spec(), false, 2);
+  evosun::FarmEvaluator farm(options, point_spec());
   // A slow worker that heartbeats (so it is alive) but never returns results.
   zmq::context_t ctx;
   zmq::socket_t slow(ctx, zmq::socket_type::dealer);

@@ -49,7 +49,7 @@ fpb::WorkerMessage hello(const std::string& id, unsigned capacity = 4, const std
 }  // namespace
 
 TEST_CASE("hello is welcomed with the run id and liveness settings", "[farm][protocol]") {
-  evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 1);
+  evosun::FarmEvaluator farm(fast_options(), point_spec());
   RawPeer p(farm.endpoint());
   p.send(hello("a"));
   const auto m = p.next(farm);
@@ -65,7 +65,7 @@ TEST_CASE("hello is welcomed with the run id and liveness settings", "[farm][pro
 }
 
 TEST_CASE("another major version, a wrong robot or capacity 0 is refused with a reason", "[farm][protocol]") {
-  evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 1);
+  evosun::FarmEvaluator farm(fast_options(), point_spec());
   RawPeer p(farm.endpoint());
   p.send(hello("a", 4, "point", 2));
   auto m = p.next(farm);
@@ -88,7 +88,7 @@ TEST_CASE("another major version, a wrong robot or capacity 0 is refused with a 
 }
 
 TEST_CASE("garbage and messages before hello get MALFORMED and NO_HELLO", "[farm][protocol]") {
-  evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 1);
+  evosun::FarmEvaluator farm(fast_options(), point_spec());
   RawPeer p(farm.endpoint());
   p.send(std::string("\xff\xff\xff", 3));
   CHECK(p.next(farm).error().code() == fpb::MALFORMED);
@@ -103,11 +103,11 @@ TEST_CASE("garbage and messages before hello get MALFORMED and NO_HELLO", "[farm
 }
 
 TEST_CASE("stale and duplicate results are dropped and counted", "[farm][protocol]") {
-  evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 2);
+  evosun::FarmEvaluator farm(fast_options(), point_spec());
   evaltest::FakeSim ref_sim;
-  evosun::InlineEvaluator reference(ref_sim, point_spec(), false, 2);
+  evosun::InlineEvaluator reference(ref_sim, point_spec());
   evosun::Evolution expected(point_config(), 77);
-  evosun::run_generation(expected, reference);
+  evosun::run_generation(expected, reference, {});
 
   // The test acts as a worker that answers every task twice, plus one result for no task.
   std::atomic<bool> done{false};
@@ -138,7 +138,7 @@ TEST_CASE("stale and duplicate results are dropped and counted", "[farm][protoco
   });
   evosun::Evolution evo(point_config(), 77);
   const auto n_tasks = evo.tasks().size();
-  evosun::run_generation(evo, farm);
+  evosun::run_generation(evo, farm, {});
   farm.serve_idle(std::chrono::milliseconds(200));  // let the last duplicates arrive
   done.store(true);
   worker.join();
@@ -149,7 +149,7 @@ TEST_CASE("stale and duplicate results are dropped and counted", "[farm][protoco
 }
 
 TEST_CASE("a goodbye releases the worker's tasks at once", "[farm][protocol]") {
-  evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 1);
+  evosun::FarmEvaluator farm(fast_options(), point_spec());
   RawPeer p(farm.endpoint());
   p.send(hello("a"));
   REQUIRE(p.next(farm).has_welcome());

@@ -89,7 +89,7 @@ fpb::ServerMessage task_message(const evosun::EvalTask& t) {
 
 TEST_CASE("a result on a retired connection is judged once and answered NO_HELLO, a stranger's is not judged",
           "[farm][robustness]") {
-  evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 2);
+  evosun::FarmEvaluator farm(fast_options(), point_spec());
   evosun::Evolution evo(point_config(), 77);
   const auto tasks = evo.tasks();
   farm.load_offline(tasks);
@@ -168,7 +168,7 @@ TEST_CASE("a worker ignores garbage, oversized and foreign messages from the ser
 TEST_CASE("the farm server drops an oversized message's connection and keeps serving", "[farm][robustness]") {
   auto options = fast_options();
   options.max_message_bytes = 4096;
-  evosun::FarmEvaluator farm(options, point_spec(), false, 1);
+  evosun::FarmEvaluator farm(options, point_spec());
   zmq::context_t ctx;
   zmq::socket_t big(ctx, zmq::socket_type::dealer), good(ctx, zmq::socket_type::dealer);
   big.set(zmq::sockopt::linger, 0);
@@ -201,7 +201,7 @@ TEST_CASE("the control endpoint answers garbage, wrong versions and unknown comm
   args.config = (dir / "exp.yaml").string();
   args.run_dir = (dir / "run").string();
   auto session = evosun::start_session(args);
-  evosun::FarmEvaluator farm(fast_options(), point_spec(), false, 1);
+  evosun::FarmEvaluator farm(fast_options(), point_spec());
   std::atomic<int> interrupts{0};
   evosun::RunControl ctl("tcp://127.0.0.1:*", session, farm, interrupts);
   zmq::context_t ctx;
@@ -261,7 +261,7 @@ TEST_CASE("a run whose tasks use an isee.farm 1.2 field refuses a 1.1 worker, wh
           "[farm][robustness]") {
   auto spec = point_spec();
   spec.sim.gravity_scale = 0.5;
-  evosun::FarmEvaluator farm(fast_options(), spec, false, 2);
+  evosun::FarmEvaluator farm(fast_options(), spec);
   auto old = hello("w");
   old.mutable_hello()->set_minor(1);
   const auto replies = farm.handle_offline("r", {old.SerializeAsString()});

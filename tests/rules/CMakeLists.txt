@@ -10,3 +10,12 @@ set_tests_properties("rules: the core-include check refuses a core that includes
 add_test(NAME "rules: every ctest entry has its own TIMEOUT"
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check-test-timeouts ${CMAKE_BINARY_DIR})
 set_tests_properties("rules: every ctest entry has its own TIMEOUT" PROPERTIES LABELS rules TIMEOUT 120)
+add_test(NAME "rules: each daemon builds its own executable, no if(TARGET) or if(EXISTS) scaffolding"
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-cmake-layout ${CMAKE_SOURCE_DIR})
+set_tests_properties("rules: each daemon builds its own executable, no if(TARGET) or if(EXISTS) scaffolding"
+                     PROPERTIES LABELS rules TIMEOUT 60)
+# ... and it catches scaffolding and a daemon built elsewhere, so it cannot pass vacuously.
+add_test(NAME "rules: the layout check refuses scaffolding and a daemon built elsewhere"
+         COMMAND sh -c "d=$(mktemp -d) && for x in evosun hinton yars isee; do mkdir -p $d/$x && echo \"add_executable($x main.cpp)\" > $d/$x/CMakeLists.txt; done && ${CMAKE_SOURCE_DIR}/scripts/check-cmake-layout $d && printf 'if(TARGET foo)\\nendif()\\n' >> $d/yars/CMakeLists.txt && ! ${CMAKE_SOURCE_DIR}/scripts/check-cmake-layout $d && echo 'add_executable(other main.cpp)' > $d/yars/CMakeLists.txt && ! ${CMAKE_SOURCE_DIR}/scripts/check-cmake-layout $d; r=$?; rm -rf $d; exit $r")
+set_tests_properties("rules: the layout check refuses scaffolding and a daemon built elsewhere"
+                     PROPERTIES LABELS rules TIMEOUT 60)

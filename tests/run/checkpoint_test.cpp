@@ -18,9 +18,9 @@ namespace {
 evosun::EvolutionState mid_run_state(std::size_t generations) {
   runtest::FakeRun run;
   evosun::Evolution evo(run.experiment.evolution, run.experiment.seed);
-  for (std::size_t g = 0; g < generations; ++g) evosun::run_generation(evo, run.evaluator);
+  for (std::size_t g = 0; g < generations; ++g) evosun::run_generation(evo, run.evaluator, run.combining());
   const auto tasks = evo.tasks();
-  const auto results = run.evaluator.evaluate(tasks);
+  const auto results = evosun::credited_results(tasks, run.evaluator.evaluate(tasks), run.combining());
   for (std::size_t i = 0; i < results.size(); i += 2) evo.submit(results[i]);
   return evo.state();
 }

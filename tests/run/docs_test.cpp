@@ -48,7 +48,7 @@ TEST_CASE("docs/experiments.md: the all-keys example loads", "[run][config][docs
   REQUIRE_FALSE(yaml.empty());
   const auto e = evosun::parse_experiment(yaml, "docs/experiments.md", docs_dir());
   CHECK(e.robot == "point");
-  CHECK(e.sum_trials);
+  CHECK(e.evaluation.combine == hinton::Combine::Sum);
   CHECK(e.evolution.populations.size() == 2);
   CHECK(e.evaluation.sim.substeps == 2u);
 }

@@ -51,7 +51,7 @@ TEST_CASE("experiments/demo.yaml loads as written", "[run][config]") {
   CHECK(e.evolution.pairing == evosun::PairingPolicy::Best);
   CHECK(e.evolution.trials == 1);
   CHECK(e.evolution.seeding == evosun::TrialSeeding::Shared);
-  CHECK_FALSE(e.sum_trials);
+  CHECK(e.evaluation.combine == hinton::Combine::Mean);
 
   const auto& s = e.evaluation;
   CHECK(s.steps == 500);
@@ -127,7 +127,7 @@ TEST_CASE("a minimal experiment gets every default", "[run][config]") {
   CHECK(e.workers == defaults.workers);
   CHECK(e.budget == evosun::Budget{});
   CHECK(e.evaluation == hinton::EvalSpec{});
-  CHECK(e.sum_trials == false);
+  CHECK(e.evaluation.combine == hinton::Combine::Mean);
   CHECK(e.evolution.pairing == evosun::PairingPolicy::Best);
   CHECK(e.evolution.trials == 1);
   CHECK(e.evolution.seeding == evosun::TrialSeeding::Shared);
@@ -197,7 +197,7 @@ TEST_CASE("sim settings: environment, randomization and sensors are read as writ
   CHECK(e.evaluation.steps == 100);
   CHECK(e.evaluation.warmup_steps == 10);
   CHECK(e.evaluation.net_updates_per_tick == 3);
-  CHECK(e.sum_trials);
+  CHECK(e.evaluation.combine == hinton::Combine::Sum);
   CHECK(e.budget == evosun::Budget{3, 1000, 2.5});
   CHECK(e.evolution.pairing == evosun::PairingPolicy::Index);
 }

@@ -82,7 +82,8 @@ struct FakeClock {
 struct FakeRun {
   evosun::Experiment experiment = fake_experiment();
   evaltest::FakeSim sim;
-  evosun::InlineEvaluator evaluator{sim, experiment.evaluation, experiment.sum_trials, experiment.evolution.trials};
+  evosun::InlineEvaluator evaluator{sim, experiment.evaluation};
+  evosun::TrialCombining combining() const { return evosun::trial_combining(experiment); }
 };
 
 inline void check_rows_equal(const std::vector<evosun::GenerationRow>& a, const std::vector<evosun::GenerationRow>& b) {

@@ -24,13 +24,13 @@ RunEnd run_in(const std::filesystem::path& dir, const Budget& budget, evosun::Ru
     auto store = evosun::RunStore::create(dir, runtest::record_for(run.experiment, "loop"));
     evosun::Evolution evo(run.experiment.evolution, run.experiment.seed);
     store.save_initial(evo.state());
-    return evosun::run_generations(evo, run.evaluator, store, budget, hooks);
+    return evosun::run_generations(evo, run.evaluator, run.combining(), store, budget, hooks);
   }
   auto store = evosun::RunStore::open(dir);
   auto state = store.load_checkpoint();
   REQUIRE(state);
   evosun::Evolution evo(std::move(*state));
-  return evosun::run_generations(evo, run.evaluator, store, budget, hooks);
+  return evosun::run_generations(evo, run.evaluator, run.combining(), store, budget, hooks);
 }
 
 std::int64_t count(const std::filesystem::path& db, const std::string& sql) {
@@ -145,10 +145,11 @@ TEST_CASE("run_generations: a cancelled evaluation stops with nothing saved for 
   // Cancel in the middle of generation 1 (after some ticks of it).
   std::uint64_t generations = 0;
   int polls_in_gen1 = 0;
-  run.evaluator.set_cancel([&] { return generations == 1 && ++polls_in_gen1 > 5; });
   auto hooks = clock.hooks();
+  hooks.stop_evaluation = [&] { return generations == 1 && ++polls_in_gen1 > 5; };
   hooks.on_generation = [&](const evosun::RunProgress&) { ++generations; };
-  CHECK(evosun::run_generations(evo, run.evaluator, store, Budget{3, {}, {}}, hooks) == RunEnd::Stopped);
+  CHECK(evosun::run_generations(evo, run.evaluator, run.combining(), store, Budget{3, {}, {}}, hooks) ==
+        RunEnd::Stopped);
   CHECK(polls_in_gen1 == 6);
   CHECK(run.sim.open() == 0);  // the aborted episodes were closed
   CHECK(store.generations().size() == 1);
@@ -193,29 +194,33 @@ TEST_CASE("run_generations: evaluation and time budgets", "[run][loop]") {
   CHECK(evosun::RunStore::open(tmp / "time").generations().size() == 4);
 }
 
-TEST_CASE("sum_trials: ENS3 sees the trial mean times the trial count", "[run][loop]") {
-  runtest::FakeRun mean_run;
-  runtest::FakeRun sum_run;
-  REQUIRE(mean_run.experiment.evolution.trials == 2);
-  evosun::InlineEvaluator summing(sum_run.sim, sum_run.experiment.evaluation, true, 2);
-  evosun::Evolution by_mean(mean_run.experiment.evolution, mean_run.experiment.seed);
-  evosun::Evolution by_sum(sum_run.experiment.evolution, sum_run.experiment.seed);
+TEST_CASE("combine: sum: ENS3 sees the trial mean times the trial count", "[run][loop]") {
+  runtest::FakeRun run;
+  REQUIRE(run.experiment.evolution.trials == 2);
+  evosun::Evolution by_mean(run.experiment.evolution, run.experiment.seed);
+  evosun::Evolution by_sum(run.experiment.evolution, run.experiment.seed);
   const auto tasks = by_mean.tasks();
   REQUIRE(tasks == by_sum.tasks());
-  const auto mean_results = mean_run.evaluator.evaluate(tasks);
-  const auto sum_results = summing.evaluate(tasks);
+  const auto outcomes = run.evaluator.evaluate(tasks);
+  const auto mean_results = evosun::credited_results(tasks, outcomes, {hinton::Combine::Mean, 2});
+  const auto sum_results = evosun::credited_results(tasks, outcomes, {hinton::Combine::Sum, 2});
   REQUIRE(mean_results.size() == sum_results.size());
   bool nonzero = false;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     CHECK(sum_results[i].task == mean_results[i].task);
     CHECK(sum_results[i].fitness == 2.0 * mean_results[i].fitness);
+    CHECK(mean_results[i].fitness == outcomes[i].result.fitness);
     nonzero = nonzero || mean_results[i].fitness != 0.0;
   }
   CHECK(nonzero);
   // The stored task rows keep the evaluator's own (unscaled) fitness.
-  const auto mean_rows = mean_run.evaluator.records(by_mean.state().populations);
-  const auto sum_rows = summing.records(by_sum.state().populations);
-  for (std::size_t i = 0; i < mean_rows.size(); ++i) CHECK(sum_rows[i].fitness == mean_rows[i].fitness);
+  const auto rows = evosun::evaluation_records(tasks, outcomes, by_mean.state().populations);
+  REQUIRE(rows.size() == tasks.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    CHECK(rows[i].fitness == outcomes[i].result.fitness);
+    CHECK(rows[i].worker == "inline");
+    CHECK(rows[i].task_id == tasks[i].id);
+  }
   // Credited fitness: every individual's mean over its two trials, doubled.
   for (const auto& r : mean_results) by_mean.submit(r);
   for (const auto& r : sum_results) by_sum.submit(r);
@@ -226,29 +231,37 @@ TEST_CASE("sum_trials: ENS3 sees the trial mean times the trial count", "[run][l
       CHECK(*b.evaluated[p].members[k].fitness == 2.0 * *a.evaluated[p].members[k].fitness);
 
   // The scaling itself, for another trial count.
-  hinton::EvalResult r;
-  r.fitness = 1.25;
   evosun::EvalTask t;
   t.id = 9;
-  CHECK(evosun::to_evosun_result(t, r, true, 3).fitness == 3.75);
-  CHECK(evosun::to_evosun_result(t, r, false, 3).fitness == 1.25);
-  CHECK(evosun::to_evosun_result(t, r, true, 3).task == 9);
+  std::vector<evosun::TaskOutcome> one(1);
+  one[0].result.task_id = 9;
+  one[0].result.fitness = 1.25;
+  CHECK(evosun::credited_results({&t, 1}, one, {hinton::Combine::Sum, 3})[0].fitness == 3.75);
+  CHECK(evosun::credited_results({&t, 1}, one, {hinton::Combine::Mean, 3})[0].fitness == 1.25);
+  CHECK(evosun::credited_results({&t, 1}, one, {hinton::Combine::Sum, 3})[0].task == 9);
 }
 
-TEST_CASE("to_evosun_result refuses failed and non-finite evaluations", "[run][loop][errors]") {
+TEST_CASE("credited_results refuses failed, non-finite and misplaced outcomes", "[run][loop][errors]") {
   evosun::EvalTask t;
   t.id = 4;
   t.generation = 2;
-  hinton::EvalResult r;
+  std::vector<evosun::TaskOutcome> o(1);
+  auto& r = o[0].result;
+  r.task_id = 4;
   r.status = hinton::EvalStatus::Error;
   r.error = "no channel v.cmd";
-  CHECK_THROWS_WITH(evosun::to_evosun_result(t, r, false, 1), Catch::Matchers::Contains("task 4 of generation 2") &&
-                                                                  Catch::Matchers::Contains("no channel v.cmd"));
+  const auto credit = [&] { return evosun::credited_results({&t, 1}, o, {})[0]; };
+  CHECK_THROWS_WITH(
+      credit(), Catch::Matchers::Contains("task 4 of generation 2") && Catch::Matchers::Contains("no channel v.cmd"));
   r.status = hinton::EvalStatus::Ok;
   r.fitness = std::numeric_limits<double>::infinity();
-  CHECK_THROWS_WITH(evosun::to_evosun_result(t, r, false, 1), Catch::Matchers::Contains("non-finite"));
+  CHECK_THROWS_WITH(credit(), Catch::Matchers::Contains("non-finite"));
   // A fall is a result like any other.
   r.status = hinton::EvalStatus::Fell;
   r.fitness = -2;
-  CHECK(evosun::to_evosun_result(t, r, false, 1).fitness == -2);
+  CHECK(credit().fitness == -2);
+  // An outcome in the wrong place, or one missing, is the evaluator's bug: refused.
+  r.task_id = 5;
+  CHECK_THROWS_WITH(credit(), Catch::Matchers::Contains("task 5 in the place of task 4"));
+  CHECK_THROWS_WITH(evosun::credited_results({&t, 1}, {}, {}), Catch::Matchers::Contains("0 outcomes for 1 tasks"));
 }

@@ -29,9 +29,10 @@ struct Generation {
 
 Generation evaluate_one(evosun::Evolution& evo, evosun::InlineEvaluator& evaluator) {
   const auto tasks = evo.tasks();
-  for (const auto& r : evaluator.evaluate(tasks)) evo.submit(r);
+  const auto outcomes = evaluator.evaluate(tasks);
+  for (const auto& r : evosun::credited_results(tasks, outcomes, {})) evo.submit(r);
   Generation g;
-  g.tasks = evaluator.records(evo.state().populations);
+  g.tasks = evosun::evaluation_records(tasks, outcomes, evo.state().populations);
   g.stats = evo.advance();
   return g;
 }

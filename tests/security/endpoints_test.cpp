@@ -26,7 +26,7 @@ class FarmThread {
     options.bind = "tcp://127.0.0.1:*";
     options.robot = "point";
     options.run_id = "secure";
-    farm_ = std::make_unique<evosun::FarmEvaluator>(options, hinton::EvalSpec{}, false, 1);
+    farm_ = std::make_unique<evosun::FarmEvaluator>(options, hinton::EvalSpec{});
     thread_ = std::thread([this] {
       while (!stop_.load()) farm_->serve_idle(std::chrono::milliseconds(20));
     });
@@ -136,7 +136,7 @@ TEST_CASE("a CURVE endpoint refuses a message limit below the handshake", "[secu
   evosun::FarmOptions farm;
   farm.security = server_security(k.server, {k.client});
   farm.max_message_bytes = 512;
-  CHECK_THROWS_WITH(evosun::FarmEvaluator(farm, hinton::EvalSpec{}, false, 1),
+  CHECK_THROWS_WITH(evosun::FarmEvaluator(farm, hinton::EvalSpec{}),
                     Catch::Contains("512 bytes") && Catch::Contains("handshake"));
   yars::wire::ServerOptions sim;
   sim.bind = "tcp://127.0.0.1:*";

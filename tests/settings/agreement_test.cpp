@@ -247,6 +247,30 @@ TEST_CASE("episode settings: the sim codec round-trips every field", "[settings]
   CHECK(isee::decode_settings(spec, back).empty());
   CHECK(back == s);
   CHECK(yars::settings_of(yars::episode_spec(s, 1, 2)) == s);
+
+  // 1.3 writes the one message and, for readers of 1.0-1.2, the same fields flat.
+  REQUIRE(reset.has_settings());
+  REQUIRE(spec.has_settings());
+  CHECK(reset.settings().SerializeAsString() == spec.settings().SerializeAsString());
+  isee::sim::v1::Reset flat_only = reset;  // what a 1.2 client sends
+  flat_only.clear_settings();
+  CHECK(isee::decode_settings(flat_only, back).empty());
+  CHECK(back == s);
+  isee::sim::v1::Reset message_only;  // what a client that writes only the message sends
+  *message_only.mutable_settings() = reset.settings();
+  CHECK(isee::decode_settings(message_only, back).empty());
+  CHECK(back == s);
+  // A reader of 1.3 takes `settings` when it is there, whatever the flat fields say.
+  isee::sim::v1::Reset both = reset;
+  both.set_sensor_noise(0.5);
+  both.mutable_randomization()->set_body_mass(5.0);  // out of range, but not the settings read
+  CHECK(isee::decode_settings(both, back).empty());
+  CHECK(back == s);
+  // ... and its problems are those of the message.
+  both.mutable_settings()->mutable_randomization()->set_body_mass(5.0);
+  const auto problems = isee::decode_settings(both, back);
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].field == "randomization.body_mass");
 }
 
 TEST_CASE("episode settings: a peer too old for a field that is set is named, one that knows them all is not",

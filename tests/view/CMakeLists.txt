@@ -1,5 +1,3 @@
 # isee/view: replay recordings and their page data, page assembly, run histories.
-if(TARGET isee_view)
-  isee_add_test(test_view LABELS view TIMEOUT 300 SOURCES replay_data_test.cpp page_test.cpp run_history_test.cpp
-                LIBS isee_view hinton_io)
-endif()
+isee_add_test(test_view LABELS view TIMEOUT 300 SOURCES replay_data_test.cpp page_test.cpp run_history_test.cpp
+              LIBS isee_view hinton_io)

@@ -1,5 +1,3 @@
-if(TARGET yars_wire)
-  isee_add_test(test_wire LABELS "wire;yars"
-    SOURCES sim_service_test.cpp sim_server_test.cpp
-    LIBS yars_wire)
-endif()
+isee_add_test(test_wire LABELS "wire;yars"
+  SOURCES sim_service_test.cpp sim_server_test.cpp
+  LIBS yars_wire)

@@ -14,7 +14,7 @@ namespace pb = isee::sim::v1;
 
 inline constexpr const char* kSimProtocol = "isee.sim";
 inline constexpr unsigned kSimMajor = 1;
-inline constexpr unsigned kSimMinor = 2;  // 1.1: Reset.fall_min_height_m, fall_max_tilt_rad; 1.2: gravity_scale
+inline constexpr unsigned kSimMinor = 3;  // 1.1: Reset.fall_*; 1.2: gravity_scale; 1.3: Reset.settings
 
 // A validation failure: the error code and a text naming the offending field.
 struct WireError {

@@ -4,28 +4,14 @@
 
 #include <zmq.hpp>
 
-#include "common/curve_guard.hpp"
+#include "common/transport.hpp"
 #include "yars/wire/codec.hpp"
 
 namespace yars::wire {
-namespace {
-
-// zmq::poll that treats a signal (EINTR) as "nothing yet": callers check their own stop flags.
-int poll_in(zmq::socket_t& s, std::chrono::milliseconds timeout) {
-  zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
-  try {
-    return zmq::poll(&item, 1, timeout);
-  } catch (const zmq::error_t& e) {
-    if (e.num() == EINTR) return 0;
-    throw;
-  }
-}
-
-}  // namespace
 
 struct SimClient::Socket {
   zmq::context_t context{1};
-  zmq::socket_t dealer{context, zmq::socket_type::dealer};
+  zmq::socket_t dealer;
 };
 
 isee::sim::v1::Hello make_hello(const std::string& peer) {
@@ -40,10 +26,8 @@ isee::sim::v1::Hello make_hello(const std::string& peer) {
 SimClient::SimClient(const std::string& endpoint, std::chrono::milliseconds timeout, const std::string& peer,
                      const isee::curve::ClientSecurity& security)
     : socket_(std::make_unique<Socket>()), timeout_(timeout) {
-  socket_->dealer.set(zmq::sockopt::linger, 0);
-  socket_->dealer.set(zmq::sockopt::maxmsgsize, kMaxReplyBytes);
-  isee::curve::make_curve_client(socket_->dealer, security);
-  socket_->dealer.connect(endpoint);
+  socket_->dealer =
+      isee::transport::connect_client(socket_->context, zmq::socket_type::dealer, endpoint, kMaxReplyBytes, security);
   isee::sim::v1::Request req;
   *req.mutable_hello() = make_hello(peer);
   isee::sim::v1::Reply reply;
@@ -64,7 +48,7 @@ std::string SimClient::call_raw(const std::string& payload) {
   auto& s = socket_->dealer;
   s.send(zmq::buffer(payload), zmq::send_flags::none);
   const auto deadline = std::chrono::steady_clock::now() + timeout_;
-  while (poll_in(s, std::chrono::milliseconds(50)) == 0) {
+  while (!isee::transport::wait_readable(s, std::chrono::milliseconds(50))) {
     if (std::chrono::steady_clock::now() > deadline)
       throw SimClientError(fmt::format("no reply from the simulator within {} ms", timeout_.count()));
     if (interrupted_ && interrupted_()) throw SimClientError("interrupted while waiting for the simulator");
@@ -85,7 +69,7 @@ isee::sim::v1::Reply SimClient::call(isee::sim::v1::Request& request) {
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0)
       throw SimClientError(fmt::format("no reply from the simulator within {} ms", timeout_.count()));
-    if (poll_in(s, std::min(left, std::chrono::milliseconds(50))) == 0) {
+    if (!isee::transport::wait_readable(s, std::min(left, std::chrono::milliseconds(50)))) {
       if (interrupted_ && interrupted_()) throw SimClientError("interrupted while waiting for the simulator");
       continue;
     }

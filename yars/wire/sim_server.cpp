@@ -6,49 +6,44 @@
 #include <zmq.hpp>
 #include <zmq_addon.hpp>
 
-#include "common/curve_guard.hpp"
+#include "common/transport.hpp"
 
 namespace yars::wire {
 
-struct SimServer::Sockets {
-  zmq::context_t context{1};
-  std::unique_ptr<isee::curve::CurveGuard> guard;  // outlives the router (see curve_guard.hpp)
-  zmq::socket_t router{context, zmq::socket_type::router};
+namespace {
+
+isee::transport::ServerSocketOptions socket_options(const ServerOptions& options) {
+  isee::transport::ServerSocketOptions so;
+  so.bind = options.bind;
+  so.max_message_bytes = options.max_message_bytes;
+  so.security = options.security;
+  so.domain = "sim";
+  so.limit_name = "the simulator's message limit";
+  return so;
+}
+
+}  // namespace
+
+// The transport's ZMTP heartbeats reap dead TCP peers; the service keeps its own idle timeout.
+struct SimServer::Sockets : isee::transport::ServerSocket {
+  using ServerSocket::ServerSocket;
 };
 
 SimServer::SimServer(std::shared_ptr<const RobotModel> model, const ServerOptions& options)
-    : sockets_(std::make_unique<Sockets>()),
+    : sockets_(std::make_unique<Sockets>(socket_options(options))),
       service_(std::move(model), options.threads, options.limits, options.realtime) {
-  auto& s = sockets_->router;
-  s.set(zmq::sockopt::linger, 0);
-  s.set(zmq::sockopt::maxmsgsize, options.max_message_bytes);
-  // Reap dead TCP peers at the transport level too (the application keeps its own idle timeout).
-  s.set(zmq::sockopt::heartbeat_ivl, 1000);
-  s.set(zmq::sockopt::heartbeat_timeout, 3000);
-  s.set(zmq::sockopt::router_mandatory, 1);
-  isee::curve::check_message_limit(options.max_message_bytes, options.security.enabled(),
-                                   "the simulator's message limit");
-  if (options.security.enabled())
-    sockets_->guard = std::make_unique<isee::curve::CurveGuard>(sockets_->context, s, options.security, "sim");
-  s.bind(options.bind);
-  endpoint_ = s.get(zmq::sockopt::last_endpoint);
+  endpoint_ = sockets_->endpoint();
 }
 
 SimServer::~SimServer() = default;
 
 void SimServer::run() {
-  auto& s = sockets_->router;
+  auto& s = sockets_->socket();
   std::vector<SimService::Incoming> batch;
   std::vector<std::vector<zmq::message_t>> envelopes;  // routing frames (+ empty delimiter for REQ)
   auto last_reap = std::chrono::steady_clock::now();
   while (!stop_.load()) {
-    zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
-    try {
-      zmq::poll(&item, 1, std::chrono::milliseconds(100));
-    } catch (const zmq::error_t& e) {
-      if (e.num() == EINTR) continue;  // a signal: the loop condition sees stop_
-      throw;
-    }
+    isee::transport::wait_readable(s, std::chrono::milliseconds(100));  // a signal too: the loop sees stop_
     batch.clear();
     envelopes.clear();
     // Drain everything that is waiting: requests of all clients are executed together.

@@ -2,7 +2,11 @@
 // The transport-free heart of `yars serve`: sessions (one per connection), their episodes, and the
 // execution of a set of requests. Requests of one call are processed together: commands of
 // different episodes run concurrently on the thread pool, commands of one episode in order.
-// Sockets live in sim_server.cpp; tests drive this class directly as well.
+// Sockets live in sim_server.cpp; tests drive this class directly as well. The stages of a call,
+// one file each: admit (sim_admit.cpp: Hello, limits, commands grouped by episode), execute
+// (sim_execute.cpp: Reset, Step and Close of one episode on a pool thread), then closed episodes
+// are dropped (sim_service.cpp).
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -12,7 +16,7 @@
 
 #include "proto/sim.pb.h"
 #include "yars/core/episode.hpp"
-#include "yars/wire/thread_pool.hpp"
+#include "yars/core/thread_pool.hpp"
 
 namespace yars::wire {
 
@@ -65,10 +69,29 @@ class SimService {
     std::unordered_map<std::uint64_t, Slot> episodes;
     std::chrono::steady_clock::time_point last_seen;
   };
+  // All commands of one episode within one call, in arrival order.
+  struct Job {
+    std::uint64_t episode_id = 0;
+    Session* session = nullptr;
+    Slot* slot = nullptr;                               // null: the episode is not open
+    std::vector<std::pair<std::size_t, int>> commands;  // (request index, command index)
+  };
+  struct Tally {
+    std::atomic<std::uint64_t> steps{0}, errors{0};
+  };
+
+  // Answers Hellos and requests that cannot run (with an error reply or result), opens the slots
+  // of new episodes, and groups the remaining commands by episode.
+  std::vector<Job> admit(const std::vector<std::string>& keys, const std::vector<isee::sim::v1::Request>& requests,
+                         std::vector<isee::sim::v1::Reply>& replies);
+  void welcome(isee::sim::v1::Reply& reply) const;
+  // Runs a job's commands in order (on a pool thread: touches only its own slot and results).
+  void execute(const Job& job, const std::vector<isee::sim::v1::Request>& requests,
+               std::vector<isee::sim::v1::Reply>& replies, Tally& tally) const;
 
   std::shared_ptr<const RobotModel> model_;
   RobotDescription robot_;
-  ThreadPool pool_;
+  yars::ThreadPool pool_;
   ServiceLimits limits_;
   bool realtime_;
   std::unordered_map<std::string, Session> sessions_;

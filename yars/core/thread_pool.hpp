@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-namespace yars::wire {
+namespace yars {
 
 class ThreadPool {
  public:
@@ -38,4 +38,4 @@ class ThreadPool {
   bool stop_ = false;
 };
 
-}  // namespace yars::wire
+}  // namespace yars

@@ -1,8 +1,8 @@
-#include "yars/wire/thread_pool.hpp"
+#include "yars/core/thread_pool.hpp"
 
 #include "yars/core/ode_thread.hpp"
 
-namespace yars::wire {
+namespace yars {
 
 ThreadPool::ThreadPool(unsigned threads) {
   if (threads <= 1) return;
@@ -56,4 +56,4 @@ void ThreadPool::work() {
   }
 }
 
-}  // namespace yars::wire
+}  // namespace yars

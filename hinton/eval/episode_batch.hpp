@@ -1,0 +1,81 @@
+#pragma once
+// The stages of hinton::evaluate (evaluate.cpp drives them), one function each:
+//   prepare_tasks   compile, bind channels and terms; queue every (task, trial) episode
+//   start_episodes  reset new episodes up to the concurrency limit, first motor commands
+//   retire_ended    episodes that ended at reset leave before stepping
+//   step_episodes   one tick of every running episode in one simulator batch, fitness, next motors
+//   abort_running   a cancelled evaluation closes what still runs
+//   combine_trials  trial fitness and terms -> one EvalResult per task
+// Internal to hinton_eval: the header is not part of its interface.
+#include <deque>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hinton/core/binding.hpp"
+#include "hinton/core/compiled_net.hpp"
+#include "hinton/core/net_state.hpp"
+#include "hinton/eval/evaluate.hpp"
+
+namespace hinton::detail {
+
+// A task made ready to run: compiled, bound to the simulator's channels, terms resolved.
+struct PreparedTask {
+  std::optional<CompiledNet> net;  // empty: the task could not be prepared (TaskAccount::error)
+  ChannelBinding binding;
+  std::vector<BoundTerm> terms;
+  std::vector<std::uint32_t> ids_by_id;  // neuron ids ascending (trace order)
+};
+
+// What a task's finished trials add up to.
+struct TaskAccount {
+  std::vector<double> trial_fitness;
+  std::vector<std::vector<double>> trial_terms;
+  std::uint64_t ticks = 0;
+  bool fell = false;
+  bool aborted = false;
+  std::string error;
+};
+
+// One (task, trial) episode in flight.
+struct RunningEpisode {
+  std::size_t task;
+  std::size_t trial;
+  std::uint64_t episode_id;
+  NetState state;
+  TrialFitness fitness;
+  std::vector<double> inputs;
+  std::vector<double> motors;
+  std::vector<double> outputs_by_id;
+  SimObservation obs;
+};
+
+// Everything one evaluate() call works on.
+struct EpisodeBatch {
+  std::span<const EvalTask> tasks;
+  SimPort& port;
+  const EvaluateOptions& options;
+  const SimLayout& layout;
+  std::vector<PreparedTask> prepared;
+  std::vector<TaskAccount> accounts;
+  std::deque<std::pair<std::size_t, std::size_t>> pending;  // (task, trial) not started, in order
+  std::vector<std::unique_ptr<RunningEpisode>> active;
+  // Scratch buffers reused from tick to tick.
+  std::vector<SimReset> resets;
+  std::vector<SimStep> steps;
+  std::vector<SimObservation> out;
+  std::vector<std::uint64_t> to_close;
+
+  EpisodeBatch(std::span<const EvalTask> tasks, SimPort& port, const EvaluateOptions& options);
+};
+
+void prepare_tasks(EpisodeBatch& batch);
+void start_episodes(EpisodeBatch& batch);
+void retire_ended(EpisodeBatch& batch);
+void step_episodes(EpisodeBatch& batch);
+void abort_running(EpisodeBatch& batch);
+std::vector<EvalResult> combine_trials(const EpisodeBatch& batch, double wall_time_s);
+
+}  // namespace hinton::detail

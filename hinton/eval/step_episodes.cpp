@@ -1,0 +1,141 @@
+// Stages 2-5 of hinton::evaluate: episodes start, tick and end.
+//
+// Timing (the one-tick sensor->motor delay): the observation of tick k feeds the network; the
+// motor commands it computes act during the tick k -> k+1; their effect first shows in
+// observation k+1.
+#include "hinton/core/step.hpp"
+#include "hinton/eval/episode_batch.hpp"
+
+namespace hinton::detail {
+namespace {
+
+void compute_motors(const PreparedTask& p, RunningEpisode& r, std::uint32_t updates) {
+  gather_inputs(p.binding, r.obs.sensors, r.inputs);
+  for (std::uint32_t u = 0; u < updates; ++u) step(*p.net, r.state, r.inputs);
+  scatter_outputs(p.binding, *p.net, r.state, r.motors);
+}
+
+void trace_tick(const EpisodeBatch& b, RunningEpisode& r, std::span<const double> motors_sent) {
+  if (!b.options.trace) return;
+  const PreparedTask& p = b.prepared[r.task];
+  const auto& order = p.net->positions_by_id();
+  for (std::size_t i = 0; i < order.size(); ++i)
+    r.outputs_by_id[i] = r.state.outputs()[static_cast<Eigen::Index>(order[i])];
+  b.options.trace(TraceTick{b.tasks[r.task].task_id, r.trial, r.obs, motors_sent, p.ids_by_id, r.outputs_by_id});
+}
+
+// An episode ends: its trial counts (unless it failed) and its simulator episode is closed.
+void finish(EpisodeBatch& b, RunningEpisode& r, bool counted) {
+  auto& a = b.accounts[r.task];
+  a.ticks += r.obs.step;
+  if (counted) {
+    a.trial_fitness[r.trial] = r.fitness.total();
+    a.trial_terms[r.trial] = r.fitness.term_values();
+  }
+  if (r.obs.status == SimStatus::Fell) a.fell = true;
+  if (r.obs.status == SimStatus::Error && a.error.empty())
+    a.error = "simulator error in trial " + std::to_string(r.trial) + ": " + r.obs.error;
+  // A diverged simulation ends the trial like a fall: the controller drove the physics out of its
+  // valid range, which must cost fitness but must not stop a long run.
+  if (r.obs.status == SimStatus::Diverged) a.fell = true;
+  b.to_close.push_back(r.episode_id);
+}
+
+}  // namespace
+
+void start_episodes(EpisodeBatch& b) {
+  const std::size_t first_new = b.active.size();
+  b.resets.clear();
+  while (!b.pending.empty() && b.active.size() < b.options.max_concurrent_episodes) {
+    auto [ti, trial] = b.pending.front();
+    b.pending.pop_front();
+    const PreparedTask& p = b.prepared[ti];
+    const auto& spec = b.tasks[ti].spec;
+    auto r = std::unique_ptr<RunningEpisode>(new RunningEpisode{ti,
+                                                                trial,
+                                                                b.port.new_episode_id(),
+                                                                NetState(*p.net),
+                                                                TrialFitness(p.terms),
+                                                                std::vector<double>(p.net->n_input()),
+                                                                std::vector<double>(b.layout.motors.size(), 0.0),
+                                                                std::vector<double>(p.net->n_neuron()),
+                                                                {}});
+    b.resets.push_back(SimReset{r->episode_id, spec.trial_seeds[trial], spec.steps, &spec.sim});
+    b.active.push_back(std::move(r));
+  }
+  if (b.resets.empty()) return;
+  b.out.assign(b.resets.size(), {});
+  b.port.reset(b.resets, b.out);
+  for (std::size_t i = 0; i < b.resets.size(); ++i) {
+    RunningEpisode& r = *b.active[first_new + i];
+    r.obs = std::move(b.out[i]);
+    if (r.obs.status == SimStatus::Error || r.obs.done) continue;  // retire_ended
+    if (r.obs.sensors.size() != b.layout.sensors.size()) {
+      r.obs.status = SimStatus::Error;
+      r.obs.error = "observation has " + std::to_string(r.obs.sensors.size()) + " sensors, expected " +
+                    std::to_string(b.layout.sensors.size());
+      continue;
+    }
+    trace_tick(b, r, r.motors);
+    compute_motors(b.prepared[r.task], r, b.tasks[r.task].spec.net_updates_per_tick);
+  }
+}
+
+void retire_ended(EpisodeBatch& b) {
+  b.to_close.clear();
+  std::vector<std::unique_ptr<RunningEpisode>> still;
+  for (auto& r : b.active) {
+    if (r->obs.status == SimStatus::Error || r->obs.done)
+      finish(b, *r, r->obs.status != SimStatus::Error);
+    else
+      still.push_back(std::move(r));
+  }
+  b.active.swap(still);
+  if (!b.to_close.empty()) b.port.close(b.to_close);
+}
+
+void step_episodes(EpisodeBatch& b) {
+  b.steps.clear();
+  for (auto& r : b.active) b.steps.push_back(SimStep{r->episode_id, r->obs.step, r->motors});
+  b.out.assign(b.steps.size(), {});
+  b.port.step(b.steps, b.out);
+  b.to_close.clear();
+  std::vector<std::unique_ptr<RunningEpisode>> still;
+  for (std::size_t i = 0; i < b.active.size(); ++i) {
+    RunningEpisode& r = *b.active[i];
+    r.obs = std::move(b.out[i]);
+    const auto& spec = b.tasks[r.task].spec;
+    if (r.obs.status == SimStatus::Error) {
+      finish(b, r, false);
+      continue;
+    }
+    if (r.obs.sensors.size() != b.layout.sensors.size() || r.obs.observables.size() != b.layout.observables.size()) {
+      r.obs.status = SimStatus::Error;
+      r.obs.error = "observation does not match the simulator's layout";
+      finish(b, r, false);
+      continue;
+    }
+    if (r.obs.step > spec.warmup_steps) r.fitness.add_tick(r.obs.observables, r.motors, r.obs.sensors);
+    trace_tick(b, r, r.motors);
+    if (r.obs.done || r.obs.step >= spec.steps) {
+      finish(b, r, true);
+      continue;
+    }
+    compute_motors(b.prepared[r.task], r, spec.net_updates_per_tick);
+    still.push_back(std::move(b.active[i]));
+  }
+  b.active.swap(still);
+  if (!b.to_close.empty()) b.port.close(b.to_close);
+}
+
+void abort_running(EpisodeBatch& b) {
+  b.to_close.clear();
+  for (auto& r : b.active) {
+    b.accounts[r->task].aborted = true;
+    b.to_close.push_back(r->episode_id);
+  }
+  for (auto& [ti, trial] : b.pending) b.accounts[ti].aborted = true;
+  if (!b.to_close.empty()) b.port.close(b.to_close);
+}
+
+}  // namespace hinton::detail
