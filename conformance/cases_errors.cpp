@@ -186,13 +186,29 @@ std::string bad_parameter(CaseContext& ctx) {
             bad.field);
     expect_closed(*c, ctx, id, fmt::format("the Reset with a bad {}", bad.field));
   }
+  // Since 1.3 the settings travel as one message, Reset.settings, which a simulator uses instead of
+  // the flat fields of 1.0-1.2 whenever it is present.
+  const bool message = ctx.welcome().minor() >= 3;
+  if (message) {
+    const auto id = ctx.fresh_episode_id();
+    pb::Request r;
+    auto& reset = add_reset(r, id, 64);
+    reset.set_substeps(2);                      // valid, but not what a 1.3 simulator reads
+    reset.mutable_settings()->set_substeps(0);  // out of range
+    const auto err = c->command_error(r);
+    expect_error(err, pb::BAD_PARAMETER, id, "a Reset whose settings message has substeps 0 (1.3)");
+    require(err.text().find("substeps") != std::string::npos, "the BAD_PARAMETER text '{}' does not name substeps",
+            err.text());
+    expect_closed(*c, ctx, id, "the Reset with a bad settings.substeps");
+  }
   const auto open = open_episode(*c, ctx);  // a refused restart closes an open id too
   pb::Request r;
   add_reset(r, open, 65).set_substeps(0);
   expect_error(c->command_error(r), pb::BAD_PARAMETER, open, "a restart with substeps 0");
   expect_closed(*c, ctx, open, "the refused restart of an open episode");
-  return "substeps 0, randomization.body_mass -0.5, sensor_noise -1 are BAD_PARAMETER naming the field; the id stays "
-         "closed";
+  return std::string("substeps 0, randomization.body_mass -0.5, sensor_noise -1") +
+         (message ? " (flat, and substeps 0 in the 1.3 settings message)" : "") +
+         " are BAD_PARAMETER naming the field; the id stays closed";
 }
 
 std::string too_many_episodes(CaseContext& ctx) {

@@ -27,6 +27,7 @@ struct Experiment {
   EvolutionConfig evolution;
   hinton::EvalSpec evaluation;  // trial_seeds come from each task; combine = how trials make a fitness
   unsigned workers = 2;         // default worker count of `isee run`
+  bool operator==(const Experiment&) const = default;
 };
 
 // Parses YAML text; `origin` names it in error messages (a file path). With load_networks false

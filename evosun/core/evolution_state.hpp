@@ -33,6 +33,7 @@ struct PopulationSetup {
   std::string name;  // unique, non-empty
   Ens3Params params;
   std::vector<Genome> start;  // >= 1: the empty network (inputs + outputs only) or start networks
+  bool operator==(const PopulationSetup&) const = default;
 };
 
 struct EvolutionConfig {
@@ -41,6 +42,7 @@ struct EvolutionConfig {
   PairingPolicy pairing = PairingPolicy::Best;
   std::size_t trials = 1;  // evaluations of every group per generation (>= 1)
   TrialSeeding seeding = TrialSeeding::Shared;
+  bool operator==(const EvolutionConfig&) const = default;
 };
 
 // Every problem of the configuration (params, start networks against their limits, blueprint,

@@ -16,4 +16,5 @@ void add_gait_command(Program& program);       // isee gait
 void add_replay_command(Program& program);     // isee replay
 void add_report_command(Program& program);     // isee report
 void add_dashboard_command(Program& program);  // isee dashboard
+void add_replicate_command(Program& program);  // isee replicate
 }  // namespace isee::cli

@@ -20,6 +20,7 @@
 #include "evosun/run/session.hpp"
 #include "hinton/sim/local_sim_port.hpp"
 #include "isee/cli/commands.hpp"
+#include "isee/cli/run_inline.hpp"
 #include "isee/launch/supervisor.hpp"
 #include "yars/load/robot_loader.hpp"
 
@@ -63,15 +64,6 @@ std::vector<std::string> key_flags(const std::string& dir, const std::string& da
     return {"--curve-secret", f("evosun.key"), "--curve-allow", f("hinton.pub"), "--control-allow", f("operator.pub")};
   if (daemon == "yars") return {"--curve-secret", f("yars.key"), "--curve-allow", f("hinton.pub")};
   return {"--curve-secret", f("hinton.key"), "--server-key", f("evosun.pub"), "--sim-key", f("yars.pub")};
-}
-
-int run_inline(evosun::Session& session) {
-  const unsigned threads = std::max(1u, session.store.record().workers);
-  hinton::LocalSimPort port(yars::load_robot(session.experiment.robot), threads);
-  evosun::InlineEvaluator evaluator(port, session.experiment.evaluation);
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
-  return evosun::drive_session(session, evaluator, g_interrupts, std::to_string(threads) + " thread(s) in process");
 }
 
 // Starts evosun with `evosun_args`, then per worker a yars and a hinton worker; supervises them
@@ -156,6 +148,17 @@ int hint_after(int code, const std::string& run_dir) {
 }
 
 }  // namespace
+
+int run_inline(evosun::Session& session) {
+  const unsigned threads = std::max(1u, session.store.record().workers);
+  hinton::LocalSimPort port(yars::load_robot(session.experiment.robot), threads);
+  evosun::InlineEvaluator evaluator(port, session.experiment.evaluation);
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  return evosun::drive_session(session, evaluator, g_interrupts, std::to_string(threads) + " thread(s) in process");
+}
+
+bool inline_run_interrupted() { return g_interrupts.load() > 0; }
 
 void add_run_commands(Program& program) {
   auto a = std::make_shared<RunArgs>();
