@@ -13,14 +13,13 @@
 
 #include "common/app.hpp"
 #include "common/curve_keys.hpp"
+#include "common/stop_signal.hpp"
 #include "evosun/run/session.hpp"
 #include "evosun/wire/farm_evaluator.hpp"
 #include "evosun/wire/run_control.hpp"
 
 namespace {
-std::atomic<int> g_interrupts{0};
 std::atomic<bool> g_reload{false};
-extern "C" void on_signal(int) { g_interrupts.fetch_add(1); }
 extern "C" void on_hangup(int) { g_reload.store(true); }
 }  // namespace
 
@@ -79,15 +78,14 @@ int main(int argc, char** argv) {
     farm.run_id = session.store.record().run_id;
     farm.robot = session.experiment.robot;
     evosun::FarmEvaluator evaluator(farm, session.experiment.evaluation);
-    evosun::RunControl ctl(control, session, evaluator, g_interrupts, control_security);
+    std::atomic<int>& stops = isee::stop_signals();  // SIGINT, SIGTERM and the control endpoint's "stop"
+    evosun::RunControl ctl(control, session, evaluator, stops, control_security);
     if (farm.security.enabled())
       spdlog::info("CURVE on {}: {} worker key(s) admitted; control endpoint {}", evaluator.endpoint(),
                    farm.security.allowed.size(), control_security.enabled() ? "CURVE too" : "plaintext");
-    std::printf("endpoint %s\ncontrol %s\n", evaluator.endpoint().c_str(), ctl.endpoint().c_str());
-    std::fflush(stdout);
+    isee::announce_endpoint("endpoint", evaluator.endpoint());
+    isee::announce_endpoint("control", ctl.endpoint());
     spdlog::info("operator control at {} (isee status --server {})", ctl.endpoint(), ctl.endpoint());
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
     std::signal(SIGHUP, on_hangup);  // edit the experiment file, then kill -HUP: reload
     evosun::SessionHooks hooks;
     hooks.poll = [&] { ctl.poll(); };
@@ -96,7 +94,7 @@ int main(int argc, char** argv) {
       ctl.at_boundary();
     };
     hooks.on_generation = [&](const evosun::RunProgress& p) { ctl.on_generation(p); };
-    const int rc = evosun::drive_session(session, evaluator, g_interrupts, "workers at " + evaluator.endpoint(), hooks);
+    const int rc = evosun::drive_session(session, evaluator, stops, "workers at " + evaluator.endpoint(), hooks);
     const auto& c = evaluator.counters();  // the ledger's account of the run (tests read it)
     spdlog::info("ledger: {} results, {} duplicates, {} stale, {} reissued, {} worker deaths, {} malformed", c.results,
                  c.duplicates, c.stale, c.reissued, c.worker_deaths, c.malformed);

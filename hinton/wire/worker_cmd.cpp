@@ -4,9 +4,9 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <csignal>
 #include <thread>
 
+#include "common/stop_signal.hpp"
 #include "hinton/sim/local_sim_port.hpp"
 #include "hinton/sim/remote_sim_port.hpp"
 #include "hinton/wire/farm_worker.hpp"
@@ -16,9 +16,6 @@
 
 namespace hinton::wire {
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_stop(int) { g_stop.store(true); }
 
 struct WorkerArgs {
   WorkerOptions options;
@@ -41,8 +38,7 @@ void add_worker_command(isee::Program& program) {
   auto args = std::make_shared<WorkerArgs>();
   auto* cmd =
       program.add_command("worker", "Evaluate tasks of an evolution server (isee.farm) against a simulator", [args] {
-        std::signal(SIGINT, on_stop);
-        std::signal(SIGTERM, on_stop);
+        (void)isee::stop_signals();  // SIGINT, SIGTERM: finish the batch's ticks, say Goodbye
         if (args->options.worker_id.empty()) args->options.worker_id = default_worker_id();
         if (!args->curve_secret.empty() && args->server_key.empty() && args->sim_key.empty())
           throw isee::InputError(
@@ -52,7 +48,7 @@ void add_worker_command(isee::Program& program) {
         if (!args->sim_key.empty() && args->sim.empty())
           throw isee::InputError("--sim-key needs --sim (a remote simulator)");
         auto backoff = std::chrono::milliseconds(500);
-        while (!g_stop.load()) {
+        while (!isee::stop_requested()) {
           try {
             std::unique_ptr<SimPort> port;
             if (args->sim.empty()) {
@@ -62,24 +58,24 @@ void add_worker_command(isee::Program& program) {
             } else {
               auto remote = std::make_unique<RemoteSimPort>(args->sim, std::chrono::seconds(10),
                                                             "hinton " + args->options.worker_id, args->sim_security);
-              remote->set_interrupt([] { return g_stop.load(); });
+              remote->set_interrupt([] { return isee::stop_requested(); });
               port = std::move(remote);
               spdlog::info("worker {}: simulator {} ({})", args->options.worker_id, args->sim, port->layout().robot);
             }
             FarmWorker worker(args->options, *port);
-            worker.run([] { return g_stop.load(); });
+            worker.run([] { return isee::stop_requested(); });
             spdlog::info("worker {} stopped after {} tasks", args->options.worker_id, worker.stats().tasks);
             return isee::kExitOk;
           } catch (const yars::wire::SimClientError& e) {
-            if (g_stop.load()) break;
+            if (isee::stop_requested()) break;
             spdlog::warn("simulator {}: {}; retrying in {} ms", args->sim, e.what(), backoff.count());
           } catch (const FarmRefused&) {
             throw;  // for good: a restart would be refused again
           } catch (const std::runtime_error& e) {
-            if (g_stop.load()) break;
+            if (isee::stop_requested()) break;
             spdlog::warn("{}; restarting in {} ms", e.what(), backoff.count());
           }
-          for (int i = 0; i < backoff.count() / 50 && !g_stop.load(); ++i)
+          for (int i = 0; i < backoff.count() / 50 && !isee::stop_requested(); ++i)
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
           backoff = std::min(backoff * 2, std::chrono::milliseconds(8000));
         }

@@ -10,7 +10,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <deque>
 #include <map>
@@ -18,6 +17,7 @@
 #include <thread>
 
 #include "common/curve_keys.hpp"
+#include "common/stop_signal.hpp"
 #include "evosun/store/run_store.hpp"
 #include "evosun/wire/control_client.hpp"
 #include "isee/cli/best_controller.hpp"
@@ -36,9 +36,6 @@ struct DashboardArgs {
   std::string server, run_dir, http = "127.0.0.1:8080", server_key, curve_secret;
   unsigned poll_ms = 1000;
 };
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_stop_signal(int) { g_stop.store(true); }
 
 // "host:port" -> (host, port); InputError naming the flag.
 std::pair<std::string, int> parse_http(const std::string& text) {
@@ -195,8 +192,7 @@ void add_dashboard_command(Program& program) {
     const int bound = port == 0 ? http.bind_to_any_port(host) : (http.bind_to_port(host, port) ? port : -1);
     if (bound < 0)
       throw InputError("--http " + a->http + ": cannot listen there (in use, or not an address of this host?)");
-    std::signal(SIGINT, on_stop_signal);
-    std::signal(SIGTERM, on_stop_signal);
+    (void)stop_signals();
     live.poll();
     std::thread server([&] { http.listen_after_bind(); });
     const std::string url =
@@ -205,11 +201,11 @@ void add_dashboard_command(Program& program) {
     std::fflush(stdout);
     spdlog::info("dashboard of {} at {} (Ctrl-C stops it)", a->server, url);
     auto next = std::chrono::steady_clock::now();
-    while (!g_stop.load()) {
+    while (!stop_requested()) {
       next += std::chrono::milliseconds(a->poll_ms);
-      while (!g_stop.load() && std::chrono::steady_clock::now() < next)
+      while (!stop_requested() && std::chrono::steady_clock::now() < next)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (!g_stop.load()) live.poll();
+      if (!stop_requested()) live.poll();
     }
     http.stop();
     server.join();

@@ -9,13 +9,14 @@
 #include <stdlib.h>
 
 #include <atomic>
-#include <csignal>
+#include <csignal>  // SIGINT for the supervised evosun
 #include <filesystem>
 #include <sstream>
 #include <thread>
 
 #include "common/curve_keys.hpp"
 #include "common/paths.hpp"
+#include "common/stop_signal.hpp"
 #include "evosun/run/inline_evaluator.hpp"
 #include "evosun/run/session.hpp"
 #include "hinton/sim/local_sim_port.hpp"
@@ -26,9 +27,6 @@
 
 namespace isee::cli {
 namespace {
-
-std::atomic<int> g_interrupts{0};
-extern "C" void on_interrupt(int) { g_interrupts.fetch_add(1); }
 
 struct RunArgs {
   evosun::NewRunArgs run;
@@ -74,8 +72,7 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
   char tmpl[] = "/tmp/isee-XXXXXX";
   if (::mkdtemp(tmpl) == nullptr) throw std::runtime_error("cannot create a socket directory in /tmp");
   const std::filesystem::path sockets(tmpl);
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  (void)stop_signals();
   int code = kExitFailure;
   {
     launch::Supervisor sup;
@@ -117,7 +114,7 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
     bool stopping = false;
     for (;;) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      if (g_interrupts.load() > 0 && !stopping) {
+      if (stop_requested() && !stopping) {
         stopping = true;
         spdlog::info("stopping: evosun finishes at the last checkpoint");
         sup.signal("evosun", SIGINT);
@@ -153,12 +150,10 @@ int run_inline(evosun::Session& session) {
   const unsigned threads = std::max(1u, session.store.record().workers);
   hinton::LocalSimPort port(yars::load_robot(session.experiment.robot), threads);
   evosun::InlineEvaluator evaluator(port, session.experiment.evaluation);
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
-  return evosun::drive_session(session, evaluator, g_interrupts, std::to_string(threads) + " thread(s) in process");
+  return evosun::drive_session(session, evaluator, stop_signals(), std::to_string(threads) + " thread(s) in process");
 }
 
-bool inline_run_interrupted() { return g_interrupts.load() > 0; }
+bool inline_run_interrupted() { return stop_requested(); }
 
 void add_run_commands(Program& program) {
   auto a = std::make_shared<RunArgs>();

@@ -1,20 +1,15 @@
 // `yars serve --bind ENDPOINT [--robot NAME] [--threads N] [--realtime] [--curve-secret KEY --curve-allow CLIENTS]`
-#include <csignal>
 #include <cstdio>
 
 #include <spdlog/spdlog.h>
 
+#include "common/stop_signal.hpp"
 #include "yars/load/robot_loader.hpp"
 #include "yars/wire/serve_cmd.hpp"
 #include "yars/wire/sim_server.hpp"
 
 namespace yars::wire {
 namespace {
-
-SimServer* g_server = nullptr;
-extern "C" void on_signal(int) {
-  if (g_server != nullptr) g_server->stop();
-}
 
 struct ServeArgs {
   ServerOptions options;
@@ -33,16 +28,11 @@ void add_serve_command(isee::Program& program) {
     auto model = load_robot(args->robot);
     SimServer server(model, args->options);
     // The bound endpoint on stdout (one line) lets launchers use tcp://host:* (a free port).
-    std::printf("endpoint %s\n", server.endpoint().c_str());
-    std::fflush(stdout);
+    isee::announce_endpoint("endpoint", server.endpoint());
     spdlog::info("serving robot '{}' on {} with {} stepping thread(s){}{}", args->robot, server.endpoint(),
                  args->options.threads, args->options.realtime ? ", real time" : "",
                  args->options.security.enabled() ? ", CURVE" : "");
-    g_server = &server;
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    server.run();
-    g_server = nullptr;
+    server.run([] { return isee::stop_requested(); });
     return isee::kExitOk;
   });
   cmd->add_option("--bind", args->options.bind, "Endpoint to bind: tcp://HOST:PORT, tcp://HOST:* or ipc://PATH")

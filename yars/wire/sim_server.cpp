@@ -37,12 +37,12 @@ SimServer::SimServer(std::shared_ptr<const RobotModel> model, const ServerOption
 
 SimServer::~SimServer() = default;
 
-void SimServer::run() {
+void SimServer::run(const std::function<bool()>& also_stop) {
   auto& s = sockets_->socket();
   std::vector<SimService::Incoming> batch;
   std::vector<std::vector<zmq::message_t>> envelopes;  // routing frames (+ empty delimiter for REQ)
   auto last_reap = std::chrono::steady_clock::now();
-  while (!stop_.load()) {
+  while (!stop_.load() && !(also_stop && also_stop())) {
     isee::transport::wait_readable(s, std::chrono::milliseconds(100));  // a signal too: the loop sees stop_
     batch.clear();
     envelopes.clear();

@@ -30,7 +30,8 @@ class SimServer {
   const std::string& endpoint() const { return endpoint_; }
 
   // Serves until stop() is called (from any thread or a signal handler).
-  void run();
+  // Serves until stop() or until `also_stop` (polled at least every 100 ms) returns true.
+  void run(const std::function<bool()>& also_stop = {});
   void stop() { stop_.store(true); }
 
   const SimService& service() const { return service_; }
