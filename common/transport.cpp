@@ -16,6 +16,16 @@ bool wait_readable(zmq::socket_t& socket, std::chrono::milliseconds wait) {
   return poll({&item, 1}, wait) > 0 && (item.revents & ZMQ_POLLIN);
 }
 
+std::vector<std::string> receive_frames(zmq::socket_t& socket) {
+  std::vector<std::string> frames;
+  do {
+    zmq::message_t msg;
+    (void)socket.recv(msg, zmq::recv_flags::none);
+    frames.push_back(msg.to_string());
+  } while (socket.get(zmq::sockopt::rcvmore));
+  return frames;
+}
+
 ServerSocket::ServerSocket(const ServerSocketOptions& options) : socket_(context_, options.type) {
   curve::check_message_limit(options.max_message_bytes, options.security.enabled(), options.limit_name);
   socket_.set(zmq::sockopt::linger, 0);

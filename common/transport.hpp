@@ -8,6 +8,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 #include <zmq.hpp>
 
 #include "common/curve_guard.hpp"
@@ -20,6 +21,8 @@ namespace isee::transport {
 int poll(std::span<zmq::pollitem_t> items, std::chrono::milliseconds wait);
 // True when `socket` has a message to read within `wait` (false on a timeout or a signal).
 bool wait_readable(zmq::socket_t& socket, std::chrono::milliseconds wait);
+// Every frame of the next message (waits for it): for peers that must judge the frame count.
+std::vector<std::string> receive_frames(zmq::socket_t& socket);
 
 struct ServerSocketOptions {
   zmq::socket_type type = zmq::socket_type::router;

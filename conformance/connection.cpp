@@ -1,4 +1,5 @@
 #include "conformance/connection.hpp"
+#include "common/transport.hpp"
 
 #include <fmt/format.h>
 
@@ -32,26 +33,14 @@ Connection::Connection(zmq::context_t& context, const std::string& endpoint, std
 }
 
 std::string Connection::receive_frame() {
-  zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
   const auto deadline = std::chrono::steady_clock::now() + timeout_;
   for (;;) {
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) throw CaseFailure(fmt::format("no reply within {} ms", timeout_.count()));
-    int ready = 0;
-    try {
-      ready = zmq::poll(&item, 1, left);
-    } catch (const zmq::error_t& e) {
-      if (e.num() != EINTR) throw;
-    }
-    if (ready > 0) break;
+    if (isee::transport::wait_readable(socket_, left)) break;
   }
-  std::vector<std::string> frames;
-  do {
-    zmq::message_t msg;
-    (void)socket_.recv(msg, zmq::recv_flags::none);
-    frames.push_back(msg.to_string());
-  } while (socket_.get(zmq::sockopt::rcvmore));
+  auto frames = isee::transport::receive_frames(socket_);
   if (frames.size() != 1)
     throw CaseFailure(fmt::format("reply has {} frames, isee.sim replies carry exactly one (sim.md 2)", frames.size()));
   return std::move(frames.front());

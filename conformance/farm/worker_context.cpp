@@ -1,4 +1,5 @@
 #include "conformance/farm/worker_context.hpp"
+#include "common/transport.hpp"
 
 #include <fmt/format.h>
 
@@ -62,7 +63,6 @@ std::string WorkerContext::worker_state() {
 
 std::optional<Incoming> WorkerContext::receive(Ms wait) {
   const auto deadline = Clock::now() + wait;
-  zmq::pollitem_t item{router_.handle(), 0, ZMQ_POLLIN, 0};
   for (;;) {
     if (heartbeating && welcomed_ && Clock::now() - last_sent_ >= heartbeat_) {
       fpb::ServerMessage hb;
@@ -73,13 +73,7 @@ std::optional<Incoming> WorkerContext::receive(Ms wait) {
     if (now >= deadline) return std::nullopt;
     auto slice = std::min(std::chrono::duration_cast<Ms>(deadline - now), Ms(50));
     if (heartbeating && welcomed_) slice = std::min(slice, std::max(Ms(1), heartbeat_ / 4));
-    int ready = 0;
-    try {
-      ready = zmq::poll(&item, 1, slice);
-    } catch (const zmq::error_t& e) {
-      if (e.num() != EINTR) throw;
-    }
-    if (ready == 0) {
+    if (!isee::transport::wait_readable(router_, slice)) {
       // A worker that died says nothing more: fail now rather than at the timeout.
       if (!child_->running()) {
         if (exit_expected) return std::nullopt;
@@ -87,12 +81,7 @@ std::optional<Incoming> WorkerContext::receive(Ms wait) {
       }
       continue;
     }
-    std::vector<std::string> frames;
-    do {
-      zmq::message_t msg;
-      (void)router_.recv(msg, zmq::recv_flags::none);
-      frames.push_back(msg.to_string());
-    } while (router_.get(zmq::sockopt::rcvmore));
+    const auto frames = isee::transport::receive_frames(router_);
     const auto at = Clock::now();
     require(frames.size() == 2,
             "the worker sent a message of {} payload frames; isee.farm messages carry one (farm.md 2)",

@@ -1,4 +1,5 @@
 #include "conformance/farm/worker_link.hpp"
+#include "common/transport.hpp"
 
 #include <fmt/format.h>
 
@@ -42,26 +43,14 @@ void WorkerLink::send_frames(const std::vector<std::string>& frames) {
 
 std::optional<fpb::ServerMessage> WorkerLink::receive(Ms wait) {
   const auto deadline = Clock::now() + wait;
-  zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
   for (;;) {
     if (heartbeating && greeted_ && Clock::now() - last_sent_ >= heartbeat()) send(heartbeat_message());
     const auto now = Clock::now();
     if (now >= deadline) return std::nullopt;
     auto slice = std::chrono::duration_cast<Ms>(deadline - now);
     if (heartbeating && greeted_) slice = std::min(slice, std::max(Ms(1), heartbeat() / 4));
-    int ready = 0;
-    try {
-      ready = zmq::poll(&item, 1, slice);
-    } catch (const zmq::error_t& e) {
-      if (e.num() != EINTR) throw;
-    }
-    if (ready == 0) continue;
-    std::vector<std::string> frames;
-    do {
-      zmq::message_t msg;
-      (void)socket_.recv(msg, zmq::recv_flags::none);
-      frames.push_back(msg.to_string());
-    } while (socket_.get(zmq::sockopt::rcvmore));
+    if (!isee::transport::wait_readable(socket_, slice)) continue;
+    const auto frames = isee::transport::receive_frames(socket_);
     heard_.push_back(Clock::now());
     if (frames.size() != 1)
       throw CaseFailure(fmt::format("the server sent a message of {} frames; isee.farm messages carry one (farm.md 2)",
