@@ -193,8 +193,12 @@ void print_table(const ReplicateArgs& a, const std::vector<SeedReport>& reports)
   std::printf("  evaluations to it            %s\n", spread_text(s.first_evaluations, "%.0f", n, "").c_str());
   std::printf("  best gait, nominal           %s\n", spread_text(s.best_nominal, "%.1f", n, " cm/s").c_str());
   std::printf("  best gait, randomised        %s\n", spread_text(s.best_randomised, "%.1f", n, " cm/s").c_str());
-  std::printf("  its size (thesis count)      %s neurons, %s synapses\n",
-              spread_text(s.best_neurons, "%.0f", n, "").c_str(), spread_text(s.best_synapses, "%.0f", n, "").c_str());
+  if (s.best_neurons.n == 0)
+    std::printf("  its size (thesis count)      none of the seeds\n");
+  else
+    std::printf("  its size (thesis count)      %s neurons, %s synapses\n",
+                spread_text(s.best_neurons, "%.0f", n, "").c_str(),
+                spread_text(s.best_synapses, "%.0f", n, "").c_str());
 }
 
 }  // namespace
