@@ -36,6 +36,7 @@ hinton::EvalTask course_task(const hinton::NetSpec& net, const hinton::GaitSetti
   t.spec.sim.sensor_noise = o.noise;
   t.spec.sim.rand_body_mass = o.mass;
   t.spec.sim.rand_motor_strength = o.strength;
+  t.spec.sim.rand_ground_friction = o.friction;
   if (o.substeps) t.spec.sim.substeps = *o.substeps;
   t.spec.sim.contact_sensors = o.contact;
   apply_gait(gait, t.spec);
@@ -88,19 +89,44 @@ std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, 
   return out;
 }
 
+CLI::Validator settings_check(void (*set)(isee::EpisodeSettings&, double)) {
+  return CLI::Validator(
+      [set](std::string& text) -> std::string {
+        double value = 0;
+        try {
+          std::size_t used = 0;
+          value = std::stod(text, &used);
+          if (used != text.size()) return "'" + text + "' is not a number";
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number";
+        }
+        isee::EpisodeSettings s;
+        set(s, value);
+        const auto problems = isee::settings_problems(s);
+        return problems.empty() ? std::string() : problems.front().message;
+      },
+      "NUMBER");
+}
+
 void add_episode_options(CLI::App* cmd, CourseOptions& o) {
   cmd->add_option("--robot", o.robot, "Robot (default: the file's metadata, else aibo)");
   cmd->add_option("--env", o.env, "Environment")->check(CLI::IsMember({"flat", "barriers"}))->capture_default_str();
   cmd->add_option("--noise", o.noise, "Sensor noise sigma (default: the file's metadata, else the robot's, 1%)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.sensor_noise = v; }));
   cmd->add_option_function<std::string>(
          "--contact", [&o](const std::string& v) { o.contact = v == "on"; },
          "Foot contact sensors on or off (default: the file's, else the robot's)")
       ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--mass", o.mass, "Randomise body masses by +-this fraction")->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--strength", o.strength, "Randomise motor strength by +-this fraction")->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--mass", o.mass, "Randomise body masses by +-this fraction")
+      ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_body_mass = v; }));
+  cmd->add_option("--strength", o.strength, "Randomise motor strength by +-this fraction")
+      ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_motor_strength = v; }));
+  cmd->add_option("--friction", o.friction, "Randomise ground friction by +-this fraction")
+      ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_ground_friction = v; }));
   cmd->add_option("--substeps", o.substeps, "Physics steps per tick (default: the file's, else the robot's)")
-      ->check(CLI::Range(1u, 1000u));
+      ->check(settings_check([](isee::EpisodeSettings& s, double v) {
+        s.substeps = v >= 0 && v < 4e9 ? static_cast<std::uint32_t>(v) : 0u;  // 0: refused as out of range
+      }));
 }
 
 void add_course_options(CLI::App* cmd, CourseOptions& o) {

@@ -28,7 +28,7 @@ struct CourseOptions {
   std::uint64_t seed = 1;
   double flying_start_s = 3.0, max_s = 30.0, distance_m = 1.0;
   std::optional<double> noise;
-  double mass = 0, strength = 0;
+  double mass = 0, strength = 0, friction = 0;  // randomised by +- this fraction
   std::optional<unsigned> substeps;
   std::optional<bool> contact;
 };
@@ -50,6 +50,10 @@ struct CourseSummary {
 // sweep and gait, so that they always measure under the same conditions.
 hinton::EvalTask course_task(const hinton::NetSpec& net, const hinton::GaitSettings& gait, const CourseOptions& options,
                              std::uint64_t task_id, unsigned run, std::uint32_t steps);
+
+// A CLI11 check of a flag that sets one episode setting: the value is judged by the settings'
+// one validation (isee::settings_problems), so a flag accepts exactly what the simulator does.
+CLI::Validator settings_check(void (*set)(isee::EpisodeSettings&, double));
 
 // The command-line flags of CourseOptions: the episode's conditions (robot, env, noise, contact,
 // mass, strength, substeps), and with them the course's (runs, seed, flying start, limit, distance).

@@ -100,14 +100,7 @@ void add_gait_command(Program& program) {
   cmd->add_option("--flying-start-s", a->course.flying_start_s, "Seconds walked before the analysis")
       ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();
-  cmd->add_option("--robot", a->course.robot, "Robot (default: the file's metadata, else aibo)");
-  cmd->add_option("--noise", a->course.noise, "Sensor noise sigma (default: the file's, else the robot's)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--mass", a->course.mass, "Randomise body masses by +-this fraction")->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--strength", a->course.strength, "Randomise motor strength by +-this fraction")
-      ->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--substeps", a->course.substeps, "Physics steps per tick (default: the file's, else the robot's)")
-      ->check(CLI::Range(1u, 500u));
+  add_episode_options(cmd, a->course);
   cmd->add_flag("--json", a->json, "Print JSON");
 }
 
