@@ -22,7 +22,8 @@ bool walks(const CourseSummary& s, const ReplicateOptions& o) {
 }  // namespace
 
 SeedReport measure_seed_run(evosun::RunStore& store, const ReplicateOptions& o) {
-  const auto rows = store.generations();
+  auto rows = store.generations();
+  if (o.generations) std::erase_if(rows, [&](const evosun::GenerationRow& r) { return r.index >= *o.generations; });
   if (rows.empty()) throw InputError("run '" + store.record().run_id + "' has no evaluated generation yet");
   SeedReport report;
   report.seed = store.record().seed;

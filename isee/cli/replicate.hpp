@@ -22,6 +22,7 @@ struct ReplicateOptions {
   double mass = 0.1, strength = 0.2;  // the randomisation of "randomised"
   double min_speed_cm_s = 30;
   double max_drift_deg_per_m = 10;
+  std::optional<std::uint64_t> generations;  // measure only generations below this (an equal budget)
   bool operator==(const ReplicateOptions&) const = default;
 };
 

@@ -208,6 +208,7 @@ void add_replicate_command(Program& program) {
   auto* cmd = program.add_command(
       "replicate", "Run an experiment over several seeds and report it as a paper would (median and range)", [a] {
         if (a->seeds.empty()) throw InputError("--seeds needs at least one seed");
+        a->measure.generations = a->generations;  // with --no-run: runs made longer are measured at this budget
         std::vector<SeedReport> reports;
         for (const auto seed : a->seeds) {
           const fs::path dir = fs::path(a->run_dir) / ("seed-" + std::to_string(seed));

@@ -71,6 +71,12 @@ TEST_CASE("isee replicate runs every seed and measures the best gait as isee spe
   const auto again = run("isee", args + " --json");
   REQUIRE(again.code == 0);
   CHECK(nlohmann::json::parse(again.out)["seeds"] == j["seeds"]);
+  // At an equal, smaller budget: only the first generation counts.
+  const auto shorter = run("isee", args + " --no-run --generations 1 --json");
+  REQUIRE(shorter.code == 0);
+  const auto first_only = nlohmann::json::parse(shorter.out)["seeds"][0];
+  CHECK(first_only["generations"] == 1);
+  CHECK(first_only["sampled"].size() == 1);
   // The text table names every seed and the summary.
   const auto text = run("isee", args + " --no-run");
   REQUIRE(text.code == 0);
