@@ -118,22 +118,26 @@ struct FarmWorker::Impl {
       }
       signal.send(zmq::str_buffer("done"), zmq::send_flags::none);
     });
-    std::exception_ptr refused;
+    // Whatever this thread meets while the evaluation runs (a refusal for good, a socket error) is
+    // kept until the evaluation has stopped: the thread must be joined before anything leaves.
+    std::exception_ptr socket_failure;
     for (bool finished = false; !finished;) {
       zmq::pollitem_t items[] = {{socket->handle(), 0, ZMQ_POLLIN, 0}, {done.handle(), 0, ZMQ_POLLIN, 0}};
-      isee::transport::poll(items, std::min(view.heartbeat, std::chrono::milliseconds(100)));
-      finished = (items[1].revents & ZMQ_POLLIN) != 0;
-      if (!refused) try {
+      try {
+        isee::transport::poll(items, std::min(view.heartbeat, std::chrono::milliseconds(100)));
+        if (!socket_failure) {
           if (items[0].revents & ZMQ_POLLIN) receive_waiting();
           keep_alive();
-        } catch (const FarmRefused&) {
-          refused = std::current_exception();
-          stopping.store(true);
         }
-      if (!stopping.load() && stop()) stopping.store(true);
+        if (!stopping.load() && stop()) stopping.store(true);
+      } catch (...) {
+        if (!socket_failure) socket_failure = std::current_exception();
+        stopping.store(true);
+      }
+      finished = (items[1].revents & ZMQ_POLLIN) != 0;
     }
     evaluation.join();
-    if (refused) std::rethrow_exception(refused);
+    if (socket_failure) std::rethrow_exception(socket_failure);
     if (failure) std::rethrow_exception(failure);
     return results;
   }
