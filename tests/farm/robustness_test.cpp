@@ -275,3 +275,77 @@ TEST_CASE("a run whose tasks use an isee.farm 1.2 field refuses a 1.1 worker, wh
   REQUIRE_FALSE(ok.empty());
   CHECK(parse(ok[0].second).has_welcome());
 }
+
+TEST_CASE("a worker keeps heartbeating through a long evaluation, and a refusal stops it for good",
+          "[farm][robustness][worker]") {
+  // The test is the server: a ROUTER that welcomes the worker and leases it one long task.
+  zmq::context_t ctx;
+  zmq::socket_t router(ctx, zmq::socket_type::router);
+  router.set(zmq::sockopt::linger, 0);
+  router.bind("tcp://127.0.0.1:*");
+  const std::string endpoint = router.get(zmq::sockopt::last_endpoint);
+  std::exception_ptr thrown;
+  std::atomic<bool> ended{false};
+  std::thread worker_thread([&] {
+    hinton::wire::WorkerOptions o;
+    o.server = endpoint;
+    o.worker_id = "long";
+    o.heartbeat = std::chrono::milliseconds(50);
+    evaltest::FakeSim sim;
+    hinton::wire::FarmWorker worker(o, sim);
+    try {
+      worker.run([] { return false; });
+    } catch (...) {
+      thrown = std::current_exception();
+    }
+    ended.store(true);
+  });
+  const auto receive =
+      [&](std::chrono::milliseconds wait) -> std::optional<std::pair<std::string, fpb::WorkerMessage>> {
+    zmq::pollitem_t item{router.handle(), 0, ZMQ_POLLIN, 0};
+    if (zmq::poll(&item, 1, wait) == 0) return std::nullopt;
+    zmq::message_t id, body;
+    (void)router.recv(id);
+    (void)router.recv(body);
+    fpb::WorkerMessage m;
+    REQUIRE(m.ParseFromArray(body.data(), static_cast<int>(body.size())));
+    return std::make_pair(id.to_string(), m);
+  };
+  const auto send = [&](const std::string& to, const fpb::ServerMessage& m) {
+    router.send(zmq::buffer(to), zmq::send_flags::sndmore);
+    router.send(zmq::buffer(m.SerializeAsString()));
+  };
+  const auto first = receive(std::chrono::seconds(30));
+  REQUIRE(first);
+  REQUIRE(first->second.has_hello());
+  const std::string routing = first->first;
+  fpb::ServerMessage welcome;
+  welcome.mutable_welcome()->set_protocol(hinton::wire::kFarmProtocol);
+  welcome.mutable_welcome()->set_major(hinton::wire::kFarmMajor);
+  welcome.mutable_welcome()->set_heartbeat_ms(50);
+  welcome.mutable_welcome()->set_liveness(100);
+  send(routing, welcome);
+  evosun::Evolution evo(point_config(), 77);
+  auto spec = point_spec();
+  spec.steps = 50'000'000;  // far longer than the test: the worker is busy evaluating it throughout
+  fpb::ServerMessage task;
+  hinton::wire::encode(evosun::to_hinton_task(evo.tasks().front(), spec), *task.mutable_task());
+  task.mutable_task()->set_attempt(1);
+  send(routing, task);
+  // Busy heartbeats while the task runs: the evaluation does not hold up the connection.
+  int busy_heartbeats = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (busy_heartbeats < 3 && std::chrono::steady_clock::now() < deadline)
+    if (const auto m = receive(std::chrono::milliseconds(500)))
+      if (m->second.has_heartbeat() && m->second.heartbeat().busy() > 0) ++busy_heartbeats;
+  CHECK(busy_heartbeats == 3);
+  CHECK_FALSE(ended.load());
+  // Refused for good mid-evaluation: the evaluation stops and the worker gives up (FarmRefused).
+  fpb::ServerMessage refusal;
+  refusal.mutable_error()->set_code(fpb::VERSION_MISMATCH);
+  refusal.mutable_error()->set_text("this run's tasks use something newer");
+  send(routing, refusal);
+  worker_thread.join();
+  REQUIRE(thrown);
+  CHECK_THROWS_AS(std::rethrow_exception(thrown), hinton::wire::FarmRefused);
+}
