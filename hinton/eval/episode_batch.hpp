@@ -67,6 +67,7 @@ struct EpisodeBatch {
   std::vector<SimStep> steps;
   std::vector<SimObservation> out;
   std::vector<std::uint64_t> to_close;
+  std::vector<std::unique_ptr<RunningEpisode>> kept;
 
   EpisodeBatch(std::span<const EvalTask> tasks, SimPort& port, const EvaluateOptions& options);
 };

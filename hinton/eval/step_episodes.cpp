@@ -83,14 +83,14 @@ void start_episodes(EpisodeBatch& b) {
 
 void retire_ended(EpisodeBatch& b) {
   b.to_close.clear();
-  std::vector<std::unique_ptr<RunningEpisode>> still;
+  b.kept.clear();
   for (auto& r : b.active) {
     if (r->obs.status == SimStatus::Error || r->obs.done)
       finish(b, *r, r->obs.status != SimStatus::Error);
     else
-      still.push_back(std::move(r));
+      b.kept.push_back(std::move(r));
   }
-  b.active.swap(still);
+  b.active.swap(b.kept);
   if (!b.to_close.empty()) b.port.close(b.to_close);
 }
 
@@ -100,7 +100,7 @@ void step_episodes(EpisodeBatch& b) {
   b.out.assign(b.steps.size(), {});
   b.port.step(b.steps, b.out);
   b.to_close.clear();
-  std::vector<std::unique_ptr<RunningEpisode>> still;
+  b.kept.clear();
   for (std::size_t i = 0; i < b.active.size(); ++i) {
     RunningEpisode& r = *b.active[i];
     r.obs = std::move(b.out[i]);
@@ -122,9 +122,9 @@ void step_episodes(EpisodeBatch& b) {
       continue;
     }
     compute_motors(b.prepared[r.task], r, spec.net_updates_per_tick);
-    still.push_back(std::move(b.active[i]));
+    b.kept.push_back(std::move(b.active[i]));
   }
-  b.active.swap(still);
+  b.active.swap(b.kept);
   if (!b.to_close.empty()) b.port.close(b.to_close);
 }
 

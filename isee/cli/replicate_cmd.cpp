@@ -62,9 +62,9 @@ void run_seed(const ReplicateArgs& a, std::uint64_t seed, const fs::path& dir) {
     if (store.record().seed != seed)
       throw InputError("'" + dir.string() + "' holds the run of seed " + std::to_string(store.record().seed) +
                        ", not " + std::to_string(seed));
-    if (a.no_run) return;
+    if (a.no_run || evosun::preview_resume(dir.string(), a.generations).finished) return;
     auto session = evosun::resume_session(dir.string(), a.generations);
-    if (!session.finished) run_inline(session);
+    run_inline(session);
     return;
   }
   if (a.no_run) throw InputError("no run of seed " + std::to_string(seed) + " in '" + dir.string() + "' (--no-run)");

@@ -67,8 +67,11 @@ TEST_CASE("isee replicate runs every seed and measures the best gait as isee spe
   CHECK(fs::exists(s.dir / "runs/seed-1/run.db"));
   CHECK(fs::exists(s.dir / "runs/seed-2/run.db"));
 
-  // Again: the finished runs are not run again, and the measurement is the same.
+  // Again: the finished runs are not run again (nor even resumed: their files stay as they are),
+  // and the measurement is the same.
+  const auto db_before = clitest::slurp((s.dir / "runs/seed-1/run.db").string());
   const auto again = run("isee", args + " --json");
+  CHECK(clitest::slurp((s.dir / "runs/seed-1/run.db").string()) == db_before);
   REQUIRE(again.code == 0);
   CHECK(nlohmann::json::parse(again.out)["seeds"] == j["seeds"]);
   // At an equal, smaller budget: only the first generation counts.

@@ -73,6 +73,8 @@ TEST_CASE("checkpoint round trip keeps optional fitness, special doubles and eve
   state.populations[1].params.gamma = 0.1 + 0.2;  // not a short decimal
   state.populations[1].params.max_synapses = 123456789;
   state.populations[2].params.freeze = evosun::Freeze::Structure;
+  state.populations[1].params.freeze = evosun::Freeze::Ports;
+  state.populations[0].params.port_wiring = evosun::PortWiring::Interneuron;
   state.blueprint.instances[0].substitutions = {{"a", "x"}, {"bb", "$y"}};
   state.results.back() = -0.0;
   state.first_task_id = (1ull << 60) + 3;
@@ -114,6 +116,14 @@ TEST_CASE("damaged or foreign checkpoint bytes are InputErrors", "[run][checkpoi
     bad = c;
     bad.mutable_populations(0)->mutable_members(0)->set_remembered_fitness(std::nan(""));
     CHECK_THAT(message_of(bad.SerializeAsString()), Contains("'drive'") && Contains("remembered fitness"));
+    bad = c;
+    (*bad.mutable_populations(0)->mutable_params())["port_wiring"] = 5;
+    CHECK_THAT(message_of(bad.SerializeAsString()), Contains("'drive'") && Contains("unknown port_wiring 5"));
+    // port_wiring came later: a checkpoint without it resumes with open wiring.
+    auto before_rule = c;
+    before_rule.mutable_populations(0)->mutable_params()->erase("port_wiring");
+    CHECK(evosun::decode_checkpoint(before_rule.SerializeAsString()).populations[0].params.port_wiring ==
+          evosun::PortWiring::Open);
     // fitness_memory came later: a checkpoint without it resumes with the default.
     auto older = c;
     older.mutable_populations(0)->mutable_params()->erase("fitness_memory");

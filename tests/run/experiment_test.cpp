@@ -273,6 +273,9 @@ TEST_CASE("unknown enum names are errors naming the key path and line", "[run][c
              Contains(at_line(4)) && Contains("'pairing'") && Contains("'worst' is not best, alternating or index"));
   CHECK_THAT(error_of(kPopulations + "    params: {freeze: maybe}\n"),
              Contains(at_line(4)) && Contains("'populations[0].params.freeze'") && Contains("'maybe'"));
+  CHECK_THAT(error_of(kPopulations + "    params: {port_wiring: closed}\n"),
+             Contains(at_line(4)) && Contains("'populations[0].params.port_wiring'") &&
+                 Contains("'closed' is not open or interneuron"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  seeding: random\n"),
              Contains(at_line(5)) && Contains("'evaluation.seeding'"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  combine: max\n"),
