@@ -43,6 +43,7 @@ std::optional<std::string> field_newer_than(const EpisodeSettings& s, unsigned m
   // Only fields newer than this rule are listed: the fall_ fields (1.1) predate it, and 1.0 peers
   // are not refused for them.
   if (s.gravity_scale && minor < 2) return "gravity_scale (1.2)";
+  if ((s.scale_body_mass || s.scale_motor_strength || s.scale_ground_friction) && minor < 4) return "scale (1.4)";
   return std::nullopt;
 }
 
@@ -69,6 +70,10 @@ std::vector<SettingsProblem> settings_problems(const EpisodeSettings& s) {
   if (s.fall_min_height_m) c.fraction("fall_min_height_m", *s.fall_min_height_m, lim::kMaxFallHeightM);
   if (s.fall_max_tilt_rad) c.positive("fall_max_tilt_rad", *s.fall_max_tilt_rad, lim::kPi, "pi");
   if (s.gravity_scale) c.fraction("gravity_scale", *s.gravity_scale, lim::kMaxGravityScale);
+  // A body without mass is not a body: body_mass must be positive; motors and friction may be off.
+  if (s.scale_body_mass) c.positive("scale.body_mass", *s.scale_body_mass, lim::kMaxScale);
+  if (s.scale_motor_strength) c.fraction("scale.motor_strength", *s.scale_motor_strength, lim::kMaxScale);
+  if (s.scale_ground_friction) c.fraction("scale.ground_friction", *s.scale_ground_friction, lim::kMaxScale);
   return c.problems;
 }
 

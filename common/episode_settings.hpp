@@ -27,6 +27,9 @@ struct EpisodeSettings {
   std::optional<std::uint32_t> substeps;                       // physics steps per tick; unset = the robot's
   std::optional<double> fall_min_height_m, fall_max_tilt_rad;  // when an episode ends as Fell; unset = the robot's
   std::optional<double> gravity_scale;  // multiplies the robot's gravity (tropism, other worlds); unset = 1
+  // Fixed scales (a heavier robot, weaker motors, another floor), unset = 1; randomisation draws
+  // around them. Since isee.sim/farm 1.4.
+  std::optional<double> scale_body_mass, scale_motor_strength, scale_ground_friction;
   bool operator==(const EpisodeSettings&) const = default;
 };
 
@@ -57,6 +60,7 @@ inline constexpr double kMaxSensorNoise = 1.0;
 inline constexpr std::uint32_t kMaxSubsteps = 1000;
 inline constexpr double kMaxFallHeightM = 10.0;
 inline constexpr double kMaxGravityScale = 10.0;
+inline constexpr double kMaxScale = 10.0;  // scale.body_mass, scale.motor_strength, scale.ground_friction
 }  // namespace settings_limits
 
 }  // namespace isee

@@ -291,6 +291,10 @@ void experiment_corpus() {
   put(t, "anchors", "a: &x {steps: 3}\nevaluation: *x\nrobot: point\npopulations: []\n");
   put(t, "deep-nesting", std::string(3000, '[') + std::string(3000, ']'));
   put(t, "oversized-robot", "robot: " + std::string(60000, 'r') + "\n");
+  // Found by the fuzzer: valid YAML with a mapping as a key, which the reader once converted to text.
+  put(t, "mapping-as-key",
+      "populations:\n  - name: p\n    empty: {outputs: [v.cmd]}\nblueprint:\n  - {population: p, {leg: lh}}\n"
+      "  - {population: p, instance: q, substitutions: {[a, b]: c}}\n");
 }
 
 }  // namespace

@@ -80,12 +80,19 @@ void decode_v12_fields(const Message& in, EpisodeSettings& s, std::vector<Settin
 inline void encode_settings_message(const EpisodeSettings& s, isee::sim::v1::EpisodeSettings& out) {
   detail::encode_v12_fields(s, out);
   // Settings newer than 1.2 are written here (and only here).
+  if (s.scale_body_mass) out.mutable_scale()->set_body_mass(*s.scale_body_mass);
+  if (s.scale_motor_strength) out.mutable_scale()->set_motor_strength(*s.scale_motor_strength);
+  if (s.scale_ground_friction) out.mutable_scale()->set_ground_friction(*s.scale_ground_friction);
 }
 
 inline void decode_settings_message(const isee::sim::v1::EpisodeSettings& in, EpisodeSettings& s,
                                     std::vector<SettingsProblem>& problems) {
   detail::decode_v12_fields(in, s, problems);
   // Settings newer than 1.2 are read here (and only here).
+  const auto& scale = in.scale();
+  if (scale.has_body_mass()) s.scale_body_mass = scale.body_mass();
+  if (scale.has_motor_strength()) s.scale_motor_strength = scale.motor_strength();
+  if (scale.has_ground_friction()) s.scale_ground_friction = scale.ground_friction();
 }
 
 // Into a Reset or an EvalSpec: the message, and the 1.2 fields flat for older readers.

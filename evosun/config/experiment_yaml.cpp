@@ -71,6 +71,14 @@ void read_randomization(const Reader& r, const YAML::Node& n, const std::string&
   r.read(n, p, "start_joint_rad", s.rand_start_joint_rad);
 }
 
+// Fixed scales of the robot and its floor, the same in every episode (isee.sim/farm 1.4).
+void read_scale(const Reader& r, const YAML::Node& n, const std::string& p, hinton::SimSettings& s) {
+  r.expect_map(n, p, {"body_mass", "motor_strength", "ground_friction"});
+  if (auto v = r.optional<double>(n, p, "body_mass")) s.scale_body_mass = *v;
+  if (auto v = r.optional<double>(n, p, "motor_strength")) s.scale_motor_strength = *v;
+  if (auto v = r.optional<double>(n, p, "ground_friction")) s.scale_ground_friction = *v;
+}
+
 // When an episode counts as fallen (and ends): a walking posture an experiment demands.
 void read_fall(const Reader& r, const YAML::Node& n, const std::string& p, hinton::SimSettings& s) {
   r.expect_map(n, p, {"min_height_m", "max_tilt_rad"});
@@ -101,7 +109,7 @@ void read_evaluation(const Reader& r, const YAML::Node& n, Experiment& e) {
   r.expect_map(
       n, p,
       {"steps", "warmup_steps", "trials", "seeding", "combine", "net_updates_per_tick", "fitness", "environment",
-       "randomization", "sensor_noise", "contact_sensors", "substeps", "fall", "gravity_scale"});
+       "randomization", "sensor_noise", "contact_sensors", "substeps", "fall", "gravity_scale", "scale"});
   auto& s = e.evaluation;
   r.read(n, p, "steps", s.steps, 1u, 10'000'000u);
   r.read(n, p, "warmup_steps", s.warmup_steps, 0u, 10'000'000u);
@@ -123,6 +131,7 @@ void read_evaluation(const Reader& r, const YAML::Node& n, Experiment& e) {
   if (n["environment"]) read_environment(r, n["environment"], p + ".environment", s.sim);
   if (n["randomization"]) read_randomization(r, n["randomization"], p + ".randomization", s.sim);
   if (n["fall"]) read_fall(r, n["fall"], p + ".fall", s.sim);
+  if (n["scale"]) read_scale(r, n["scale"], p + ".scale", s.sim);
   if (auto v = r.optional<double>(n, p, "sensor_noise")) s.sim.sensor_noise = *v;
   if (auto v = r.optional<bool>(n, p, "contact_sensors")) s.sim.contact_sensors = *v;
   if (auto v = r.optional<std::uint32_t>(n, p, "substeps")) s.sim.substeps = *v;
@@ -235,9 +244,10 @@ void read_blueprint(const Reader& r, const YAML::Node& n, const std::vector<Popu
       r.fail(n[i]["instance"], p + ".instance", "instance name '" + inst.name + "' is used twice");
     if (const auto subs = n[i]["substitutions"]) {
       if (!subs.IsMap()) r.fail(subs, p + ".substitutions", "must be a mapping of key: value");
-      for (const auto& kv : subs)
-        inst.substitutions[kv.first.as<std::string>()] =
-            r.scalar<std::string>(kv.second, p + ".substitutions." + kv.first.as<std::string>());
+      for (const auto& kv : subs) {
+        const auto key = r.key_of(kv.first, p + ".substitutions");
+        inst.substitutions[key] = r.scalar<std::string>(kv.second, p + ".substitutions." + key);
+      }
     }
     bp.instances.push_back(std::move(inst));
   }

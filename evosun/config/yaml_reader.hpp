@@ -36,7 +36,7 @@ class Reader {
     if (!node.IsMap()) fail(node, path, "must be a mapping");
     std::set<std::string> seen;
     for (const auto& kv : node) {
-      const auto key = kv.first.as<std::string>();
+      const auto key = key_of(kv.first, path);
       if (!seen.insert(key).second) fail(kv.first, join(path, key), "repeated key (YAML keys must be unique)");
       bool known = false;
       for (const auto& a : allowed) known = known || a == key;
@@ -46,6 +46,12 @@ class Reader {
         fail(kv.first, join(path, key), "unknown key (allowed: " + list + ")");
       }
     }
+  }
+
+  // A mapping key as text; YAML also allows a list or a mapping as a key, which no file of ours uses.
+  std::string key_of(const YAML::Node& key, const std::string& path) const {
+    if (!key.IsScalar()) fail(key, path, "a key must be a plain name, not a list or a mapping");
+    return key.Scalar();
   }
 
   static std::string join(const std::string& path, const std::string& key) {

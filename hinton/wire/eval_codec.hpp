@@ -10,7 +10,8 @@ namespace fpb = isee::farm::v1;
 
 inline constexpr const char* kFarmProtocol = "isee.farm";
 inline constexpr unsigned kFarmMajor = 1;
-inline constexpr unsigned kFarmMinor = 3;  // 1.1: EvalSpec.fall_*; 1.2: gravity_scale; 1.3: EvalSpec.settings
+// 1.1: EvalSpec.fall_*; 1.2: gravity_scale; 1.3: EvalSpec.settings; 1.4: settings.scale
+inline constexpr unsigned kFarmMinor = 4;
 
 void encode(const EvalSpec& spec, fpb::EvalSpec& out);
 EvalSpec decode(const fpb::EvalSpec& spec);

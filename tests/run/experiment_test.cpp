@@ -353,6 +353,16 @@ TEST_CASE("repeated keys are errors, not silently resolved", "[run][config][erro
   CHECK_THAT(m, Contains(at_line(5)) && Contains("'seed'"));
 }
 
+TEST_CASE("a list or a mapping as a key is an error naming where, not a crash", "[run][config][errors]") {
+  // Found by the experiment fuzzer: `{population: x, {leg: lh}}` is valid YAML with a mapping as a key.
+  const auto m = error_of(kPopulations + "blueprint:\n  - {population: solo, {leg: lh}}\n");
+  CHECK_THAT(m, Contains(at_line(5)) && Contains("blueprint[0]") && Contains("a key must be a plain name"));
+  const auto s =
+      error_of(kPopulations + "blueprint:\n  - {population: solo, instance: s, substitutions: {[a, b]: c}}\n");
+  CHECK_THAT(s, Contains("blueprint[0].substitutions") && Contains("a key must be a plain name"));
+  CHECK_THAT(error_of("? [a, b]\n: 1\n" + kPopulations), Contains("a key must be a plain name"));
+}
+
 TEST_CASE("malformed YAML is an error with its line", "[run][config][errors]") {
   const auto m = error_of(kPopulations + "evaluation:\n  steps: [1, 2\n  trials: 1\n");
   CHECK_THAT(m, Contains("mem.yaml:") && Contains("malformed YAML"));

@@ -54,6 +54,7 @@ std::size_t violations_after(const char* experiment, int generations) {
 
 TEST_CASE("port_wiring interneuron: every synapse between modules has a leg interneuron at one end", "[run][ports]") {
   CHECK(violations_after("3.3.3-no-contact.yaml", 12) == 0);
+  CHECK(violations_after("3.3.3-no-contact-frozen-cpg.yaml", 12) == 0);
   CHECK(violations_after("3.3.1-empty-legs.yaml", 12) == 0);
   CHECK(violations_after("3.3.2-imposed-legs-barriers.yaml", 12) == 0);
   // The open variant lets the CPG reach other neurons of a leg: the check is not vacuous.

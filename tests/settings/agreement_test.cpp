@@ -158,6 +158,12 @@ std::vector<Field> fields() {
        [](auto& s, double v) { s.fall_max_tilt_rad = v; }, 3.14159, 0.0},
       {"gravity_scale", [](double v) { return "  gravity_scale: " + num(v) + "\n"; },
        [](auto& s, double v) { s.gravity_scale = v; }, 10.0, 10.5},
+      {"scale.body_mass", [](double v) { return "  scale: {body_mass: " + num(v) + "}\n"; },
+       [](auto& s, double v) { s.scale_body_mass = v; }, 10.0, 0.0},
+      {"scale.motor_strength", [](double v) { return "  scale: {motor_strength: " + num(v) + "}\n"; },
+       [](auto& s, double v) { s.scale_motor_strength = v; }, 0.0, 10.5},
+      {"scale.ground_friction", [](double v) { return "  scale: {ground_friction: " + num(v) + "}\n"; },
+       [](auto& s, double v) { s.scale_ground_friction = v; }, 10.0, -0.5},
   };
 }
 
@@ -282,4 +288,7 @@ TEST_CASE("episode settings: a peer too old for a field that is set is named, on
   CHECK(isee::field_newer_than(s, 1) == std::optional<std::string>("gravity_scale (1.2)"));
   CHECK_FALSE(isee::field_newer_than(s, 2));
   CHECK_FALSE(isee::field_newer_than(s, 7));
+  s.scale_ground_friction = 0.8;
+  CHECK(isee::field_newer_than(s, 3) == std::optional<std::string>("scale (1.4)"));
+  CHECK_FALSE(isee::field_newer_than(s, 4));
 }

@@ -134,3 +134,40 @@ TEST_CASE("gravity_scale: without gravity the robot keeps its start height, with
   bad.gravity_scale = 11;
   CHECK_THROWS_WITH(Episode(m, bad), Catch::Contains("gravity_scale = 11 is outside [0, 10]"));
 }
+
+TEST_CASE("scale: a fixed heavier robot, weaker motors and a slippery floor do what they say", "[yars][environment]") {
+  const auto m = test::aibo();
+  const int first_force = test::index_of(describe(*m).observables, "rf.paw_force");
+  auto standing = [&](const EpisodeSpec& spec) {  // total paw force and trunk height after 2 s
+    const auto r = test::run(m, spec, 250, test::zero_script(*m));
+    double total = 0;
+    for (int c = 0; c < 4; ++c) total += r.last.observables[first_force + c];
+    return std::pair{total, r.last.observables[2]};
+  };
+  EpisodeSpec nominal;
+  nominal.sensor_noise = 0.0;
+  const auto [weight, height] = standing(nominal);
+  CHECK(weight == Approx(m->total_mass() * 9.81).epsilon(0.05));
+  EpisodeSpec heavy = nominal;
+  heavy.scale_body_mass = 1.5;
+  CHECK(standing(heavy).first == Approx(1.5 * weight).epsilon(0.05));  // every body, exactly 1.5 times
+  // Motors without strength cannot hold the pose: the robot sinks far below its standing height.
+  EpisodeSpec limp = nominal;
+  limp.scale_motor_strength = 0.0;
+  CHECK(standing(limp).second < height - 0.03);
+  EpisodeSpec one = nominal;
+  one.scale_body_mass = 1.0;
+  one.scale_motor_strength = 1.0;
+  one.scale_ground_friction = 1.0;
+  CHECK(test::run(m, one, 300, test::sine_script(*m)).hash == test::run(m, nominal, 300, test::sine_script(*m)).hash);
+  // The sine gait walks on the nominal floor; on one without friction its paws slip in place.
+  EpisodeSpec ice = nominal;
+  ice.scale_ground_friction = 0.0;
+  const double walked = test::run(m, nominal, 625, test::sine_script(*m), true).last.observables[0];
+  const double slid = test::run(m, ice, 625, test::sine_script(*m), true).last.observables[0];
+  CHECK(walked > 0.5);
+  CHECK(std::abs(slid) < 0.5 * walked);
+  EpisodeSpec bad = nominal;
+  bad.scale_body_mass = 0.0;
+  CHECK_THROWS_WITH(Episode(m, bad), Catch::Contains("scale.body_mass = 0 is outside (0, 10]"));
+}

@@ -29,7 +29,7 @@ void create_bodies(EpisodeState& s, isee::Rng& rng) {
   const RobotModel& m = *s.model;
   for (const Body& b : m.bodies) {
     dBodyID body = dBodyCreate(s.ode.world());
-    const double k = scale(rng, s.spec.randomization.body_mass);
+    const double k = s.spec.scale_body_mass.value_or(1.0) * scale(rng, s.spec.randomization.body_mass);
     dMass mass;
     dMassSetParameters(&mass, b.mass * k, 0, 0, 0, b.inertia(0, 0) * k, b.inertia(1, 1) * k, b.inertia(2, 2) * k,
                        b.inertia(0, 1) * k, b.inertia(0, 2) * k, b.inertia(1, 2) * k);
@@ -252,8 +252,9 @@ void build_world(EpisodeState& s) {
   create_bodies(s, rng);
   s.max_torque.resize(m.dofs.size());
   for (std::size_t i = 0; i < m.dofs.size(); ++i)
-    s.max_torque[i] = m.dofs[i].max_torque * scale(rng, s.spec.randomization.motor_strength);
-  s.mu = m.contact.mu * scale(rng, s.spec.randomization.ground_friction);
+    s.max_torque[i] = m.dofs[i].max_torque * s.spec.scale_motor_strength.value_or(1.0) *
+                      scale(rng, s.spec.randomization.motor_strength);
+  s.mu = m.contact.mu * s.spec.scale_ground_friction.value_or(1.0) * scale(rng, s.spec.randomization.ground_friction);
   create_geoms(s);
   s.sensor_geom.assign(m.contact_sensors.size(), -1);
   for (std::size_t g = m.geoms.size(); g-- > 0;)

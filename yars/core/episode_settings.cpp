@@ -23,6 +23,9 @@ EpisodeSpec episode_spec(const isee::EpisodeSettings& s, std::uint64_t seed, std
   spec.fall_min_height_m = s.fall_min_height_m;
   spec.fall_max_tilt_rad = s.fall_max_tilt_rad;
   spec.gravity_scale = s.gravity_scale;
+  spec.scale_body_mass = s.scale_body_mass;
+  spec.scale_motor_strength = s.scale_motor_strength;
+  spec.scale_ground_friction = s.scale_ground_friction;
   return spec;
 }
 
@@ -52,6 +55,9 @@ isee::EpisodeSettings settings_of(const EpisodeSpec& spec) {
   s.fall_min_height_m = spec.fall_min_height_m;
   s.fall_max_tilt_rad = spec.fall_max_tilt_rad;
   s.gravity_scale = spec.gravity_scale;
+  s.scale_body_mass = spec.scale_body_mass;
+  s.scale_motor_strength = spec.scale_motor_strength;
+  s.scale_ground_friction = spec.scale_ground_friction;
   return s;
 }
 
