@@ -12,23 +12,6 @@ namespace {
 constexpr const char* kColors[] = {"#d62728", "#1f77b4", "#2ca02c", "#ff7f0e",
                                    "#9467bd", "#8c564b", "#e377c2", "#17becf"};
 
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else if (c == '"')
-      o += "&quot;";
-    else
-      o += c;
-  }
-  return o;
-}
-
 std::string fmt(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.4g", v);
@@ -48,6 +31,23 @@ std::vector<double> ticks(double lo, double hi) {
 }
 
 }  // namespace
+
+std::string svg_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else if (c == '"')
+      o += "&quot;";
+    else
+      o += c;
+  }
+  return o;
+}
 
 std::string render_svg(const Chart& c, int width, int height) {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
@@ -77,7 +77,7 @@ std::string render_svg(const Chart& c, int width, int height) {
   std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    << "<text x=\"" << width / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << escape(c.title)
+    << "<text x=\"" << width / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << svg_escape(c.title)
     << "</text>\n";
   for (double t : ticks(x0, x1))
     o << "<line x1=\"" << px(t) << "\" y1=\"" << T << "\" x2=\"" << px(t) << "\" y2=\"" << B << "\" stroke=\"#eee\"/>"
@@ -87,10 +87,10 @@ std::string render_svg(const Chart& c, int width, int height) {
       << "<text x=\"" << L - 6 << "\" y=\"" << py(t) + 4 << "\" text-anchor=\"end\">" << fmt(t) << "</text>\n";
   o << "<rect x=\"" << L << "\" y=\"" << T << "\" width=\"" << R - L << "\" height=\"" << B - T
     << "\" fill=\"none\" stroke=\"black\"/>\n"
-    << "<text x=\"" << (L + R) / 2 << "\" y=\"" << height - 12 << "\" text-anchor=\"middle\">" << escape(c.x_label)
+    << "<text x=\"" << (L + R) / 2 << "\" y=\"" << height - 12 << "\" text-anchor=\"middle\">" << svg_escape(c.x_label)
     << "</text>\n"
     << "<text transform=\"translate(16," << (T + B) / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
-    << escape(c.y_label) << "</text>\n";
+    << svg_escape(c.y_label) << "</text>\n";
   for (std::size_t k = 0; k < c.series.size(); ++k) {
     const auto& s = c.series[k];
     const char* color = kColors[k % 8];
@@ -104,7 +104,7 @@ std::string render_svg(const Chart& c, int width, int height) {
           o << "<circle cx=\"" << px(s.x[i]) << "\" cy=\"" << py(s.y[i]) << "\" r=\"3\" fill=\"" << color << "\"/>\n";
     o << "<line x1=\"" << R + 12 << "\" y1=\"" << T + 12 + 18 * k << "\" x2=\"" << R + 32 << "\" y2=\""
       << T + 12 + 18 * k << "\" stroke=\"" << color << "\" stroke-width=\"2\"/><text x=\"" << R + 38 << "\" y=\""
-      << T + 16 + 18 * k << "\">" << escape(s.name) << "</text>\n";
+      << T + 16 + 18 * k << "\">" << svg_escape(s.name) << "</text>\n";
   }
   o << "</svg>\n";
   return o.str();

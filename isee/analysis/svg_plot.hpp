@@ -18,6 +18,9 @@ struct Chart {
   bool markers = false;  // draw a dot at each point (sweeps)
 };
 
+// Text made safe for SVG (and HTML) text and attributes.
+std::string svg_escape(const std::string& text);
+
 // Throws std::invalid_argument for series of unequal x/y length or without points.
 std::string render_svg(const Chart& chart, int width = 800, int height = 450);
 

@@ -31,29 +31,34 @@ hinton::EvalTask course_task(const hinton::NetSpec& net, const hinton::GaitSetti
   t.network = net;
   t.spec.steps = steps;
   t.spec.trial_seeds = {o.seed + run};
-  t.spec.sim.terrain =
-      o.env == "barriers" ? hinton::SimSettings::Terrain::Barriers : hinton::SimSettings::Terrain::Flat;
-  t.spec.sim.sensor_noise = o.noise;
-  t.spec.sim.rand_body_mass = o.mass;
-  t.spec.sim.rand_motor_strength = o.strength;
-  t.spec.sim.rand_ground_friction = o.friction;
-  if (o.substeps) t.spec.sim.substeps = *o.substeps;
-  t.spec.sim.contact_sensors = o.contact;
+  t.spec.sim = o.sim;
   apply_gait(gait, t.spec);
   return t;
 }
 
 std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, const CourseOptions& o) {
-  if (nets.empty()) return {};
-  const auto gait = gait_settings_of(nets[0]);  // a sweep's variants share their file's settings
-  hinton::LocalSimPort port(yars::load_robot(hinton::gait_robot(gait, o.robot)), 2);
+  std::vector<CourseCase> cases;
+  for (const auto& net : nets) cases.push_back({&net, &o});
+  return run_course_cases(cases);
+}
+
+std::vector<CourseSummary> run_course_cases(const std::vector<CourseCase>& cases) {
+  if (cases.empty()) return {};
+  const auto gait = gait_settings_of(*cases[0].net);  // a sweep's variants share their file's settings
+  hinton::LocalSimPort port(yars::load_robot(hinton::gait_robot(gait, cases[0].options->robot)), 2);
   const auto& layout = port.layout();
   const std::size_t ix = observable_index(layout.observables, "x"), iy = observable_index(layout.observables, "y"),
                     iyaw = observable_index(layout.observables, "yaw");
-  const auto steps = static_cast<std::uint32_t>(std::ceil((o.flying_start_s + o.max_s) / layout.control_period_s));
   std::vector<hinton::EvalTask> tasks;
-  for (std::size_t n = 0; n < nets.size(); ++n)
-    for (unsigned k = 0; k < o.runs; ++k) tasks.push_back(course_task(nets[n], gait, o, tasks.size(), k, steps));
+  std::vector<std::size_t> case_of;
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const auto& o = *cases[c].options;
+    const auto steps = static_cast<std::uint32_t>(std::ceil((o.flying_start_s + o.max_s) / layout.control_period_s));
+    for (unsigned k = 0; k < o.runs; ++k) {
+      tasks.push_back(course_task(*cases[c].net, gait, o, tasks.size(), k, steps));
+      case_of.push_back(c);
+    }
+  }
   std::map<std::uint64_t, std::vector<analysis::Pose>> paths;
   hinton::EvaluateOptions opt;
   opt.trace = [&](const hinton::TraceTick& tick) {
@@ -61,11 +66,12 @@ std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, 
     paths[tick.task_id].push_back({tick.observation.t, v[ix], v[iy], v[iyaw]});
   };
   const auto results = hinton::evaluate(tasks, port, opt);
-  const analysis::CourseSpec course{o.flying_start_s, o.distance_m};
-  std::vector<CourseSummary> out(nets.size());
+  std::vector<CourseSummary> out(cases.size());
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     if (results[i].status == hinton::EvalStatus::Error) throw InputError(results[i].error);
-    auto& s = out[i / o.runs];
+    const auto& o = *cases[case_of[i]].options;
+    const analysis::CourseSpec course{o.flying_start_s, o.distance_m};
+    auto& s = out[case_of[i]];
     CourseRun run;
     run.seed = tasks[i].spec.trial_seeds[0];
     run.status = std::string(hinton::eval_status_name(results[i].status));
@@ -84,9 +90,14 @@ std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, 
       s.min_cm_s = std::min(s.min_cm_s, r.course.speed_cm_s);
       s.max_cm_s = std::max(s.max_cm_s, r.course.speed_cm_s);
       s.reached += r.course.reached;
+      s.fell += r.status == "fell";
     }
   }
   return out;
+}
+
+std::string terrain_name(const hinton::SimSettings& sim) {
+  return sim.terrain == hinton::SimSettings::Terrain::Barriers ? "barriers" : "flat";
 }
 
 CLI::Validator settings_check(void (*set)(isee::EpisodeSettings&, double)) {
@@ -110,20 +121,28 @@ CLI::Validator settings_check(void (*set)(isee::EpisodeSettings&, double)) {
 
 void add_episode_options(CLI::App* cmd, CourseOptions& o) {
   cmd->add_option("--robot", o.robot, "Robot (default: the file's metadata, else aibo)");
-  cmd->add_option("--env", o.env, "Environment")->check(CLI::IsMember({"flat", "barriers"}))->capture_default_str();
-  cmd->add_option("--noise", o.noise, "Sensor noise sigma (default: the file's metadata, else the robot's, 1%)")
+  cmd->add_option_function<std::string>(
+         "--env",
+         [&o](const std::string& v) {
+           o.sim.terrain =
+               v == "barriers" ? hinton::SimSettings::Terrain::Barriers : hinton::SimSettings::Terrain::Flat;
+         },
+         "Environment (default: flat)")
+      ->check(CLI::IsMember({"flat", "barriers"}));
+  cmd->add_option("--noise", o.sim.sensor_noise,
+                  "Sensor noise sigma (default: the file's metadata, else the robot's, 1%)")
       ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.sensor_noise = v; }));
   cmd->add_option_function<std::string>(
-         "--contact", [&o](const std::string& v) { o.contact = v == "on"; },
+         "--contact", [&o](const std::string& v) { o.sim.contact_sensors = v == "on"; },
          "Foot contact sensors on or off (default: the file's, else the robot's)")
       ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--mass", o.mass, "Randomise body masses by +-this fraction")
+  cmd->add_option("--mass", o.sim.rand_body_mass, "Randomise body masses by +-this fraction")
       ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_body_mass = v; }));
-  cmd->add_option("--strength", o.strength, "Randomise motor strength by +-this fraction")
+  cmd->add_option("--strength", o.sim.rand_motor_strength, "Randomise motor strength by +-this fraction")
       ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_motor_strength = v; }));
-  cmd->add_option("--friction", o.friction, "Randomise ground friction by +-this fraction")
+  cmd->add_option("--friction", o.sim.rand_ground_friction, "Randomise ground friction by +-this fraction")
       ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_ground_friction = v; }));
-  cmd->add_option("--substeps", o.substeps, "Physics steps per tick (default: the file's, else the robot's)")
+  cmd->add_option("--substeps", o.sim.substeps, "Physics steps per tick (default: the file's, else the robot's)")
       ->check(settings_check([](isee::EpisodeSettings& s, double v) {
         s.substeps = v >= 0 && v < 4e9 ? static_cast<std::uint32_t>(v) : 0u;  // 0: refused as out of range
       }));

@@ -23,15 +23,16 @@ using hinton::observable_index;  // hinton/eval/sim_port.hpp
 
 struct CourseOptions {
   std::string robot;  // empty: the network file's robot, else aibo
-  std::string env = "flat";
+  // The episode's conditions; what is unset (sensor noise, contact sensors, substeps) comes from
+  // the network file's settings, then from the robot.
+  hinton::SimSettings sim;
   unsigned runs = 10;
   std::uint64_t seed = 1;
   double flying_start_s = 3.0, max_s = 30.0, distance_m = 1.0;
-  std::optional<double> noise;
-  double mass = 0, strength = 0, friction = 0;  // randomised by +- this fraction
-  std::optional<unsigned> substeps;
-  std::optional<bool> contact;
 };
+
+// "flat" or "barriers", as --env names the terrain.
+std::string terrain_name(const hinton::SimSettings& sim);
 
 struct CourseRun {
   std::uint64_t seed = 0;
@@ -43,6 +44,7 @@ struct CourseSummary {
   std::vector<CourseRun> runs;
   double mean_cm_s = 0, min_cm_s = 0, max_cm_s = 0, drift_deg_per_m = 0;
   unsigned reached = 0;
+  unsigned fell = 0;  // runs that ended in a fall
 };
 
 // The episode of run `run` (seed options.seed + run) of `net` on the course's conditions, `steps`
@@ -56,11 +58,20 @@ hinton::EvalTask course_task(const hinton::NetSpec& net, const hinton::GaitSetti
 CLI::Validator settings_check(void (*set)(isee::EpisodeSettings&, double));
 
 // The command-line flags of CourseOptions: the episode's conditions (robot, env, noise, contact,
-// mass, strength, substeps), and with them the course's (runs, seed, flying start, limit, distance).
+// mass, strength, friction, substeps), and with them the course's (runs, seed, flying start, limit, distance).
 void add_episode_options(CLI::App* cmd, CourseOptions& options);
 void add_course_options(CLI::App* cmd, CourseOptions& options);
 
 // One summary per network. Throws isee::InputError for a network that cannot run on the robot.
 std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, const CourseOptions& options);
+
+// A network on the course under some conditions. Cases share the first case's robot and the
+// first network's file settings (variants of one controller), and run together, so their ticks
+// share simulator batches.
+struct CourseCase {
+  const hinton::NetSpec* net = nullptr;
+  const CourseOptions* options = nullptr;
+};
+std::vector<CourseSummary> run_course_cases(const std::vector<CourseCase>& cases);
 
 }  // namespace isee::cli

@@ -70,9 +70,9 @@ GaitVerdict check_controller_gait(const hinton::NetSpec& net, const CourseOption
   }
   // The physics step halved: the same course with twice the substeps.
   CourseOptions normal = course, fine = course;
-  verdict.substeps = course.substeps.value_or(gait.substeps.value_or(static_cast<unsigned>(model->substeps)));
-  normal.substeps = verdict.substeps;
-  fine.substeps = 2 * verdict.substeps;
+  verdict.substeps = course.sim.substeps.value_or(gait.substeps.value_or(static_cast<unsigned>(model->substeps)));
+  normal.sim.substeps = verdict.substeps;
+  fine.sim.substeps = 2 * verdict.substeps;
   verdict.speed_cm_s = run_course({net}, normal).at(0).mean_cm_s;
   verdict.halved_speed_cm_s = run_course({net}, fine).at(0).mean_cm_s;
   verdict.change = verdict.speed_cm_s != 0 ? verdict.halved_speed_cm_s / verdict.speed_cm_s - 1.0 : INFINITY;

@@ -29,10 +29,10 @@ nlohmann::json make_replay(const hinton::NetSpec& net, const std::string& label,
   CourseOptions episode = settings.episode;
   episode.seed = settings.seed;
   const auto task = course_task(net, gait, episode, 0, 0, steps);
-  const auto recording = view::record_episode(model, task, episode.env);
+  const auto recording = view::record_episode(model, task, terrain_name(episode.sim));
   view::ReplayOptions options;
   options.title = label + " on " + model->name + ", seed " + std::to_string(settings.seed) +
-                  (episode.env == "barriers" ? ", barriers" : "");
+                  (terrain_name(episode.sim) == "barriers" ? ", barriers" : "");
   options.chart_neurons = settings.neurons;
   options.network_svg = hinton::dot_to_svg(hinton::net_to_dot(net));
   return view::replay_data(recording, net, options);

@@ -10,8 +10,8 @@ namespace {
 CourseOptions randomised(const ReplicateOptions& o, unsigned runs) {
   CourseOptions c;
   c.runs = runs;
-  c.mass = o.mass;
-  c.strength = o.strength;
+  c.sim.rand_body_mass = o.mass;
+  c.sim.rand_motor_strength = o.strength;
   return c;
 }
 
