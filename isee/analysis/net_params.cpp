@@ -55,6 +55,18 @@ std::vector<ParamRef> parse_params(const std::string& text, const hinton::NetSpe
   return out;
 }
 
+double value_of(const hinton::NetSpec& net, const std::vector<ParamRef>& refs) {
+  const auto& r = refs.at(0);
+  if (r.is_bias) {
+    for (const auto& n : net.neurons)
+      if (n.id == r.a) return n.bias * r.sign;
+  } else {
+    for (const auto& s : net.synapses)
+      if (s.source == r.a && s.target == r.b) return s.weight * r.sign;
+  }
+  throw std::invalid_argument("the network has no such parameter");
+}
+
 hinton::NetSpec with_value(const hinton::NetSpec& net, const std::vector<ParamRef>& refs, double value) {
   auto out = net;
   for (const auto& r : refs) {

@@ -20,6 +20,9 @@ struct ParamRef {
 // Throws std::invalid_argument naming the part that is malformed or absent from `net`.
 std::vector<ParamRef> parse_params(const std::string& text, const hinton::NetSpec& net);
 
+// The value of a group in `net`: its first parameter's, divided by its sign (what with_value set).
+double value_of(const hinton::NetSpec& net, const std::vector<ParamRef>& refs);
+
 // A copy of `net` with every referenced parameter set to `value` (times its sign).
 hinton::NetSpec with_value(const hinton::NetSpec& net, const std::vector<ParamRef>& refs, double value);
 

@@ -1,0 +1,311 @@
+// `isee tune --net FILE --param P[=LO:HI] ... [--budget 300] [--runs 5] [--seed 1] --run-dir DIR
+// --out tuned.json` and `isee tune --resume DIR`: the thesis's chapter 4 tuning (stride frequency
+// and length by hand, Tables 4.3 and 4.5) done by a machine. CMA-ES (pagmo2; isee/tune) searches
+// the named parameters; each candidate walks the test course under randomisation (body mass,
+// motor strength, friction), falls and a failed gait check cost (isee/cli/tune_objective.hpp).
+// DIR keeps the settings, the start network and the search state after every generation, so a
+// stopped search resumes bit-identically. The tuned network records what was tuned, from what,
+// and by how much, measured on the seeds isee speed uses.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "common/app.hpp"
+#include "common/paths.hpp"
+#include "common/stop_signal.hpp"
+#include "hinton/io/net_json.hpp"
+#include "isee/cli/commands.hpp"
+#include "isee/cli/course.hpp"
+#include "isee/cli/replay_file.hpp"
+#include "isee/cli/tune_objective.hpp"
+#include "isee/tune/cmaes_search.hpp"
+
+namespace isee::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+struct TuneArgs {
+  std::string net, run_dir, out, resume;
+  std::vector<std::string> params;
+  std::uint64_t budget = 300;
+  unsigned runs = 5, population = 0, final_runs = 10;
+  std::uint64_t seed = 1;
+  double sigma = 0.25;
+  double mass = 0.1, strength = 0.2, friction = 0.2;
+  std::string robot;
+  bool no_gait_check = false;
+};
+
+json args_json(const TuneArgs& a) {
+  return {{"net", a.net},
+          {"params", a.params},
+          {"budget", a.budget},
+          {"runs", a.runs},
+          {"population", a.population},
+          {"final_runs", a.final_runs},
+          {"seed", a.seed},
+          {"sigma", a.sigma},
+          {"mass", a.mass},
+          {"strength", a.strength},
+          {"friction", a.friction},
+          {"robot", a.robot},
+          {"gait_check", !a.no_gait_check},
+          {"out", a.out}};
+}
+
+TuneArgs args_of(const json& j) {
+  TuneArgs a;
+  a.net = j.at("net");
+  a.params = j.at("params").get<std::vector<std::string>>();
+  a.budget = j.at("budget");
+  a.runs = j.at("runs");
+  a.population = j.at("population");
+  a.final_runs = j.at("final_runs");
+  a.seed = j.at("seed");
+  a.sigma = j.at("sigma");
+  a.mass = j.at("mass");
+  a.strength = j.at("strength");
+  a.friction = j.at("friction");
+  a.robot = j.at("robot");
+  a.no_gait_check = !j.at("gait_check").get<bool>();
+  a.out = j.at("out");
+  return a;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot read '" + path.string() + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Whole or not at all: a search stopped mid-write resumes from the previous generation.
+void write_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  write_text_file(tmp.string(), text);
+  fs::rename(tmp, path);
+}
+
+CourseOptions randomised(const TuneArgs& a, unsigned runs) {
+  CourseOptions c;
+  c.robot = a.robot;
+  c.runs = runs;
+  c.sim.rand_body_mass = a.mass;
+  c.sim.rand_motor_strength = a.strength;
+  c.sim.rand_ground_friction = a.friction;
+  return c;
+}
+
+struct Measured {
+  double randomised = 0, nominal = 0;
+  unsigned fell = 0;
+};
+
+// On the seeds isee speed uses (1, 2, ...), so `isee speed --runs N --mass ...` repeats it.
+Measured measure(const hinton::NetSpec& net, const TuneArgs& a) {
+  auto r = randomised(a, a.final_runs);
+  const auto random = run_course({net}, r).at(0);
+  CourseOptions nominal;
+  nominal.robot = a.robot;
+  nominal.runs = a.final_runs;
+  return {random.mean_cm_s, run_course({net}, nominal).at(0).mean_cm_s, random.fell};
+}
+
+int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
+  const auto start_net = hinton::load_net_file(dir / "start.json");
+  TuneSetup setup;
+  setup.net = start_net;
+  for (const auto& p : a.params) {
+    try {
+      setup.params.push_back(parse_tuned_param(p, start_net));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--param ") + e.what());
+    }
+  }
+  setup.course = randomised(a, a.runs);
+  setup.gait_check = !a.no_gait_check;
+  setup.seed = a.seed;
+  auto objective = [&setup](const std::vector<double>& x, unsigned generation) {
+    return score_candidate(setup, x, generation).score;
+  };
+  const fs::path state_file = dir / "state.json";
+  json history = json::array();
+  std::optional<tune::CmaesSearch> search;
+  if (resuming && fs::exists(state_file)) {
+    const auto state = json::parse(read_text(state_file));
+    history = state.at("history");
+    search.emplace(state.at("search").get<std::string>(), objective);
+    spdlog::info("resuming {} at generation {} ({} evaluations)", dir.string(), search->generations(),
+                 search->evaluations());
+  } else {
+    tune::SearchSpec spec;
+    for (const auto& p : setup.params) {
+      spec.lower.push_back(p.lower);
+      spec.upper.push_back(p.upper);
+      spec.start.push_back(p.start);
+    }
+    spec.population = a.population;
+    spec.sigma0 = a.sigma;
+    spec.seed = a.seed;
+    try {
+      search.emplace(spec, objective);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+    spdlog::info("start: score {:.2f} (the network as it is, generation 0)", search->start().score);
+    write_atomically(state_file, json{{"search", search->state()}, {"history", history}}.dump());
+  }
+  spdlog::info("continue a stopped search with: isee tune --resume {}", dir.string());
+  const unsigned lambda = search->spec().population;
+  while (search->evaluations() + lambda <= a.budget) {
+    if (stop_requested()) {
+      spdlog::info("stopped at generation {}; continue with: isee tune --resume {}", search->generations(),
+                   dir.string());
+      return kExitFailure;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto scored = search->step();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double gen_best = -1e300, gen_mean = 0;
+    for (const auto& c : scored) {
+      gen_best = std::max(gen_best, c.score);
+      gen_mean += c.score / scored.size();
+    }
+    history.push_back({{"generation", search->generations()},
+                       {"evaluations", search->evaluations()},
+                       {"best", search->best().score},
+                       {"generation_best", gen_best},
+                       {"generation_mean", gen_mean},
+                       {"wall_s", wall}});
+    write_atomically(state_file, json{{"search", search->state()}, {"history", history}}.dump());
+    spdlog::info("gen {} | {} evals | best {:.2f} (gen {}) | this generation best {:.2f} mean {:.2f} | {:.1f} s",
+                 search->generations(), search->evaluations(), search->best().score, search->best().generation,
+                 gen_best, gen_mean, wall);
+  }
+  spdlog::info("budget reached: {} evaluations; measuring the start and the tuned network on {} runs",
+               search->evaluations(), a.final_runs);
+  const auto& best = search->best();
+  auto tuned = with_values(start_net, setup.params, best.x);
+  tuned.name = start_net.name + "-tuned";
+  const auto before = measure(start_net, a), after = measure(tuned, a);
+  json params = json::array();
+  std::string summary;
+  for (std::size_t i = 0; i < setup.params.size(); ++i) {
+    const auto& p = setup.params[i];
+    params.push_back({{"param", p.name}, {"from", p.start}, {"to", best.x[i]}, {"lower", p.lower}, {"upper", p.upper}});
+    char b[160];
+    std::snprintf(b, sizeof b, "%s%s %.4g -> %.4g", summary.empty() ? "" : "; ", p.name.c_str(), p.start, best.x[i]);
+    summary += b;
+  }
+  auto& m = tuned.metadata;
+  m["tune.from"] = a.net;
+  m["tune.params"] = summary;
+  m["tune.evaluations"] = std::to_string(search->evaluations());
+  m["tune.seed"] = std::to_string(a.seed);
+  char speeds[200];
+  std::snprintf(speeds, sizeof speeds, "%.2f -> %.2f cm/s (randomised, %u runs); %.2f -> %.2f cm/s (nominal)",
+                before.randomised, after.randomised, a.final_runs, before.nominal, after.nominal);
+  m["tune.speed"] = speeds;
+  m["tune.command"] = "isee tune --resume " + dir.string();
+  hinton::save_net_file(tuned, a.out);
+  const json result = {{"net", a.net},
+                       {"out", a.out},
+                       {"evaluations", search->evaluations()},
+                       {"generations", search->generations()},
+                       {"params", params},
+                       {"best_score", best.score},
+                       {"best_generation", best.generation},
+                       {"start_score", search->start().score},
+                       {"randomised_cm_s", {{"from", before.randomised}, {"to", after.randomised}}},
+                       {"nominal_cm_s", {{"from", before.nominal}, {"to", after.nominal}}},
+                       {"falls", {{"from", before.fell}, {"to", after.fell}}},
+                       {"final_runs", a.final_runs}};
+  write_atomically(dir / "result.json", result.dump(2));
+  std::printf(
+      "tuned %s -> %s after %llu evaluations (%u generations)\n%s\nrandomised %.2f -> %.2f cm/s "
+      "(%+.1f %%, falls %u -> %u of %u), nominal %.2f -> %.2f cm/s\n",
+      a.net.c_str(), a.out.c_str(), static_cast<unsigned long long>(search->evaluations()), search->generations(),
+      summary.c_str(), before.randomised, after.randomised,
+      before.randomised != 0 ? 100 * (after.randomised / before.randomised - 1) : 0.0, before.fell, after.fell,
+      a.final_runs, before.nominal, after.nominal);
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_tune_command(Program& program) {
+  auto a = std::make_shared<TuneArgs>();
+  auto* cmd = program.add_command(
+      "tune", "Tune named parameters of a controller by CMA-ES for speed under randomisation (resumable)", [a] {
+        if (!a->resume.empty()) {
+          const fs::path dir = a->resume;
+          if (!fs::exists(dir / "tune.json")) throw InputError("'" + a->resume + "' holds no tuning (no tune.json)");
+          TuneArgs stored;
+          try {
+            stored = args_of(json::parse(read_text(dir / "tune.json")));
+          } catch (const json::exception& e) {
+            throw InputError("'" + (dir / "tune.json").string() + "' is damaged: " + e.what());
+          }
+          if (a->budget != 300) stored.budget = a->budget;  // a resume may extend the budget
+          if (!a->out.empty()) stored.out = a->out;
+          return run_tune(stored, dir, true);
+        }
+        if (a->net.empty() || a->params.empty() || a->run_dir.empty() || a->out.empty())
+          throw InputError("a new tuning needs --net, --param, --run-dir and --out (or --resume DIR)");
+        const fs::path dir = a->run_dir;
+        if (fs::exists(dir / "tune.json"))
+          throw InputError("'" + a->run_dir + "' holds a tuning already: continue it with isee tune --resume " +
+                           a->run_dir);
+        const auto net = hinton::load_net_file(resolve_data_file(a->net));
+        for (const auto& p : a->params) try {
+            parse_tuned_param(p, net);  // refuse a bad parameter before anything is written
+          } catch (const std::invalid_argument& e) {
+            throw InputError(std::string("--param ") + e.what());
+          }
+        fs::create_directories(dir);
+        hinton::save_net_file(net, dir / "start.json");
+        write_atomically(dir / "tune.json", args_json(*a).dump(2));
+        return run_tune(*a, dir, false);
+      });
+  cmd->add_option("--net", a->net, "Controller network to tune (JSON)");
+  cmd->add_option("--param", a->params,
+                  "A parameter as isee sweep names it, optionally with bounds: w:47:28+w:45:39=0.5:1.2 (repeatable)");
+  cmd->add_option("--budget", a->budget, "Candidates to evaluate in all")
+      ->check(CLI::Range(std::uint64_t{2}, std::uint64_t{1'000'000}))
+      ->capture_default_str();
+  cmd->add_option("--runs", a->runs, "Randomised course runs per candidate")
+      ->check(CLI::Range(1u, 100u))
+      ->capture_default_str();
+  cmd->add_option("--final-runs", a->final_runs, "Runs of the final measurement of start and result")
+      ->check(CLI::Range(1u, 1000u))
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Seed of the search and of the candidates' runs")->capture_default_str();
+  cmd->add_option("--population", a->population, "Candidates per generation (default: max(5, 4 + 3 ln n))")
+      ->check(CLI::Range(5u, 10'000u));
+  cmd->add_option("--sigma", a->sigma, "First step size, a fraction of each parameter's range")
+      ->check(CLI::Range(0.001, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--mass", a->mass, "Randomise body masses by +-this fraction")
+      ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_body_mass = v; }))
+      ->capture_default_str();
+  cmd->add_option("--strength", a->strength, "Randomise motor strength by +-this fraction")
+      ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_motor_strength = v; }))
+      ->capture_default_str();
+  cmd->add_option("--friction", a->friction, "Randomise ground friction by +-this fraction")
+      ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_ground_friction = v; }))
+      ->capture_default_str();
+  cmd->add_option("--robot", a->robot, "Robot (default: the file's metadata, else aibo)");
+  cmd->add_flag("--no-gait-check", a->no_gait_check, "Do not charge candidates that fail isee gait's checks");
+  cmd->add_option("--run-dir", a->run_dir, "Directory of the search (settings, state, result)");
+  cmd->add_option("--out", a->out, "Write the tuned network here");
+  cmd->add_option("--resume", a->resume, "Continue the search in this directory (--budget extends it)");
+}
+
+}  // namespace isee::cli

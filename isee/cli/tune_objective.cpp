@@ -1,0 +1,86 @@
+#include "isee/cli/tune_objective.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "common/rng.hpp"
+#include "isee/cli/gait_run.hpp"
+
+namespace isee::cli {
+namespace {
+
+double number(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || !std::isfinite(v))
+    throw std::invalid_argument(what + " '" + text + "' is not a number");
+  return v;
+}
+
+}  // namespace
+
+TunedParam parse_tuned_param(const std::string& text, const hinton::NetSpec& net) {
+  TunedParam p;
+  const auto eq = text.find('=');
+  p.name = text.substr(0, eq);
+  p.refs = analysis::parse_params(p.name, net);
+  p.start = analysis::value_of(net, p.refs);
+  if (eq == std::string::npos) {
+    const double half = std::max(0.5 * std::abs(p.start), 0.1);
+    p.lower = p.start - half;
+    p.upper = p.start + half;
+    return p;
+  }
+  const std::string bounds = text.substr(eq + 1);
+  const auto colon = bounds.find(':', 1);  // from 1: a lower bound may start with '-'
+  if (colon == std::string::npos) throw std::invalid_argument("'" + text + "': bounds are LO:HI, e.g. 0.5:1.2");
+  p.lower = number(bounds.substr(0, colon), "'" + text + "': the lower bound");
+  p.upper = number(bounds.substr(colon + 1), "'" + text + "': the upper bound");
+  if (!(p.lower < p.upper)) throw std::invalid_argument("'" + text + "': the lower bound must be below the upper");
+  if (p.start < p.lower || p.start > p.upper)
+    throw std::invalid_argument("'" + text + "': the network's value " + std::to_string(p.start) +
+                                " is outside the bounds");
+  return p;
+}
+
+hinton::NetSpec with_values(const hinton::NetSpec& net, const std::vector<TunedParam>& params,
+                            const std::vector<double>& x) {
+  auto out = net;
+  for (std::size_t i = 0; i < params.size(); ++i) out = analysis::with_value(out, params[i].refs, x.at(i));
+  return out;
+}
+
+std::uint64_t generation_course_seed(std::uint64_t tune_seed, unsigned generation) {
+  // Kept below 2^32 so that a user can repeat a generation's runs with isee speed --seed.
+  return 1 + derive_seed(tune_seed, {0x636f75727365, generation}) % 4'000'000'000ULL;  // "course"
+}
+
+CandidateScore score_candidate(const TuneSetup& setup, const std::vector<double>& x, unsigned generation) {
+  const auto net = with_values(setup.net, setup.params, x);
+  auto course = setup.course;
+  course.seed = generation_course_seed(setup.seed, generation);
+  const auto summary = run_course({net}, course).at(0);
+  CandidateScore s;
+  s.mean_cm_s = summary.mean_cm_s;
+  s.fell = summary.fell;
+  s.score = summary.mean_cm_s - kFallPenaltyCmS * summary.fell / std::max<std::size_t>(1, summary.runs.size());
+  if (setup.gait_check) {
+    // One nominal run of the gait checks and the halved physics step: an exploit of the
+    // simulator (a dt-dependent vibration, a shin crawler, a skater) never wins.
+    CourseOptions check;
+    check.robot = setup.course.robot;
+    check.runs = 1;
+    check.seed = course.seed;
+    s.gait_ok = check_controller_gait(net, check, 6.0).pass;
+    if (!s.gait_ok) s.score -= kGaitCheckPenaltyCmS;
+  }
+  return s;
+}
+
+}  // namespace isee::cli

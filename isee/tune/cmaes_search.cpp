@@ -1,0 +1,204 @@
+#include "isee/tune/cmaes_search.hpp"
+
+#include <algorithm>
+#include <boost/archive/text_iarchive.hpp>
+#include <boost/archive/text_oarchive.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <pagmo/s11n.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/rng.hpp"
+
+namespace isee::tune {
+namespace {
+
+// What the pagmo problem and the search share: pagmo copies its problem, so the problem holds a
+// pointer to this.
+struct Shared {
+  SearchSpec spec;
+  Objective objective;
+  unsigned generation = 0;
+  std::uint64_t evaluations = 0;
+  std::vector<Candidate> scored;  // of the current generation
+
+  std::vector<double> to_box(const std::vector<double>& u) const {
+    std::vector<double> x(u.size());
+    for (std::size_t i = 0; i < u.size(); ++i)
+      x[i] = spec.lower[i] + std::clamp(u[i], 0.0, 1.0) * (spec.upper[i] - spec.lower[i]);
+    return x;
+  }
+  std::vector<double> to_unit(const std::vector<double>& x) const {
+    std::vector<double> u(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) u[i] = (x[i] - spec.lower[i]) / (spec.upper[i] - spec.lower[i]);
+    return u;
+  }
+  Candidate score(const std::vector<double>& x) {
+    Candidate c{x, objective(x, generation), generation};
+    if (!std::isfinite(c.score)) throw std::runtime_error("the objective returned a score that is not finite");
+    ++evaluations;
+    return c;
+  }
+};
+
+// pagmo's view: minimise -score over the unit cube.
+struct UnitCubeProblem {
+  Shared* shared = nullptr;
+  std::size_t dim = 0;
+  pagmo::vector_double fitness(const pagmo::vector_double& u) const {
+    auto c = shared->score(shared->to_box(u));
+    shared->scored.push_back(c);
+    return {-c.score};
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {pagmo::vector_double(dim, 0.0), pagmo::vector_double(dim, 1.0)};
+  }
+};
+
+void check(const SearchSpec& s) {
+  const auto n = s.start.size();
+  if (n == 0) throw std::invalid_argument("nothing to tune: no parameter");
+  if (s.lower.size() != n || s.upper.size() != n)
+    throw std::invalid_argument("one lower and upper bound per parameter");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(s.lower[i] < s.upper[i]) || !std::isfinite(s.lower[i]) || !std::isfinite(s.upper[i]))
+      throw std::invalid_argument("parameter " + std::to_string(i + 1) + ": its lower bound must be below its upper");
+    if (!(s.start[i] >= s.lower[i] && s.start[i] <= s.upper[i]))
+      throw std::invalid_argument("parameter " + std::to_string(i + 1) + ": the start value is outside its bounds");
+  }
+  if (!(s.sigma0 > 0 && s.sigma0 <= 1)) throw std::invalid_argument("sigma0 must be in (0, 1]");
+  if (s.population != 0 && s.population < 5)
+    throw std::invalid_argument("CMA-ES needs at least 5 candidates per generation");
+}
+
+// CMA-ES's 4 + floor(3 ln n), at least the 5 that pagmo's cmaes needs.
+unsigned default_population(std::size_t n) {
+  return std::max(5u, 4 + static_cast<unsigned>(std::floor(3 * std::log(static_cast<double>(n)))));
+}
+
+nlohmann::json candidate_json(const Candidate& c) {
+  return {{"x", c.x}, {"score", c.score}, {"generation", c.generation}};
+}
+Candidate candidate_of(const nlohmann::json& j) {
+  return {j.at("x").get<std::vector<double>>(), j.at("score").get<double>(), j.at("generation").get<unsigned>()};
+}
+
+}  // namespace
+
+struct CmaesSearch::Impl {
+  std::unique_ptr<Shared> shared = std::make_unique<Shared>();
+  pagmo::algorithm algorithm;
+  pagmo::population population;
+  Candidate start, best;
+  unsigned generations = 0;
+
+  pagmo::problem problem() const { return pagmo::problem{UnitCubeProblem{shared.get(), shared->spec.start.size()}}; }
+  // `us` in the unit cube, as pagmo holds them (kept exactly, for a bit-identical resume).
+  void fill_population(const std::vector<std::vector<double>>& us, const std::vector<double>& scores) {
+    if (us.size() != scores.size()) throw std::invalid_argument("one score per member of the population");
+    population = pagmo::population(problem(), 0u, static_cast<unsigned>(shared->spec.seed));
+    for (std::size_t i = 0; i < us.size(); ++i) population.push_back(us[i], {-scores[i]});
+  }
+};
+
+CmaesSearch::CmaesSearch(const SearchSpec& spec, Objective objective) : impl_(std::make_unique<Impl>()) {
+  check(spec);
+  auto& sh = *impl_->shared;
+  sh.spec = spec;
+  if (sh.spec.population == 0) sh.spec.population = default_population(spec.start.size());
+  sh.objective = std::move(objective);
+  // ftol and xtol below 0: never stop on flatness (the first population is the start point, alike
+  // in every copy); the budget is the caller's. force_bounds keeps candidates in the box.
+  const auto seed = static_cast<unsigned>(derive_seed(spec.seed, {0x74756e65}));  // "tune"
+  impl_->algorithm = pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, spec.sigma0, -1.0, -1.0, true, true, seed)};
+  impl_->start = impl_->best = sh.score(spec.start);
+  // CMA-ES takes its first mean from the population's best: every member is the start point.
+  impl_->fill_population(std::vector<std::vector<double>>(sh.spec.population, sh.to_unit(spec.start)),
+                         std::vector<double>(sh.spec.population, impl_->start.score));
+}
+
+CmaesSearch::CmaesSearch(const std::string& state, Objective objective) : impl_(std::make_unique<Impl>()) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(state);
+    auto& sh = *impl_->shared;
+    sh.spec.lower = j.at("lower").get<std::vector<double>>();
+    sh.spec.upper = j.at("upper").get<std::vector<double>>();
+    sh.spec.start = j.at("start_x").get<std::vector<double>>();
+    sh.spec.population = j.at("population").get<unsigned>();
+    sh.spec.sigma0 = j.at("sigma0").get<double>();
+    sh.spec.seed = j.at("seed").get<std::uint64_t>();
+    check(sh.spec);
+    sh.objective = std::move(objective);
+    sh.evaluations = j.at("evaluations").get<std::uint64_t>();
+    sh.generation = impl_->generations = j.at("generations").get<unsigned>();
+    impl_->start = candidate_of(j.at("start"));
+    impl_->best = candidate_of(j.at("best"));
+    std::istringstream in(j.at("cmaes").get<std::string>());
+    boost::archive::text_iarchive archive(in);
+    archive >> impl_->algorithm;
+    impl_->fill_population(j.at("population_unit_x").get<std::vector<std::vector<double>>>(),
+                           j.at("population_score").get<std::vector<double>>());
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(std::string("not a tuning state: ") + e.what());
+  }
+}
+
+CmaesSearch::~CmaesSearch() = default;
+CmaesSearch::CmaesSearch(CmaesSearch&&) noexcept = default;
+CmaesSearch& CmaesSearch::operator=(CmaesSearch&&) noexcept = default;
+
+std::vector<Candidate> CmaesSearch::step() {
+  auto& sh = *impl_->shared;
+  sh.generation = impl_->generations + 1;
+  sh.scored.clear();
+  impl_->population = impl_->algorithm.evolve(impl_->population);
+  impl_->generations = sh.generation;
+  for (const auto& c : sh.scored)
+    if (c.score > impl_->best.score) impl_->best = c;
+  return sh.scored;
+}
+
+unsigned CmaesSearch::generations() const { return impl_->generations; }
+std::uint64_t CmaesSearch::evaluations() const { return impl_->shared->evaluations; }
+const Candidate& CmaesSearch::start() const { return impl_->start; }
+const Candidate& CmaesSearch::best() const { return impl_->best; }
+const SearchSpec& CmaesSearch::spec() const { return impl_->shared->spec; }
+
+std::string CmaesSearch::state() const {
+  const auto& sh = *impl_->shared;
+  std::ostringstream out;
+  {
+    boost::archive::text_oarchive archive(out);
+    archive << impl_->algorithm;
+  }
+  std::vector<std::vector<double>> xs;
+  std::vector<double> scores;
+  for (std::size_t i = 0; i < impl_->population.size(); ++i) {
+    xs.push_back(impl_->population.get_x()[i]);
+    scores.push_back(-impl_->population.get_f()[i][0]);
+  }
+  const nlohmann::json j = {{"lower", sh.spec.lower},
+                            {"upper", sh.spec.upper},
+                            {"start_x", sh.spec.start},
+                            {"population", sh.spec.population},
+                            {"sigma0", sh.spec.sigma0},
+                            {"seed", sh.spec.seed},
+                            {"evaluations", sh.evaluations},
+                            {"generations", impl_->generations},
+                            {"start", candidate_json(impl_->start)},
+                            {"best", candidate_json(impl_->best)},
+                            {"population_unit_x", xs},
+                            {"population_score", scores},
+                            {"cmaes", out.str()}};
+  return j.dump();
+}
+
+}  // namespace isee::tune

@@ -1,0 +1,61 @@
+#pragma once
+// CMA-ES over a box of named parameters, one generation at a time, through pagmo2's cmaes (a
+// well-kept library, not a hand-written optimiser). The search state - pagmo's adapted mean, step
+// size and covariance, its random engine, and what was evaluated - is text, so a search resumes
+// bit-identically. No I/O and no simulation: the objective is the caller's.
+//
+// pagmo 2.18's cmaes calls the objective one candidate at a time; a caller parallelises inside
+// that call (a candidate's randomised runs at once). The search works in the unit cube, each
+// coordinate mapped linearly onto its bounds, so one step size fits parameters of any scale.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace isee::tune {
+
+struct SearchSpec {
+  std::vector<double> lower, upper;  // the box, lower < upper
+  std::vector<double> start;         // the search's first mean, inside the box
+  unsigned population = 0;           // candidates per generation, >= 5; 0 = max(5, 4 + floor(3 ln n))
+  double sigma0 = 0.25;              // the first step size, as a fraction of each bound's width
+  std::uint64_t seed = 1;
+};
+
+// The score of x (higher is better). Every candidate of one generation gets the same
+// `generation` (0 = the start point), so an objective can give them common random numbers.
+using Objective = std::function<double(const std::vector<double>& x, unsigned generation)>;
+
+struct Candidate {
+  std::vector<double> x;
+  double score = 0;
+  unsigned generation = 0;
+};
+
+class CmaesSearch {
+ public:
+  // Scores the start point (generation 0). Throws std::invalid_argument for a malformed spec.
+  CmaesSearch(const SearchSpec& spec, Objective objective);
+  // A search from state(); throws std::invalid_argument if the text is not one.
+  CmaesSearch(const std::string& state, Objective objective);
+  ~CmaesSearch();
+  CmaesSearch(CmaesSearch&&) noexcept;
+  CmaesSearch& operator=(CmaesSearch&&) noexcept;
+
+  // One generation: the candidates it scored, in the order they were scored.
+  std::vector<Candidate> step();
+
+  unsigned generations() const;       // generations stepped
+  std::uint64_t evaluations() const;  // objective calls, the start point included
+  const Candidate& start() const;
+  const Candidate& best() const;  // the best scored so far (the start point until beaten)
+  const SearchSpec& spec() const;
+  std::string state() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace isee::tune

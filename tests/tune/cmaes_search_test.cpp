@@ -1,0 +1,126 @@
+// The CMA-ES search of isee tune (pagmo2 underneath): it finds a known optimum, is a pure function
+// of its seed, resumes bit-identically from its state, gives a generation's candidates one
+// generation number, and refuses malformed specs and states.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "isee/tune/cmaes_search.hpp"
+
+using isee::tune::CmaesSearch;
+using isee::tune::SearchSpec;
+
+namespace {
+
+// A smooth bowl with its top at (0.3, -1.2), off-centre in the box and away from the start.
+double bowl(const std::vector<double>& x, unsigned) { return -(std::pow(x[0] - 0.3, 2) + 4 * std::pow(x[1] + 1.2, 2)); }
+
+SearchSpec box2(std::uint64_t seed = 1) {
+  SearchSpec s;
+  s.lower = {-2, -2};
+  s.upper = {2, 2};
+  s.start = {1.5, 1.0};
+  s.seed = seed;
+  return s;
+}
+
+// The state without pagmo's archive, which holds a word pagmo never initialises (it differs
+// between two identical searches and never changes a result): what was evaluated, the
+// population, the best, the counters.
+nlohmann::json outcome(const CmaesSearch& s) {
+  auto j = nlohmann::json::parse(s.state());
+  j.erase("cmaes");
+  return j;
+}
+
+void run(CmaesSearch& s, unsigned generations) {
+  for (unsigned g = 0; g < generations; ++g) s.step();
+}
+
+}  // namespace
+
+TEST_CASE("cmaes search: finds the top of a bowl in the box", "[tune]") {
+  CmaesSearch s(box2(), bowl);
+  CHECK(s.start().score == Approx(bowl({1.5, 1.0}, 0)));
+  run(s, 40);
+  CHECK(s.spec().population == 6);  // 4 + floor(3 ln 2)
+  CHECK(s.evaluations() == 1 + 40 * 6);
+  CHECK(s.best().x[0] == Approx(0.3).margin(0.02));
+  CHECK(s.best().x[1] == Approx(-1.2).margin(0.02));
+  CHECK(s.best().score > -1e-3);
+}
+
+TEST_CASE("cmaes search: an optimum on a bound is reached, and no candidate leaves the box", "[tune]") {
+  SearchSpec spec;
+  spec.lower = {0, 0};
+  spec.upper = {1, 1};
+  spec.start = {0.5, 0.5};
+  bool inside = true;
+  CmaesSearch s(spec, [&](const std::vector<double>& x, unsigned) {
+    for (double v : x) inside = inside && v >= 0 && v <= 1;
+    return x[0] - std::abs(x[1] - 0.25);  // best at x0 = 1 (the bound), x1 = 0.25
+  });
+  run(s, 30);
+  CHECK(inside);
+  CHECK(s.best().x[0] > 0.98);
+  CHECK(s.best().x[1] == Approx(0.25).margin(0.03));
+}
+
+TEST_CASE("cmaes search: the same seed gives the same search, another seed another", "[tune]") {
+  CmaesSearch a(box2(7), bowl), b(box2(7), bowl), c(box2(8), bowl);
+  run(a, 5);
+  run(b, 5);
+  run(c, 5);
+  CHECK(outcome(a) == outcome(b));
+  CHECK(a.best().x == b.best().x);
+  CHECK(a.best().x != c.best().x);
+}
+
+TEST_CASE("cmaes search: a search resumed from its state continues bit-identically", "[tune]") {
+  CmaesSearch straight(box2(3), bowl);
+  run(straight, 12);
+  CmaesSearch first(box2(3), bowl);
+  run(first, 5);
+  CmaesSearch resumed(first.state(), bowl);
+  CHECK(resumed.generations() == 5);
+  CHECK(resumed.evaluations() == first.evaluations());
+  run(resumed, 7);
+  CHECK(outcome(resumed) == outcome(straight));
+  CHECK(resumed.best().x == straight.best().x);
+  CHECK(resumed.best().score == straight.best().score);
+}
+
+TEST_CASE("cmaes search: every candidate of a generation is told that generation", "[tune]") {
+  std::vector<unsigned> seen;
+  CmaesSearch s(box2(), [&](const std::vector<double>& x, unsigned g) {
+    seen.push_back(g);
+    return bowl(x, g);
+  });
+  REQUIRE(seen == std::vector<unsigned>{0});  // the start point
+  const auto scored = s.step();
+  CHECK(scored.size() == 6);
+  for (const auto& c : scored) CHECK(c.generation == 1);
+  s.step();
+  CHECK(std::count(seen.begin(), seen.end(), 2u) == 6);
+}
+
+TEST_CASE("cmaes search: a malformed spec or state is refused, naming the problem", "[tune][errors]") {
+  auto spec = box2();
+  spec.start = {3, 0};
+  CHECK_THROWS_WITH(CmaesSearch(spec, bowl), Catch::Contains("outside its bounds"));
+  spec = box2();
+  spec.upper = {2, -3};
+  CHECK_THROWS_WITH(CmaesSearch(spec, bowl), Catch::Contains("lower bound must be below"));
+  spec = box2();
+  spec.population = 3;
+  CHECK_THROWS_WITH(CmaesSearch(spec, bowl), Catch::Contains("at least 5"));
+  spec = box2();
+  spec.start.clear();
+  spec.lower.clear();
+  spec.upper.clear();
+  CHECK_THROWS_WITH(CmaesSearch(spec, bowl), Catch::Contains("no parameter"));
+  CHECK_THROWS_WITH(CmaesSearch("{not json", bowl), Catch::Contains("not a tuning state"));
+  CHECK_THROWS_WITH(CmaesSearch("{\"lower\": [0]}", bowl), Catch::Contains("not a tuning state"));
+  CHECK_THROWS_AS(CmaesSearch(box2(), [](const std::vector<double>&, unsigned) { return NAN; }), std::runtime_error);
+}
