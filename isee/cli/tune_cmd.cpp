@@ -132,8 +132,10 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
   setup.course = randomised(a, a.runs);
   setup.gait_check = !a.no_gait_check;
   setup.seed = a.seed;
-  auto objective = [&setup](const std::vector<double>& x, unsigned generation) {
-    return score_candidate(setup, x, generation).score;
+  auto objective = [&setup](const std::vector<std::vector<double>>& xs, unsigned generation) {
+    std::vector<double> scores;
+    for (const auto& s : score_candidates(setup, xs, generation)) scores.push_back(s.score);
+    return scores;
   };
   const fs::path state_file = dir / "state.json";
   json history = json::array();

@@ -61,26 +61,33 @@ std::uint64_t generation_course_seed(std::uint64_t tune_seed, unsigned generatio
   return 1 + derive_seed(tune_seed, {0x636f75727365, generation}) % 4'000'000'000ULL;  // "course"
 }
 
-CandidateScore score_candidate(const TuneSetup& setup, const std::vector<double>& x, unsigned generation) {
-  const auto net = with_values(setup.net, setup.params, x);
+std::vector<CandidateScore> score_candidates(const TuneSetup& setup, const std::vector<std::vector<double>>& xs,
+                                             unsigned generation) {
+  std::vector<hinton::NetSpec> nets;
+  for (const auto& x : xs) nets.push_back(with_values(setup.net, setup.params, x));
   auto course = setup.course;
   course.seed = generation_course_seed(setup.seed, generation);
-  const auto summary = run_course({net}, course).at(0);
-  CandidateScore s;
-  s.mean_cm_s = summary.mean_cm_s;
-  s.fell = summary.fell;
-  s.score = summary.mean_cm_s - kFallPenaltyCmS * summary.fell / std::max<std::size_t>(1, summary.runs.size());
-  if (setup.gait_check) {
-    // One nominal run of the gait checks and the halved physics step: an exploit of the
-    // simulator (a dt-dependent vibration, a shin crawler, a skater) never wins.
-    CourseOptions check;
-    check.robot = setup.course.robot;
-    check.runs = 1;
-    check.seed = course.seed;
-    s.gait_ok = check_controller_gait(net, check, 6.0).pass;
-    if (!s.gait_ok) s.score -= kGaitCheckPenaltyCmS;
+  const auto summaries = run_course(nets, course);
+  std::vector<CandidateScore> out;
+  for (std::size_t i = 0; i < nets.size(); ++i) {
+    const auto& summary = summaries[i];
+    CandidateScore s;
+    s.mean_cm_s = summary.mean_cm_s;
+    s.fell = summary.fell;
+    s.score = summary.mean_cm_s - kFallPenaltyCmS * summary.fell / std::max<std::size_t>(1, summary.runs.size());
+    if (setup.gait_check) {
+      // One nominal run of the gait checks and the halved physics step: an exploit of the
+      // simulator (a dt-dependent vibration, a shin crawler, a skater) never wins.
+      CourseOptions check;
+      check.robot = setup.course.robot;
+      check.runs = 1;
+      check.seed = course.seed;
+      s.gait_ok = check_controller_gait(nets[i], check, 6.0).pass;
+      if (!s.gait_ok) s.score -= kGaitCheckPenaltyCmS;
+    }
+    out.push_back(s);
   }
-  return s;
+  return out;
 }
 
 }  // namespace isee::cli

@@ -50,6 +50,8 @@ struct CandidateScore {
 // conditions (common random numbers), and each generation other ones.
 std::uint64_t generation_course_seed(std::uint64_t tune_seed, unsigned generation);
 
-CandidateScore score_candidate(const TuneSetup& setup, const std::vector<double>& x, unsigned generation);
+// A generation's candidates, their course runs all in one simulator batch.
+std::vector<CandidateScore> score_candidates(const TuneSetup& setup, const std::vector<std::vector<double>>& xs,
+                                             unsigned generation);
 
 }  // namespace isee::cli

@@ -25,7 +25,10 @@ struct Shared {
   Objective objective;
   unsigned generation = 0;
   std::uint64_t evaluations = 0;
-  std::vector<Candidate> scored;  // of the current generation
+  // A step's two passes: the dry one records what pagmo asks for, the real one answers it.
+  bool recording = false;
+  std::vector<pagmo::vector_double> asked;
+  std::vector<double> scores;
 
   std::vector<double> to_box(const std::vector<double>& u) const {
     std::vector<double> x(u.size());
@@ -38,11 +41,25 @@ struct Shared {
     for (std::size_t i = 0; i < x.size(); ++i) u[i] = (x[i] - spec.lower[i]) / (spec.upper[i] - spec.lower[i]);
     return u;
   }
-  Candidate score(const std::vector<double>& x) {
-    Candidate c{x, objective(x, generation), generation};
-    if (!std::isfinite(c.score)) throw std::runtime_error("the objective returned a score that is not finite");
-    ++evaluations;
-    return c;
+  std::vector<Candidate> score(const std::vector<std::vector<double>>& xs) {
+    const auto values = objective(xs, generation);
+    if (values.size() != xs.size()) throw std::runtime_error("the objective returned a wrong number of scores");
+    std::vector<Candidate> out;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      if (!std::isfinite(values[i])) throw std::runtime_error("the objective returned a score that is not finite");
+      out.push_back({xs[i], values[i], generation});
+    }
+    evaluations += xs.size();
+    return out;
+  }
+  double answer(const pagmo::vector_double& u) {
+    if (recording) {
+      asked.push_back(u);
+      return 0.0;
+    }
+    for (std::size_t i = 0; i < asked.size(); ++i)
+      if (asked[i] == u) return -scores[i];
+    throw std::logic_error("pagmo's cmaes asked for a candidate its dry pass did not draw");
   }
 };
 
@@ -50,11 +67,7 @@ struct Shared {
 struct UnitCubeProblem {
   Shared* shared = nullptr;
   std::size_t dim = 0;
-  pagmo::vector_double fitness(const pagmo::vector_double& u) const {
-    auto c = shared->score(shared->to_box(u));
-    shared->scored.push_back(c);
-    return {-c.score};
-  }
+  pagmo::vector_double fitness(const pagmo::vector_double& u) const { return {shared->answer(u)}; }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     return {pagmo::vector_double(dim, 0.0), pagmo::vector_double(dim, 1.0)};
   }
@@ -90,6 +103,14 @@ Candidate candidate_of(const nlohmann::json& j) {
 
 }  // namespace
 
+Objective one_at_a_time(std::function<double(const std::vector<double>& x, unsigned generation)> score) {
+  return [score = std::move(score)](const std::vector<std::vector<double>>& xs, unsigned generation) {
+    std::vector<double> out;
+    for (const auto& x : xs) out.push_back(score(x, generation));
+    return out;
+  };
+}
+
 struct CmaesSearch::Impl {
   std::unique_ptr<Shared> shared = std::make_unique<Shared>();
   pagmo::algorithm algorithm;
@@ -116,7 +137,7 @@ CmaesSearch::CmaesSearch(const SearchSpec& spec, Objective objective) : impl_(st
   // in every copy); the budget is the caller's. force_bounds keeps candidates in the box.
   const auto seed = static_cast<unsigned>(derive_seed(spec.seed, {0x74756e65}));  // "tune"
   impl_->algorithm = pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, spec.sigma0, -1.0, -1.0, true, true, seed)};
-  impl_->start = impl_->best = sh.score(spec.start);
+  impl_->start = impl_->best = sh.score({spec.start}).at(0);
   // CMA-ES takes its first mean from the population's best: every member is the start point.
   impl_->fill_population(std::vector<std::vector<double>>(sh.spec.population, sh.to_unit(spec.start)),
                          std::vector<double>(sh.spec.population, impl_->start.score));
@@ -158,12 +179,25 @@ CmaesSearch& CmaesSearch::operator=(CmaesSearch&&) noexcept = default;
 std::vector<Candidate> CmaesSearch::step() {
   auto& sh = *impl_->shared;
   sh.generation = impl_->generations + 1;
-  sh.scored.clear();
+  // The dry pass: a copy of the algorithm (its random engine and adapted state included) draws
+  // the generation's candidates, as the real one will.
+  sh.asked.clear();
+  sh.recording = true;
+  {
+    pagmo::algorithm dry = impl_->algorithm;
+    dry.evolve(impl_->population);
+  }
+  sh.recording = false;
+  std::vector<std::vector<double>> xs;
+  for (const auto& u : sh.asked) xs.push_back(sh.to_box(u));
+  const auto scored = sh.score(xs);
+  sh.scores.clear();
+  for (const auto& c : scored) sh.scores.push_back(c.score);
   impl_->population = impl_->algorithm.evolve(impl_->population);
   impl_->generations = sh.generation;
-  for (const auto& c : sh.scored)
+  for (const auto& c : scored)
     if (c.score > impl_->best.score) impl_->best = c;
-  return sh.scored;
+  return scored;
 }
 
 unsigned CmaesSearch::generations() const { return impl_->generations; }

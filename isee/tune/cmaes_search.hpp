@@ -4,9 +4,12 @@
 // size and covariance, its random engine, and what was evaluated - is text, so a search resumes
 // bit-identically. No I/O and no simulation: the objective is the caller's.
 //
-// pagmo 2.18's cmaes calls the objective one candidate at a time; a caller parallelises inside
-// that call (a candidate's randomised runs at once). The search works in the unit cube, each
-// coordinate mapped linearly onto its bounds, so one step size fits parameters of any scale.
+// pagmo 2.18's cmaes calls its problem one candidate at a time. CMA-ES draws a generation's
+// candidates before it scores any, so a step first evolves a copy of pagmo's algorithm that only
+// records what it is asked to score, then scores all of them at once (the caller's batch: every
+// candidate's runs in one simulator batch, or on a farm's workers), then evolves the real
+// algorithm from the same state, answering from the scores. The search works in the unit cube,
+// each coordinate mapped linearly onto its bounds, so one step size fits parameters of any scale.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -23,9 +26,12 @@ struct SearchSpec {
   std::uint64_t seed = 1;
 };
 
-// The score of x (higher is better). Every candidate of one generation gets the same
-// `generation` (0 = the start point), so an objective can give them common random numbers.
-using Objective = std::function<double(const std::vector<double>& x, unsigned generation)>;
+// The scores of a generation's candidates (higher is better), one per x, in order. Every
+// candidate of one generation gets the same `generation` (0 = the start point), so an objective
+// can give them common random numbers.
+using Objective = std::function<std::vector<double>(const std::vector<std::vector<double>>& xs, unsigned generation)>;
+// An objective of one candidate at a time, as a batch objective.
+Objective one_at_a_time(std::function<double(const std::vector<double>& x, unsigned generation)> score);
 
 struct Candidate {
   std::vector<double> x;

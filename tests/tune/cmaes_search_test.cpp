@@ -14,7 +14,10 @@ using isee::tune::SearchSpec;
 namespace {
 
 // A smooth bowl with its top at (0.3, -1.2), off-centre in the box and away from the start.
-double bowl(const std::vector<double>& x, unsigned) { return -(std::pow(x[0] - 0.3, 2) + 4 * std::pow(x[1] + 1.2, 2)); }
+double bowl_at(const std::vector<double>& x, unsigned) {
+  return -(std::pow(x[0] - 0.3, 2) + 4 * std::pow(x[1] + 1.2, 2));
+}
+const auto bowl = isee::tune::one_at_a_time(bowl_at);
 
 SearchSpec box2(std::uint64_t seed = 1) {
   SearchSpec s;
@@ -42,7 +45,7 @@ void run(CmaesSearch& s, unsigned generations) {
 
 TEST_CASE("cmaes search: finds the top of a bowl in the box", "[tune]") {
   CmaesSearch s(box2(), bowl);
-  CHECK(s.start().score == Approx(bowl({1.5, 1.0}, 0)));
+  CHECK(s.start().score == Approx(bowl_at({1.5, 1.0}, 0)));
   run(s, 40);
   CHECK(s.spec().population == 6);  // 4 + floor(3 ln 2)
   CHECK(s.evaluations() == 1 + 40 * 6);
@@ -57,10 +60,10 @@ TEST_CASE("cmaes search: an optimum on a bound is reached, and no candidate leav
   spec.upper = {1, 1};
   spec.start = {0.5, 0.5};
   bool inside = true;
-  CmaesSearch s(spec, [&](const std::vector<double>& x, unsigned) {
-    for (double v : x) inside = inside && v >= 0 && v <= 1;
-    return x[0] - std::abs(x[1] - 0.25);  // best at x0 = 1 (the bound), x1 = 0.25
-  });
+  CmaesSearch s(spec, isee::tune::one_at_a_time([&](const std::vector<double>& x, unsigned) {
+                  for (double v : x) inside = inside && v >= 0 && v <= 1;
+                  return x[0] - std::abs(x[1] - 0.25);  // best at x0 = 1 (the bound), x1 = 0.25
+                }));
   run(s, 30);
   CHECK(inside);
   CHECK(s.best().x[0] > 0.98);
@@ -91,18 +94,24 @@ TEST_CASE("cmaes search: a search resumed from its state continues bit-identical
   CHECK(resumed.best().score == straight.best().score);
 }
 
-TEST_CASE("cmaes search: every candidate of a generation is told that generation", "[tune]") {
-  std::vector<unsigned> seen;
-  CmaesSearch s(box2(), [&](const std::vector<double>& x, unsigned g) {
-    seen.push_back(g);
-    return bowl(x, g);
+TEST_CASE("cmaes search: a generation's candidates are scored in one batch, told their generation", "[tune]") {
+  std::vector<std::pair<std::size_t, unsigned>> batches;  // (size, generation)
+  CmaesSearch s(box2(), [&](const std::vector<std::vector<double>>& xs, unsigned g) {
+    batches.emplace_back(xs.size(), g);
+    return bowl(xs, g);
   });
-  REQUIRE(seen == std::vector<unsigned>{0});  // the start point
+  REQUIRE(batches == std::vector<std::pair<std::size_t, unsigned>>{{1, 0}});  // the start point
   const auto scored = s.step();
   CHECK(scored.size() == 6);
   for (const auto& c : scored) CHECK(c.generation == 1);
   s.step();
-  CHECK(std::count(seen.begin(), seen.end(), 2u) == 6);
+  CHECK(batches.size() == 3);
+  CHECK(batches.back() == std::pair<std::size_t, unsigned>{6, 2});
+  // Batched or one at a time, the search is the same (the dry pass draws what the real one scores).
+  CmaesSearch single(box2(), isee::tune::one_at_a_time(bowl_at));
+  single.step();
+  single.step();
+  CHECK(outcome(single) == outcome(s));
 }
 
 TEST_CASE("cmaes search: a malformed spec or state is refused, naming the problem", "[tune][errors]") {
@@ -122,5 +131,7 @@ TEST_CASE("cmaes search: a malformed spec or state is refused, naming the proble
   CHECK_THROWS_WITH(CmaesSearch(spec, bowl), Catch::Contains("no parameter"));
   CHECK_THROWS_WITH(CmaesSearch("{not json", bowl), Catch::Contains("not a tuning state"));
   CHECK_THROWS_WITH(CmaesSearch("{\"lower\": [0]}", bowl), Catch::Contains("not a tuning state"));
-  CHECK_THROWS_AS(CmaesSearch(box2(), [](const std::vector<double>&, unsigned) { return NAN; }), std::runtime_error);
+  CHECK_THROWS_AS(
+      CmaesSearch(box2(), isee::tune::one_at_a_time([](const std::vector<double>&, unsigned) { return NAN; })),
+      std::runtime_error);
 }
