@@ -1,7 +1,9 @@
 # evosun: the evolution server. evosun_core = ENS3 and co-evolution as pure code (no I/O, no
-# clock, no logging): standard library + isee_rng + the NetSpec genome of hinton.
+# clock, no logging): standard library + isee_rng + the NetSpec genome of hinton, and pagmo2 for
+# CMA-ES.
 add_library(evosun_core STATIC
   core/blueprint.cpp
+  core/cmaes_search.cpp
   core/ens3_params.cpp
   core/evaluator.cpp
   core/evolution.cpp
@@ -16,6 +18,8 @@ add_library(evosun_core STATIC
 target_include_directories(evosun_core PUBLIC ${CMAKE_SOURCE_DIR})
 # The genome is hinton's NetSpec (hinton/core/net_spec.hpp, a plain struct).
 target_link_libraries(evosun_core PUBLIC isee_rng hinton_core)
+# CMA-ES (algorithm: cmaes, isee tune) is pagmo2's; its state is kept as text (boost and JSON).
+target_link_libraries(evosun_core PRIVATE Pagmo::pagmo nlohmann_json::nlohmann_json)
 
 # Adapters around the core: experiment files, the run database, in-process runs, the farm server.
 add_subdirectory(config)

@@ -6,8 +6,7 @@ target_link_libraries(isee PRIVATE evosun_run evosun_wire hinton_sim yars_load i
 add_library(isee_analysis STATIC analysis/speed.cpp analysis/spectrum.cpp analysis/net_params.cpp analysis/export_c.cpp analysis/simplify.cpp analysis/svg_plot.cpp analysis/gait_check.cpp analysis/net_size.cpp analysis/spread.cpp analysis/robustness.cpp analysis/svg_heat_map.cpp)
 target_include_directories(isee_analysis PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(isee_analysis PUBLIC PkgConfig::KISSFFT hinton_core isee_common)
-target_link_libraries(isee PRIVATE isee_analysis isee_tune)
-add_subdirectory(tune)
+target_link_libraries(isee PRIVATE isee_analysis)
 
 # The launcher starts its siblings: build them with it.
 add_dependencies(isee evosun hinton yars)

@@ -17,12 +17,12 @@
 #include "common/app.hpp"
 #include "common/paths.hpp"
 #include "common/stop_signal.hpp"
+#include "evosun/core/cmaes_search.hpp"
 #include "hinton/io/net_json.hpp"
 #include "isee/cli/commands.hpp"
 #include "isee/cli/course.hpp"
 #include "isee/cli/replay_file.hpp"
 #include "isee/cli/tune_objective.hpp"
-#include "isee/tune/cmaes_search.hpp"
 
 namespace isee::cli {
 namespace {
@@ -139,7 +139,7 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
   };
   const fs::path state_file = dir / "state.json";
   json history = json::array();
-  std::optional<tune::CmaesSearch> search;
+  std::optional<evosun::CmaesSearch> search;
   if (resuming && fs::exists(state_file)) {
     const auto state = json::parse(read_text(state_file));
     history = state.at("history");
@@ -147,7 +147,7 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
     spdlog::info("resuming {} at generation {} ({} evaluations)", dir.string(), search->generations(),
                  search->evaluations());
   } else {
-    tune::SearchSpec spec;
+    evosun::SearchSpec spec;
     for (const auto& p : setup.params) {
       spec.lower.push_back(p.lower);
       spec.upper.push_back(p.upper);

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "isee/tune/cmaes_search.hpp"
+#include "evosun/core/cmaes_search.hpp"
 
-using isee::tune::CmaesSearch;
-using isee::tune::SearchSpec;
+using evosun::CmaesSearch;
+using evosun::SearchSpec;
 
 namespace {
 
@@ -17,7 +17,7 @@ namespace {
 double bowl_at(const std::vector<double>& x, unsigned) {
   return -(std::pow(x[0] - 0.3, 2) + 4 * std::pow(x[1] + 1.2, 2));
 }
-const auto bowl = isee::tune::one_at_a_time(bowl_at);
+const auto bowl = evosun::one_at_a_time(bowl_at);
 
 SearchSpec box2(std::uint64_t seed = 1) {
   SearchSpec s;
@@ -60,7 +60,7 @@ TEST_CASE("cmaes search: an optimum on a bound is reached, and no candidate leav
   spec.upper = {1, 1};
   spec.start = {0.5, 0.5};
   bool inside = true;
-  CmaesSearch s(spec, isee::tune::one_at_a_time([&](const std::vector<double>& x, unsigned) {
+  CmaesSearch s(spec, evosun::one_at_a_time([&](const std::vector<double>& x, unsigned) {
                   for (double v : x) inside = inside && v >= 0 && v <= 1;
                   return x[0] - std::abs(x[1] - 0.25);  // best at x0 = 1 (the bound), x1 = 0.25
                 }));
@@ -108,7 +108,7 @@ TEST_CASE("cmaes search: a generation's candidates are scored in one batch, told
   CHECK(batches.size() == 3);
   CHECK(batches.back() == std::pair<std::size_t, unsigned>{6, 2});
   // Batched or one at a time, the search is the same (the dry pass draws what the real one scores).
-  CmaesSearch single(box2(), isee::tune::one_at_a_time(bowl_at));
+  CmaesSearch single(box2(), evosun::one_at_a_time(bowl_at));
   single.step();
   single.step();
   CHECK(outcome(single) == outcome(s));
@@ -131,7 +131,29 @@ TEST_CASE("cmaes search: a malformed spec or state is refused, naming the proble
   CHECK_THROWS_WITH(CmaesSearch(spec, bowl), Catch::Contains("no parameter"));
   CHECK_THROWS_WITH(CmaesSearch("{not json", bowl), Catch::Contains("not a tuning state"));
   CHECK_THROWS_WITH(CmaesSearch("{\"lower\": [0]}", bowl), Catch::Contains("not a tuning state"));
-  CHECK_THROWS_AS(
-      CmaesSearch(box2(), isee::tune::one_at_a_time([](const std::vector<double>&, unsigned) { return NAN; })),
-      std::runtime_error);
+  CHECK_THROWS_AS(CmaesSearch(box2(), evosun::one_at_a_time([](const std::vector<double>&, unsigned) { return NAN; })),
+                  std::runtime_error);
+}
+
+TEST_CASE("cmaes search: ask and tell, the caller scoring, is the same search as step", "[tune]") {
+  CmaesSearch stepped(box2(4), bowl);
+  CmaesSearch asked(box2(4));  // unscored start: evosun scores its candidates on the farm
+  CHECK(asked.best().score < -1e299);
+  for (int g = 0; g < 6; ++g) {
+    const auto xs = asked.ask();
+    CHECK(asked.ask() == xs);  // the same until told
+    // Saved between ask and tell (a checkpoint of a generation being evaluated), it still waits.
+    CmaesSearch restored(asked.state(), {});
+    CHECK(restored.ask() == xs);
+    const auto scored = restored.tell(bowl(xs, 0));
+    const auto& done = stepped.step();
+    REQUIRE(done.size() == scored.size());
+    for (std::size_t i = 0; i < done.size(); ++i) CHECK(done[i].x == scored[i].x);
+    asked = std::move(restored);
+  }
+  CHECK(asked.best().x == stepped.best().x);
+  CHECK_THROWS_AS(asked.tell({1.0}), std::logic_error);  // nothing asked
+  asked.ask();
+  CHECK_THROWS_WITH(asked.tell({1.0}), Catch::Contains("1 scores for 6 candidates"));
+  CHECK_THROWS_AS(asked.step(), std::logic_error);  // no objective to step with
 }

@@ -1,5 +1,5 @@
 #pragma once
-// CMA-ES over a box of named parameters, one generation at a time, through pagmo2's cmaes (a
+// CMA-ES over a box of parameters, one generation at a time, through pagmo2's cmaes (a
 // well-kept library, not a hand-written optimiser). The search state - pagmo's adapted mean, step
 // size and covariance, its random engine, and what was evaluated - is text, so a search resumes
 // bit-identically. No I/O and no simulation: the objective is the caller's.
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace isee::tune {
+namespace evosun {
 
 struct SearchSpec {
   std::vector<double> lower, upper;  // the box, lower < upper
@@ -43,14 +43,24 @@ class CmaesSearch {
  public:
   // Scores the start point (generation 0). Throws std::invalid_argument for a malformed spec.
   CmaesSearch(const SearchSpec& spec, Objective objective);
-  // A search from state(); throws std::invalid_argument if the text is not one.
+  // Without an objective: the caller scores the candidates itself, with ask() and tell(); the
+  // start point is not scored (best() has the score -1e300 until tell()).
+  explicit CmaesSearch(const SearchSpec& spec);
+  // A search from state(); throws std::invalid_argument if the text is not one. The objective
+  // (for step()) may be empty.
   CmaesSearch(const std::string& state, Objective objective);
   ~CmaesSearch();
   CmaesSearch(CmaesSearch&&) noexcept;
   CmaesSearch& operator=(CmaesSearch&&) noexcept;
 
-  // One generation: the candidates it scored, in the order they were scored.
+  // One generation: ask(), the objective, tell(). Throws std::logic_error without an objective.
   std::vector<Candidate> step();
+  // The next generation's candidates (box coordinates); the same until tell(). Kept in state(),
+  // so a search saved between ask() and tell() still waits for their scores.
+  std::vector<std::vector<double>> ask();
+  // Their scores, in ask()'s order (std::invalid_argument for a wrong count or a non-finite
+  // score; std::logic_error without ask()); the generation is done.
+  std::vector<Candidate> tell(const std::vector<double>& scores);
 
   unsigned generations() const;       // generations stepped
   std::uint64_t evaluations() const;  // objective calls, the start point included
@@ -64,4 +74,4 @@ class CmaesSearch {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace isee::tune
+}  // namespace evosun

@@ -1,4 +1,4 @@
-#include "isee/tune/cmaes_search.hpp"
+#include "evosun/core/cmaes_search.hpp"
 
 #include <algorithm>
 #include <boost/archive/text_iarchive.hpp>
@@ -15,7 +15,7 @@
 
 #include "common/rng.hpp"
 
-namespace isee::tune {
+namespace evosun {
 namespace {
 
 // What the pagmo problem and the search share: pagmo copies its problem, so the problem holds a
@@ -90,6 +90,8 @@ void check(const SearchSpec& s) {
 }
 
 // CMA-ES's 4 + floor(3 ln n), at least the 5 that pagmo's cmaes needs.
+constexpr double kNoScore = -1e300;  // best() before anything was scored
+
 unsigned default_population(std::size_t n) {
   return std::max(5u, 4 + static_cast<unsigned>(std::floor(3 * std::log(static_cast<double>(n)))));
 }
@@ -127,20 +129,26 @@ struct CmaesSearch::Impl {
   }
 };
 
-CmaesSearch::CmaesSearch(const SearchSpec& spec, Objective objective) : impl_(std::make_unique<Impl>()) {
+CmaesSearch::CmaesSearch(const SearchSpec& spec) : impl_(std::make_unique<Impl>()) {
   check(spec);
   auto& sh = *impl_->shared;
   sh.spec = spec;
   if (sh.spec.population == 0) sh.spec.population = default_population(spec.start.size());
-  sh.objective = std::move(objective);
   // ftol and xtol below 0: never stop on flatness (the first population is the start point, alike
   // in every copy); the budget is the caller's. force_bounds keeps candidates in the box.
-  const auto seed = static_cast<unsigned>(derive_seed(spec.seed, {0x74756e65}));  // "tune"
+  const auto seed = static_cast<unsigned>(isee::derive_seed(spec.seed, {0x74756e65}));  // "tune"
   impl_->algorithm = pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, spec.sigma0, -1.0, -1.0, true, true, seed)};
-  impl_->start = impl_->best = sh.score({spec.start}).at(0);
+  impl_->start = {spec.start, 0.0, 0};
+  impl_->best = {spec.start, kNoScore, 0};
   // CMA-ES takes its first mean from the population's best: every member is the start point.
   impl_->fill_population(std::vector<std::vector<double>>(sh.spec.population, sh.to_unit(spec.start)),
-                         std::vector<double>(sh.spec.population, impl_->start.score));
+                         std::vector<double>(sh.spec.population, 0.0));
+}
+
+CmaesSearch::CmaesSearch(const SearchSpec& spec, Objective objective) : CmaesSearch(spec) {
+  auto& sh = *impl_->shared;
+  sh.objective = std::move(objective);
+  impl_->start = impl_->best = sh.score({spec.start}).at(0);
 }
 
 CmaesSearch::CmaesSearch(const std::string& state, Objective objective) : impl_(std::make_unique<Impl>()) {
@@ -165,6 +173,9 @@ CmaesSearch::CmaesSearch(const std::string& state, Objective objective) : impl_(
     archive >> impl_->algorithm;
     impl_->fill_population(j.at("population_unit_x").get<std::vector<std::vector<double>>>(),
                            j.at("population_score").get<std::vector<double>>());
+    sh.asked = j.at("asked").get<std::vector<std::vector<double>>>();
+    for (const auto& u : sh.asked)
+      if (u.size() != sh.spec.start.size()) throw std::invalid_argument("a drawn candidate of the wrong size");
   } catch (const std::invalid_argument&) {
     throw;
   } catch (const std::exception& e) {
@@ -176,28 +187,58 @@ CmaesSearch::~CmaesSearch() = default;
 CmaesSearch::CmaesSearch(CmaesSearch&&) noexcept = default;
 CmaesSearch& CmaesSearch::operator=(CmaesSearch&&) noexcept = default;
 
-std::vector<Candidate> CmaesSearch::step() {
+std::vector<std::vector<double>> CmaesSearch::ask() {
   auto& sh = *impl_->shared;
-  sh.generation = impl_->generations + 1;
-  // The dry pass: a copy of the algorithm (its random engine and adapted state included) draws
-  // the generation's candidates, as the real one will.
-  sh.asked.clear();
-  sh.recording = true;
-  {
-    pagmo::algorithm dry = impl_->algorithm;
-    dry.evolve(impl_->population);
+  if (sh.asked.empty()) {
+    // The dry pass: a copy of the algorithm (its random engine and adapted state included) draws
+    // the generation's candidates, as the real one will in tell().
+    sh.recording = true;
+    try {
+      pagmo::algorithm dry = impl_->algorithm;
+      dry.evolve(impl_->population);
+    } catch (...) {
+      sh.recording = false;
+      sh.asked.clear();
+      throw;
+    }
+    sh.recording = false;
   }
-  sh.recording = false;
   std::vector<std::vector<double>> xs;
   for (const auto& u : sh.asked) xs.push_back(sh.to_box(u));
-  const auto scored = sh.score(xs);
-  sh.scores.clear();
-  for (const auto& c : scored) sh.scores.push_back(c.score);
+  return xs;
+}
+
+std::vector<Candidate> CmaesSearch::tell(const std::vector<double>& scores) {
+  auto& sh = *impl_->shared;
+  if (sh.asked.empty()) throw std::logic_error("tell() without ask(): no candidates are waiting for scores");
+  if (scores.size() != sh.asked.size())
+    throw std::invalid_argument(std::to_string(scores.size()) + " scores for " + std::to_string(sh.asked.size()) +
+                                " candidates");
+  for (double v : scores)
+    if (!std::isfinite(v)) throw std::invalid_argument("a score that is not finite");
+  const unsigned generation = impl_->generations + 1;
+  std::vector<Candidate> scored;
+  for (std::size_t i = 0; i < scores.size(); ++i) scored.push_back({sh.to_box(sh.asked[i]), scores[i], generation});
+  sh.scores = scores;
   impl_->population = impl_->algorithm.evolve(impl_->population);
-  impl_->generations = sh.generation;
+  sh.asked.clear();
+  impl_->generations = generation;
+  sh.evaluations += scored.size();
   for (const auto& c : scored)
     if (c.score > impl_->best.score) impl_->best = c;
   return scored;
+}
+
+std::vector<Candidate> CmaesSearch::step() {
+  auto& sh = *impl_->shared;
+  if (!sh.objective) throw std::logic_error("step() needs a search made with an objective");
+  const auto xs = ask();
+  sh.generation = impl_->generations + 1;
+  const auto values = sh.objective(xs, sh.generation);
+  if (values.size() != xs.size()) throw std::runtime_error("the objective returned a wrong number of scores");
+  for (double v : values)
+    if (!std::isfinite(v)) throw std::runtime_error("the objective returned a score that is not finite");
+  return tell(values);
 }
 
 unsigned CmaesSearch::generations() const { return impl_->generations; }
@@ -230,9 +271,10 @@ std::string CmaesSearch::state() const {
                             {"start", candidate_json(impl_->start)},
                             {"best", candidate_json(impl_->best)},
                             {"population_unit_x", xs},
+                            {"asked", sh.asked},
                             {"population_score", scores},
                             {"cmaes", out.str()}};
   return j.dump();
 }
 
-}  // namespace isee::tune
+}  // namespace evosun
