@@ -3,6 +3,7 @@
 # CMA-ES.
 add_library(evosun_core STATIC
   core/blueprint.cpp
+  core/cmaes_population.cpp
   core/cmaes_search.cpp
   core/ens3_params.cpp
   core/evaluator.cpp

@@ -212,6 +212,12 @@ void read_population(const Reader& r, const YAML::Node& n, const std::string& p,
           if (!w) r.fail(params[key], pp + "." + key, "'" + *v + "' is not open or interneuron");
           field = *w;
         }
+      } else if constexpr (std::is_same_v<T, Algorithm>) {
+        if (auto v = r.optional<std::string>(params, pp, key)) {
+          const auto a = parse_algorithm(*v);
+          if (!a) r.fail(params[key], pp + "." + key, "'" + *v + "' is not ens3 or cmaes");
+          field = *a;
+        }
       } else {
         r.read(params, pp, key, field);
       }

@@ -35,6 +35,20 @@ std::optional<PortWiring> parse_port_wiring(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view algorithm_name(Algorithm algorithm) {
+  switch (algorithm) {
+    case Algorithm::Ens3: return "ens3";
+    case Algorithm::Cmaes: return "cmaes";
+  }
+  return "?";
+}
+
+std::optional<Algorithm> parse_algorithm(std::string_view name) {
+  for (Algorithm a : {Algorithm::Ens3, Algorithm::Cmaes})
+    if (algorithm_name(a) == name) return a;
+  return std::nullopt;
+}
+
 Ens3Params default_ens3_params() { return Ens3Params{}; }
 
 namespace {
@@ -103,6 +117,18 @@ std::vector<std::string> validation_errors(const Ens3Params& p) {
   if (port_wiring_name(p.port_wiring) == "?")
     errors.push_back("port_wiring = " + std::to_string(static_cast<int>(p.port_wiring)) +
                      ": must be open or interneuron");
+  if (algorithm_name(p.algorithm) == "?")
+    errors.push_back("algorithm = " + std::to_string(static_cast<int>(p.algorithm)) + ": must be ens3 or cmaes");
+  if (!(p.cmaes_sigma > 0.0 && p.cmaes_sigma <= 1.0))
+    errors.push_back(field("cmaes_sigma", p.cmaes_sigma) + ": must be in (0, 1]");
+  check_positive(errors, "cmaes_range", p.cmaes_range);
+  if (p.algorithm == Algorithm::Cmaes) {
+    if (p.target_size < 5)
+      errors.push_back(field("target_size", p.target_size) + ": algorithm cmaes needs at least 5 candidates");
+    if (p.freeze != Freeze::None)
+      errors.push_back("freeze = " + std::string(freeze_name(p.freeze)) +
+                       ": algorithm cmaes varies every weight and bias of a fixed structure: freeze must be none");
+  }
   return errors;
 }
 

@@ -35,6 +35,18 @@ enum class PortWiring : std::uint8_t { Open, Interneuron };
 std::string_view port_wiring_name(PortWiring wiring);                // "open", "interneuron"
 std::optional<PortWiring> parse_port_wiring(std::string_view name);  // inverse of port_wiring_name
 
+// Which algorithm varies the population.
+//   Ens3:  ENS3 (thesis 2.3.1): selection, reproduction, structure and parameter variation.
+//   Cmaes: CMA-ES (pagmo2; evosun/core/cmaes_population.hpp) over every weight and bias of the
+//          fixed start topology: target_size candidates a generation, drawn around a mean that
+//          adapts, with its step size and covariance, to the fitness. Beyond the thesis, for
+//          comparing the two on one experiment; the structure and the ENS3 selection and
+//          variation parameters do not apply (costs do).
+enum class Algorithm : std::uint8_t { Ens3, Cmaes };
+
+std::string_view algorithm_name(Algorithm algorithm);             // "ens3", "cmaes"
+std::optional<Algorithm> parse_algorithm(std::string_view name);  // inverse of algorithm_name
+
 struct Ens3Params {
   // Selection (eq. for b_i in docs/ens3.md).
   std::size_t target_size = 50;  // N: expected number of offspring per generation (ISEE popSize)
@@ -66,6 +78,11 @@ struct Ens3Params {
   double cost_synapse = 4.5;
   Freeze freeze = Freeze::None;
   PortWiring port_wiring = PortWiring::Open;
+  Algorithm algorithm = Algorithm::Ens3;
+  // CMA-ES (algorithm: cmaes): each parameter searches [start - range, start + range] (within its
+  // limit), the first step is sigma of that width.
+  double cmaes_sigma = 0.25;
+  double cmaes_range = 1.0;
 
   bool operator==(const Ens3Params&) const = default;
 };
@@ -78,7 +95,7 @@ std::vector<std::string> validation_errors(const Ens3Params& params);
 
 // Visits every field as f(name, field&) in declaration order, so adapters (YAML, docs test) can
 // address fields by name without a second list that could drift. Field types: std::size_t,
-// double, Freeze, PortWiring.
+// double, Freeze, PortWiring, Algorithm.
 template <class P, class F>
 void for_each_param(P& params, F&& f) {
   f("target_size", params.target_size);
@@ -104,6 +121,9 @@ void for_each_param(P& params, F&& f) {
   f("cost_synapse", params.cost_synapse);
   f("freeze", params.freeze);
   f("port_wiring", params.port_wiring);
+  f("algorithm", params.algorithm);
+  f("cmaes_sigma", params.cmaes_sigma);
+  f("cmaes_range", params.cmaes_range);
 }
 
 }  // namespace evosun

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/rng.hpp"
+#include "evosun/core/cmaes_population.hpp"
 #include "evosun/core/reproduction.hpp"
 #include "evosun/core/selection.hpp"
 
@@ -31,7 +32,9 @@ Evolution::Evolution(const EvolutionConfig& config, std::uint64_t run_seed) {
   state_.seeding = config.seeding;
   for (std::size_t p = 0; p < config.populations.size(); ++p) {
     const auto& setup = config.populations[p];
-    state_.populations.push_back(make_start_population(setup.name, setup.params, setup.start, run_seed, p));
+    state_.populations.push_back(setup.params.algorithm == Algorithm::Cmaes
+                                     ? make_cmaes_population(setup.name, setup.params, setup.start.front(), run_seed, p)
+                                     : make_start_population(setup.name, setup.params, setup.start, run_seed, p));
     state_.partners.push_back(state_.populations.back().members.front());
   }
   regroup();
@@ -190,7 +193,12 @@ GenerationStats Evolution::advance() {
     ps.best = evaluated.members[best_first(candidates).front()];
     ps.best_hidden = count_hidden(ps.best.genome);
     ps.best_synapses = ps.best.genome.synapses.size();
-    if (params.freeze == Freeze::Full) {
+    if (params.algorithm == Algorithm::Cmaes) {
+      // CMA-ES ranks by the same system fitness ENS3 would (remembered fitness and costs).
+      std::vector<double> scores;
+      for (const auto& m : evaluated.members) scores.push_back(*m.system_fitness);
+      next[p] = next_cmaes_population(evaluated, scores, state_.generation + 1);
+    } else if (params.freeze == Freeze::Full) {
       next[p] = evaluated;
       for (auto& m : next[p].members) {
         m.age += 1;
@@ -218,6 +226,13 @@ void Evolution::set_params(std::string_view population, const Ens3Params& params
   const std::size_t p = population_index(population);
   if (const auto errors = validation_errors(params); !errors.empty())
     throw ConfigError("population '" + std::string(population) + "': " + joined(errors));
+  if (params.algorithm != state_.populations[p].params.algorithm)
+    throw ConfigError("population '" + std::string(population) + "': the algorithm cannot change during a run (" +
+                      std::string(algorithm_name(state_.populations[p].params.algorithm)) + " -> " +
+                      std::string(algorithm_name(params.algorithm)) + ")");
+  if (params.algorithm == Algorithm::Cmaes && params.target_size != state_.populations[p].params.target_size)
+    throw ConfigError("population '" + std::string(population) +
+                      "': a CMA-ES population keeps its target_size during a run");
   state_.populations[p].params = params;
 }
 

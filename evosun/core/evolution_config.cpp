@@ -49,6 +49,8 @@ std::vector<std::string> config_errors(const EvolutionConfig& config) {
     name_list.push_back(pop.name);
     add_prefixed(errors, prefix, validation_errors(pop.params));
     if (pop.start.empty()) errors.push_back(prefix + "no start network");
+    if (pop.params.algorithm == Algorithm::Cmaes && pop.start.size() > 1)
+      errors.push_back(prefix + "algorithm cmaes starts from one network, not " + std::to_string(pop.start.size()));
     for (std::size_t s = 0; s < pop.start.size(); ++s)
       add_prefixed(errors, prefix + "start network #" + std::to_string(s) + ": ",
                    start_genome_errors(pop.start[s], pop.params));
@@ -89,6 +91,9 @@ std::vector<std::string> state_errors(const EvolutionState& state) {
     names.push_back(pop.name);
     add_prefixed(errors, prefix, validation_errors(pop.params));
     if (pop.members.empty()) errors.push_back(prefix + "no members");
+    if ((pop.params.algorithm == Algorithm::Cmaes) == pop.search_state.empty())
+      errors.push_back(prefix + (pop.search_state.empty() ? "algorithm cmaes without its search state"
+                                                          : "a search state, but the algorithm is not cmaes"));
     std::set<IndividualId> ids;
     for (const auto& m : pop.members) {
       if (!ids.insert(m.id).second) errors.push_back(prefix + "duplicate individual id " + std::to_string(m.id));

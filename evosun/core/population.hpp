@@ -34,6 +34,9 @@ struct Population {
   Ens3Params params;
   std::vector<Individual> members;  // parents (in survival order) each followed by its offspring
   IndividualId next_id = 1;         // id of the next individual born
+  // algorithm: cmaes: the CMA-ES search (evosun/core/cmaes_search.hpp state()), waiting for the
+  // members' scores; empty for ENS3.
+  std::string search_state;
   bool operator==(const Population&) const = default;
 };
 

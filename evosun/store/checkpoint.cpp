@@ -16,7 +16,7 @@ namespace pb = isee::run::v1;
 
 // Parameters added after the first checkpoints were written: a checkpoint without one resumes
 // with its default. Any other missing parameter means a damaged checkpoint.
-constexpr std::array<std::string_view, 1> kParamsAddedLater = {"fitness_memory"};
+constexpr std::array<std::string_view, 3> kParamsAddedLater = {"fitness_memory", "cmaes_sigma", "cmaes_range"};
 
 bool added_later(std::string_view key) {
   return std::find(kParamsAddedLater.begin(), kParamsAddedLater.end(), key) != kParamsAddedLater.end();
@@ -73,13 +73,14 @@ std::string encode_checkpoint(const EvolutionState& s) {
       using T = std::decay_t<decltype(field)>;
       if constexpr (std::is_same_v<T, Freeze>)
         p->set_freeze(std::string(freeze_name(field)));
-      else if constexpr (std::is_same_v<T, PortWiring>)
+      else if constexpr (std::is_same_v<T, PortWiring> || std::is_same_v<T, Algorithm>)
         (*p->mutable_params())[key] = static_cast<double>(static_cast<int>(field));
       else
         (*p->mutable_params())[key] = static_cast<double>(field);
     });
     for (const auto& m : pop.members) encode(m, *p->add_members());
     p->set_next_id(pop.next_id);
+    p->set_search_state(pop.search_state);
   }
   for (const auto& ind : s.partners) encode(ind, *c.add_partners());
   c.set_first_task_id(s.first_task_id);
@@ -124,6 +125,13 @@ EvolutionState decode_checkpoint(const std::string& bytes) {
           throw isee::InputError("checkpoint population '" + p.name() + "': unknown port_wiring " +
                                  std::to_string(it->second));
         field = it->second == 0.0 ? PortWiring::Open : PortWiring::Interneuron;
+      } else if constexpr (std::is_same_v<T, Algorithm>) {
+        const auto it = p.params().find(key);
+        if (it == p.params().end()) return;  // a checkpoint from before CMA-ES: ENS3
+        if (it->second != 0.0 && it->second != 1.0)
+          throw isee::InputError("checkpoint population '" + p.name() + "': unknown algorithm " +
+                                 std::to_string(it->second));
+        field = it->second == 0.0 ? Algorithm::Ens3 : Algorithm::Cmaes;
       } else {
         const auto it = p.params().find(key);
         if (it == p.params().end() && added_later(key)) return;  // keeps its default
@@ -134,6 +142,7 @@ EvolutionState decode_checkpoint(const std::string& bytes) {
     });
     for (const auto& m : p.members()) pop.members.push_back(decode(m, "checkpoint population '" + p.name() + "'"));
     pop.next_id = p.next_id();
+    pop.search_state = p.search_state();
     s.populations.push_back(std::move(pop));
   }
   for (const auto& ind : c.partners()) s.partners.push_back(decode(ind, "checkpoint partner"));

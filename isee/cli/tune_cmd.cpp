@@ -93,6 +93,22 @@ void write_atomically(const fs::path& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
+constexpr unsigned kFinalistGenerations = 5;
+constexpr unsigned kValidationGeneration = 0xFFFFFFFFu;  // a generation number no search reaches
+
+// The start, the search's best, and the best of each of the last `last` generations, once each.
+std::vector<std::vector<double>> finalists(const evosun::CmaesSearch& search, const json& history, unsigned last) {
+  std::vector<std::vector<double>> out{search.start().x, search.best().x};
+  const std::size_t n = history.size();
+  for (std::size_t i = n > last ? n - last : 0; i < n; ++i)
+    if (history[i].contains("generation_best_x"))
+      out.push_back(history[i]["generation_best_x"].get<std::vector<double>>());
+  std::vector<std::vector<double>> unique;
+  for (auto& x : out)
+    if (std::find(unique.begin(), unique.end(), x) == unique.end()) unique.push_back(std::move(x));
+  return unique;
+}
+
 CourseOptions randomised(const TuneArgs& a, unsigned runs) {
   CourseOptions c;
   c.robot = a.robot;
@@ -176,7 +192,9 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
     const auto scored = search->step();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     double gen_best = -1e300, gen_mean = 0;
+    std::vector<double> gen_best_x;
     for (const auto& c : scored) {
+      if (c.score > gen_best) gen_best_x = c.x;
       gen_best = std::max(gen_best, c.score);
       gen_mean += c.score / scored.size();
     }
@@ -184,6 +202,7 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
                        {"evaluations", search->evaluations()},
                        {"best", search->best().score},
                        {"generation_best", gen_best},
+                       {"generation_best_x", gen_best_x},
                        {"generation_mean", gen_mean},
                        {"wall_s", wall}});
     write_atomically(state_file, json{{"search", search->state()}, {"history", history}}.dump());
@@ -191,9 +210,30 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
                  search->generations(), search->evaluations(), search->best().score, search->best().generation,
                  gen_best, gen_mean, wall);
   }
-  spdlog::info("budget reached: {} evaluations; measuring the start and the tuned network on {} runs",
-               search->evaluations(), a.final_runs);
-  const auto& best = search->best();
+  // A candidate's score came from a few runs of its generation's draws, so the best score of the
+  // whole search is partly luck (the winner's curse). The finalists - the start, the best of the
+  // search and the best of each of the last generations - are scored again on runs none of them
+  // was chosen on; the best of that validation is the result. The figures printed come from a
+  // third set of runs, isee speed's seeds.
+  const auto candidates = finalists(*search, history, kFinalistGenerations);
+  spdlog::info("budget reached: {} evaluations; validating {} finalists on {} runs", search->evaluations(),
+               candidates.size(), a.final_runs);
+  auto validation = setup;
+  validation.course.runs = a.final_runs;
+  const auto validated = score_candidates(validation, candidates, kValidationGeneration);
+  std::size_t chosen = 0;
+  for (std::size_t i = 1; i < validated.size(); ++i)
+    if (validated[i].score > validated[chosen].score) chosen = i;
+  json finalist_json = json::array();
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    finalist_json.push_back({{"x", candidates[i]},
+                             {"validation_score", validated[i].score},
+                             {"validation_cm_s", validated[i].mean_cm_s},
+                             {"validation_falls", validated[i].fell},
+                             {"gait_ok", validated[i].gait_ok}});
+  spdlog::info("chosen finalist {} of {} (validation score {:.2f}); measuring the start and it on {} runs", chosen + 1,
+               candidates.size(), validated[chosen].score, a.final_runs);
+  const evosun::Candidate best{candidates[chosen], validated[chosen].score, 0};
   auto tuned = with_values(start_net, setup.params, best.x);
   tuned.name = start_net.name + "-tuned";
   const auto before = measure(start_net, a), after = measure(tuned, a);
@@ -222,9 +262,11 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
                        {"evaluations", search->evaluations()},
                        {"generations", search->generations()},
                        {"params", params},
-                       {"best_score", best.score},
-                       {"best_generation", best.generation},
+                       {"search_best_score", search->best().score},
+                       {"search_best_generation", search->best().generation},
                        {"start_score", search->start().score},
+                       {"finalists", finalist_json},
+                       {"chosen_finalist", chosen},
                        {"randomised_cm_s", {{"from", before.randomised}, {"to", after.randomised}}},
                        {"nominal_cm_s", {{"from", before.nominal}, {"to", after.nominal}}},
                        {"falls", {{"from", before.fell}, {"to", after.fell}}},

@@ -54,6 +54,8 @@ TEST_CASE("docs/ens3.md parameter table equals default_ens3_params()", "[evosun]
       CHECK(row->second == freeze_name(value));
     else if constexpr (std::is_same_v<T, PortWiring>)
       CHECK(row->second == port_wiring_name(value));
+    else if constexpr (std::is_same_v<T, Algorithm>)
+      CHECK(row->second == algorithm_name(value));
     else if constexpr (std::is_same_v<T, double>)
       CHECK(std::stod(row->second) == value);
     else

@@ -76,10 +76,12 @@ TEST_CASE("freeze names round-trip and for_each_param visits every field once", 
   CHECK(!parse_freeze("partial"));
   for (PortWiring w : {PortWiring::Open, PortWiring::Interneuron}) CHECK(parse_port_wiring(port_wiring_name(w)) == w);
   CHECK(!parse_port_wiring("closed"));
+  for (Algorithm a : {Algorithm::Ens3, Algorithm::Cmaes}) CHECK(parse_algorithm(algorithm_name(a)) == a);
+  CHECK(!parse_algorithm("neat"));
   Ens3Params p = default_ens3_params();
   std::vector<std::string> names;
   for_each_param(p, [&](std::string_view name, auto&) { names.emplace_back(name); });
-  CHECK(names.size() == 23);
+  CHECK(names.size() == 26);
   std::sort(names.begin(), names.end());
   CHECK(std::adjacent_find(names.begin(), names.end()) == names.end());
   // Writing through the visitor changes the struct (adapters set fields by name).

@@ -276,6 +276,11 @@ TEST_CASE("unknown enum names are errors naming the key path and line", "[run][c
   CHECK_THAT(error_of(kPopulations + "    params: {port_wiring: closed}\n"),
              Contains(at_line(4)) && Contains("'populations[0].params.port_wiring'") &&
                  Contains("'closed' is not open or interneuron"));
+  CHECK_THAT(
+      error_of(kPopulations + "    params: {algorithm: neat}\n"),
+      Contains(at_line(4)) && Contains("'populations[0].params.algorithm'") && Contains("'neat' is not ens3 or cmaes"));
+  CHECK_THAT(error_of(kPopulations + "    params: {algorithm: cmaes, target_size: 3}\n"),
+             Contains("algorithm cmaes needs at least 5 candidates"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  seeding: random\n"),
              Contains(at_line(5)) && Contains("'evaluation.seeding'"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  combine: max\n"),
