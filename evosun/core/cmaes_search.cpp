@@ -173,7 +173,8 @@ CmaesSearch::CmaesSearch(const std::string& state, Objective objective) : impl_(
     archive >> impl_->algorithm;
     impl_->fill_population(j.at("population_unit_x").get<std::vector<std::vector<double>>>(),
                            j.at("population_score").get<std::vector<double>>());
-    sh.asked = j.at("asked").get<std::vector<std::vector<double>>>();
+    // Absent in a state saved by a search without ask() and tell(): nothing is waiting.
+    sh.asked = j.value("asked", std::vector<std::vector<double>>{});
     for (const auto& u : sh.asked)
       if (u.size() != sh.spec.start.size()) throw std::invalid_argument("a drawn candidate of the wrong size");
   } catch (const std::invalid_argument&) {

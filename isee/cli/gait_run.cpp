@@ -18,7 +18,8 @@ struct Recorded {
 
 }  // namespace
 
-GaitVerdict check_controller_gait(const hinton::NetSpec& net, const CourseOptions& course, double seconds) {
+GaitVerdict check_controller_gait(const hinton::NetSpec& net, const CourseOptions& course, double seconds,
+                                  bool halved_step) {
   const auto gait = gait_settings_of(net);
   const auto model = yars::load_robot(hinton::gait_robot(gait, course.robot));
   hinton::LocalSimPort port(model, 2);
@@ -68,6 +69,7 @@ GaitVerdict check_controller_gait(const hinton::NetSpec& net, const CourseOption
     verdict.pass = verdict.pass && run.report.ok();
     verdict.runs.push_back(std::move(run));
   }
+  if (!halved_step) return verdict;
   // The physics step halved: the same course with twice the substeps.
   CourseOptions normal = course, fine = course;
   verdict.substeps = course.sim.substeps.value_or(gait.substeps.value_or(static_cast<unsigned>(model->substeps)));

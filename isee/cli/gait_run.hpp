@@ -30,8 +30,9 @@ struct GaitVerdict {
   bool pass = false;  // every run's checks and the step check
 };
 
-// `course.runs` runs of `seconds` after the flying start. Throws isee::InputError for a network
-// that cannot run on the robot.
-GaitVerdict check_controller_gait(const hinton::NetSpec& net, const CourseOptions& course, double seconds);
+// `course.runs` runs of `seconds` after the flying start, then (with `halved_step`) the course
+// with the physics step halved. Throws isee::InputError for a network that cannot run on the robot.
+GaitVerdict check_controller_gait(const hinton::NetSpec& net, const CourseOptions& course, double seconds,
+                                  bool halved_step = true);
 
 }  // namespace isee::cli

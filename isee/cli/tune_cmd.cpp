@@ -146,7 +146,7 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
     }
   }
   setup.course = randomised(a, a.runs);
-  setup.gait_check = !a.no_gait_check;
+  setup.gait_check = a.no_gait_check ? GaitCheck::None : GaitCheck::Runs;
   setup.seed = a.seed;
   auto objective = [&setup](const std::vector<std::vector<double>>& xs, unsigned generation) {
     std::vector<double> scores;
@@ -220,6 +220,7 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
                candidates.size(), a.final_runs);
   auto validation = setup;
   validation.course.runs = a.final_runs;
+  if (!a.no_gait_check) validation.gait_check = GaitCheck::Full;
   const auto validated = score_candidates(validation, candidates, kValidationGeneration);
   std::size_t chosen = 0;
   for (std::size_t i = 1; i < validated.size(); ++i)

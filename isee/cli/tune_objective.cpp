@@ -75,14 +75,15 @@ std::vector<CandidateScore> score_candidates(const TuneSetup& setup, const std::
     s.mean_cm_s = summary.mean_cm_s;
     s.fell = summary.fell;
     s.score = summary.mean_cm_s - kFallPenaltyCmS * summary.fell / std::max<std::size_t>(1, summary.runs.size());
-    if (setup.gait_check) {
-      // One nominal run of the gait checks and the halved physics step: an exploit of the
-      // simulator (a dt-dependent vibration, a shin crawler, a skater) never wins.
+    if (setup.gait_check != GaitCheck::None) {
+      // An exploit of the simulator (a shin crawler, a skater; with Full also a dt-dependent
+      // vibration) never wins.
+      const bool full = setup.gait_check == GaitCheck::Full;
       CourseOptions check;
       check.robot = setup.course.robot;
-      check.runs = 1;
-      check.seed = course.seed;
-      s.gait_ok = check_controller_gait(nets[i], check, 6.0).pass;
+      check.runs = full ? 3 : 1;
+      check.seed = full ? 1 : course.seed;  // Full: as isee gait runs it
+      s.gait_ok = check_controller_gait(nets[i], check, full ? 8.0 : 6.0, full).pass;
       if (!s.gait_ok) s.score -= kGaitCheckPenaltyCmS;
     }
     out.push_back(s);

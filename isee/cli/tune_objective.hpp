@@ -31,11 +31,18 @@ TunedParam parse_tuned_param(const std::string& text, const hinton::NetSpec& net
 hinton::NetSpec with_values(const hinton::NetSpec& net, const std::vector<TunedParam>& params,
                             const std::vector<double>& x);
 
+// How much of isee gait a candidate must pass.
+enum class GaitCheck {
+  None,
+  Runs,  // the checks of one nominal run (height, tilt, lift-off, stance slip): cheap, for the search
+  Full,  // isee gait as it is: 3 runs of 8 s and the halved physics step (noisy on fewer runs)
+};
+
 struct TuneSetup {
   hinton::NetSpec net;
   std::vector<TunedParam> params;
   CourseOptions course;  // runs per candidate, randomisation; the seed is the generation's
-  bool gait_check = true;
+  GaitCheck gait_check = GaitCheck::Runs;
   std::uint64_t seed = 1;
 };
 

@@ -26,6 +26,14 @@ populations:
     params: {target_size: 8, cost_neuron: 0, cost_synapse: 0}
 )";
 
+// The "generation" of a status reply.
+std::uint64_t generation_of(const std::string& status_json) {
+  const std::string key = "\"generation\": ";
+  const auto at = status_json.find(key);
+  REQUIRE(at != std::string::npos);
+  return std::stoull(status_json.substr(at + key.size()));
+}
+
 fpb::ControlReply ask(const std::string& ep, fpb::ControlRequest::Command c,
                       const std::string& protocol = "isee.control") {
   zmq::context_t ctx;
@@ -75,8 +83,8 @@ TEST_CASE("status, pause, reload and stop through the control endpoint", "[farm]
   REQUIRE(status.ok());
   CHECK_THAT(status.status_json(), Catch::Contains("\"run_id\": \"run-seed4\"") && Catch::Contains("\"workers\": ["));
 
+  // The reply comes once the run's control poll has acted on the request: no waiting needed.
   CHECK(ask(endpoint, fpb::ControlRequest::PAUSE).ok());
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
   const auto paused = ask(endpoint, fpb::ControlRequest::STATUS).status_json();
   CHECK_THAT(paused, Catch::Contains("\"paused\": true"));
   // Edit the file and reload: the new fitness applies from the next generation and is recorded.
@@ -86,8 +94,14 @@ TEST_CASE("status, pause, reload and stop through the control endpoint", "[farm]
     std::ofstream(dir / "exp.yaml") << text;
   }
   CHECK(ask(endpoint, fpb::ControlRequest::RELOAD).ok());
+  const auto resumed_at = generation_of(ask(endpoint, fpb::ControlRequest::STATUS).status_json());
   CHECK(ask(endpoint, fpb::ControlRequest::RESUME).ok());
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  // The reload takes effect at the next generation boundary: wait for one to pass.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (generation_of(ask(endpoint, fpb::ControlRequest::STATUS).status_json()) <= resumed_at + 1 &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the polling interval, not a guess
+  CHECK(generation_of(ask(endpoint, fpb::ControlRequest::STATUS).status_json()) > resumed_at + 1);
   CHECK(ask(endpoint, fpb::ControlRequest::STOP).ok());
   run.join();
 

@@ -139,12 +139,17 @@ TEST_CASE("stale and duplicate results are dropped and counted", "[farm][protoco
   evosun::Evolution evo(point_config(), 77);
   const auto n_tasks = evo.tasks().size();
   evosun::run_generation(evo, farm, {});
-  farm.serve_idle(std::chrono::milliseconds(200));  // let the last duplicates arrive
+  // Serve until the worker's last duplicates and stale results have arrived (each task was
+  // answered twice and followed by a stale result), with a generous deadline.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while ((farm.counters().duplicates + farm.counters().stale < 2 * n_tasks) &&
+         std::chrono::steady_clock::now() < deadline)
+    farm.serve_idle(std::chrono::milliseconds(20));
   done.store(true);
   worker.join();
   CHECK(evo.state() == expected.state());
   CHECK(farm.counters().results == n_tasks);
-  CHECK(farm.counters().duplicates + farm.counters().stale >= n_tasks);
+  CHECK(farm.counters().duplicates + farm.counters().stale >= 2 * n_tasks);
   CHECK(farm.counters().stale >= 1);
 }
 
@@ -156,7 +161,9 @@ TEST_CASE("a goodbye releases the worker's tasks at once", "[farm][protocol]") {
   fpb::WorkerMessage bye;
   bye.mutable_goodbye()->set_reason("test");
   p.send(bye);
-  farm.serve_idle(std::chrono::milliseconds(50));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!farm.workers().empty() && std::chrono::steady_clock::now() < deadline)
+    farm.serve_idle(std::chrono::milliseconds(20));
   CHECK(farm.workers().empty());
   bool left = false;
   for (const auto& e : farm.drain_events())

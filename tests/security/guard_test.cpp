@@ -60,8 +60,9 @@ TEST_CASE("an allowlisted CURVE client gets through", "[security][zap]") {
   EchoServer echo(server_security(server, {client}));
   CHECK(round_trip(echo.endpoint(), "ping", client_security(server.public_key, client)) == "echo:ping");
   // The handshake is counted by the socket monitor's thread, which may lag the round trip.
-  for (int i = 0; i < 200 && echo.counters().accepted == 0; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (echo.counters().accepted == 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));  // the polling interval
   CHECK(echo.counters().accepted == 1);
   CHECK(echo.counters().refused_keys == 0);
 }
@@ -88,8 +89,10 @@ TEST_CASE("refusals of one host for one reason are warned about once per 10 s", 
   for (int i = 0; i < 4; ++i)
     CHECK_FALSE(round_trip(echo.endpoint(), "ping", client_security(server.public_key, stranger),
                            std::chrono::milliseconds(400)));
-  for (int i = 0; i < 50 && echo.counters().refused_keys < 4; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  // Every refused handshake is counted by the monitor's thread; wait for the count to settle.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (echo.counters().refused_keys < 4 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the polling interval
   const auto refused = echo.counters().refused_keys;
   CHECK(refused >= 2);  // a loaded machine may not finish every handshake in time
   CHECK(log.count("[warning] test: refused 127.0.0.1: client key " + stranger.public_key) == 1);
