@@ -1,5 +1,5 @@
 # isee: the user-facing command (run, resume, stats) and the local farm launcher.
-add_executable(isee main.cpp cli/run_cmd.cpp cli/stats_cmd.cpp cli/control_cmd.cpp cli/speed_cmd.cpp cli/course.cpp cli/fft_cmd.cpp cli/export_cmd.cpp cli/simplify_cmd.cpp cli/plot_cmd.cpp cli/best_cmd.cpp cli/gait_cmd.cpp cli/keygen_cmd.cpp cli/replay_cmd.cpp cli/report_cmd.cpp cli/dashboard_cmd.cpp cli/gait_run.cpp cli/best_controller.cpp cli/replicate.cpp cli/replicate_cmd.cpp cli/robust_cmd.cpp cli/tune_cmd.cpp cli/tune_objective.cpp launch/supervisor.cpp)
+add_executable(isee main.cpp cli/run_cmd.cpp cli/stats_cmd.cpp cli/control_cmd.cpp cli/speed_cmd.cpp cli/course.cpp cli/fft_cmd.cpp cli/export_cmd.cpp cli/simplify_cmd.cpp cli/plot_cmd.cpp cli/best_cmd.cpp cli/gait_cmd.cpp cli/keygen_cmd.cpp cli/replay_cmd.cpp cli/report_cmd.cpp cli/dashboard_cmd.cpp cli/gait_run.cpp cli/best_controller.cpp cli/replicate.cpp cli/replicate_cmd.cpp cli/robust_cmd.cpp cli/speed_map.cpp cli/tune_cmd.cpp cli/tune_objective.cpp launch/supervisor.cpp)
 target_include_directories(isee PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(isee PRIVATE evosun_run evosun_wire hinton_sim yars_load isee_common isee_transport isee_proto cppzmq PkgConfig::ZMQ)
 # Analysis of walking behaviour (thesis chapter 4): pure functions over trajectories.

@@ -47,6 +47,12 @@ std::vector<AxisGrid> default_grids() {
           {RobustAxis::BarrierHeight, {0.0, 0.5, 1.0, 1.5, 2.0}}};
 }
 
+AxisGrid default_grid(RobustAxis axis) {
+  for (auto& g : default_grids())
+    if (g.axis == axis) return g;
+  throw std::logic_error("no default grid for a robustness axis");
+}
+
 void apply_axis(RobustAxis axis, double value, EpisodeSettings& s) {
   switch (axis) {
     case RobustAxis::BodyMass: s.scale_body_mass = value; return;

@@ -31,6 +31,7 @@ double nominal_value(RobustAxis axis);
 // Body mass x0.8 ... 1.2, motor strength x0.6 ... 1.2, ground friction x0.6 ... 1.4, sensor noise
 // 0 ... 5 %, barrier height 0 ... 2 cm.
 std::vector<AxisGrid> default_grids();
+AxisGrid default_grid(RobustAxis axis);
 
 // Sets the axis's setting in `s` to `value`: a scale, the sensor noise sigma, or barriers of that
 // height in cm (0 = flat ground).

@@ -14,6 +14,7 @@
 #include "isee/cli/commands.hpp"
 #include "isee/cli/gait_run.hpp"
 #include "isee/cli/replay_file.hpp"
+#include "isee/cli/speed_map.hpp"
 #include "isee/view/page.hpp"
 #include "isee/view/run_history.hpp"
 
@@ -74,6 +75,7 @@ struct ReportArgs {
   std::string dir, out = "report.html";
   std::optional<std::uint64_t> generation;
   double seconds = 10;
+  unsigned robust_runs = 0;  // 0: no robustness map
 };
 
 }  // namespace
@@ -105,6 +107,17 @@ void add_report_command(Program& program) {
       } catch (const InputError& e) {  // e.g. a robot without the Aibo's legs
         b["gait"] = {{"error", e.what()}};
       }
+      if (a->robust_runs > 0) {
+        // isee robust's map: motor strength (batteries) against ground friction.
+        CourseOptions base;
+        base.runs = a->robust_runs;
+        const auto map =
+            measure_speed_map(best.controller, base, analysis::default_grid(analysis::RobustAxis::MotorStrength),
+                              analysis::default_grid(analysis::RobustAxis::GroundFriction));
+        b["robust"] = {
+            {"runs", a->robust_runs},
+            {"svg", analysis::render_heat_map_svg(speed_heat_map(map, best.controller.name, a->robust_runs))}};
+      }
       ReplaySettings settings;
       settings.seconds = a->seconds;
       replay = make_replay(best.controller,
@@ -129,6 +142,9 @@ void add_report_command(Program& program) {
   cmd->add_option("dir", a->dir, "Run directory")->required();
   cmd->add_option("--out", a->out, "HTML file to write")->capture_default_str();
   cmd->add_option("--generation", a->generation, "Generation whose best is shown (default: the last)");
+  cmd->add_option("--robust", a->robust_runs,
+                  "Add isee robust's map of the best (motor strength x friction) with this many runs per cell")
+      ->check(CLI::Range(1u, 100u));
   cmd->add_option("--seconds", a->seconds, "Seconds of the best's replay")
       ->check(CLI::Range(0.1, 600.0))
       ->capture_default_str();

@@ -16,6 +16,7 @@
 #include "isee/cli/commands.hpp"
 #include "isee/cli/course.hpp"
 #include "isee/cli/replay_file.hpp"
+#include "isee/cli/speed_map.hpp"
 #include "yars/load/robot_loader.hpp"
 
 namespace isee::cli {
@@ -150,22 +151,12 @@ void add_robust_command(Program& program) {
         const auto results = conditions.measure(net);
 
         if (!a->svg.empty()) {
-          analysis::HeatMap h;
-          h.title = "mean speed of " + net.name + " (cm/s), falls of " + std::to_string(a->course.runs) + " runs";
-          h.row_label = std::string(analysis::axis_meaning(map->rows.axis));
-          h.column_label = std::string(analysis::axis_meaning(map->columns.axis));
-          h.value_label = "cm/s";
-          h.rows = map->rows.values;
-          h.columns = map->columns.values;
+          SpeedMap cells{map->rows, map->columns, {}};
           for (const auto& row : map->cells) {
-            h.value.emplace_back();
-            h.note.emplace_back();
-            for (auto i : row) {
-              h.value.back().push_back(results[i].mean_cm_s);
-              h.note.back().push_back(results[i].fell ? std::to_string(results[i].fell) + " fell" : "");
-            }
+            cells.cells.emplace_back();
+            for (auto i : row) cells.cells.back().push_back(results[i]);
           }
-          write_text_file(a->svg, analysis::render_heat_map_svg(h));
+          write_text_file(a->svg, analysis::render_heat_map_svg(speed_heat_map(cells, net.name, a->course.runs)));
         }
         if (a->json_out) {
           json out = {{"net", a->net},

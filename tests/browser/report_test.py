@@ -25,7 +25,7 @@ def main():
         subprocess.run([isee, "run", os.path.join(a.source_dir, "experiments/demo.yaml"), "--run-dir", run,
                         "--generations", "3", "--inline", "--workers", "2"], check=True)
         page = os.path.join(work, "report.html")
-        subprocess.run([isee, "report", run, "--out", page, "--seconds", "4"], check=True)
+        subprocess.run([isee, "report", run, "--out", page, "--seconds", "4", "--robust", "1"], check=True)
         driver = browser.open_browser(height=1000)
         try:
             browser.load(driver, "file://" + page, timeout=120)
@@ -41,6 +41,8 @@ def main():
             text = driver.execute_script("return document.getElementById('best').innerText;")
             for needle in ("isee speed:", "isee gait:", "Generation 2"):
                 check(needle in text, "the best controller's section lacks %r: %s" % (needle, text[:400]))
+            cells = driver.execute_script("return document.querySelectorAll('#robust-map svg rect.cell').length;")
+            check(cells == 7 * 5, "the robustness map has %s cells, not 7 strengths x 5 frictions" % cells)
             count = driver.execute_script("return window.IseeReplay.scene_body_count();")
             check(count == 9, "the embedded replay shows %s bodies, the Aibo has 9" % count)
             check(driver.execute_script("return document.querySelectorAll('#replay-section canvas').length;") >= 1,

@@ -159,6 +159,13 @@
         fmt(st.speed_cm_s, 4) + ' → ' + fmt(st.halved_speed_cm_s, 4) + ' cm/s (' + (st.change === null ? '–' : (100 * st.change).toFixed(1) + ' %') +
         ', limit 5 %): ' + (st.ok ? 'ok' : 'FAIL') }));
     }
+    if (best.robust) {
+      sec.appendChild(el('h3', { text: 'isee robust: mean speed over motor strength (batteries) and ground friction, ' +
+        best.robust.runs + ' run(s) per cell, the same seeds in every cell' }));
+      var map = el('div', { class: 'robust-map', id: 'robust-map' });
+      map.innerHTML = best.robust.svg;  // drawn by isee (svg_heat_map.cpp), every text escaped
+      sec.appendChild(map);
+    }
     if (replayData && replayData.network && replayData.network.svg) {
       sec.appendChild(el('h3', { text: 'Network (thesis Fig. 2.2 colours: input red, hidden blue, output green; excitatory synapses red, inhibitory blue)' }));
       var drawing = el('div', { class: 'network-drawing' });
