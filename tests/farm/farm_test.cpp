@@ -45,7 +45,11 @@ TEST_CASE("a farm of 1 or 3 workers gives the inline result bit for bit", "[farm
 
 TEST_CASE("a worker that goes silent mid-generation has its tasks reissued", "[farm]") {
   const auto reference = inline_reference(2);
-  evosun::FarmEvaluator farm(fast_options(), point_spec());
+  // Dead after 2 s of silence: long enough that a live worker starved by a loaded machine is not
+  // taken for dead too, short enough for the zombie.
+  auto options = fast_options();
+  options.liveness = 20;
+  evosun::FarmEvaluator farm(options, point_spec());
   // A zombie: says hello with a large capacity, takes tasks, then never answers or heartbeats.
   zmq::context_t ctx;
   zmq::socket_t zombie(ctx, zmq::socket_type::dealer);
@@ -59,16 +63,23 @@ TEST_CASE("a worker that goes silent mid-generation has its tasks reissued", "[f
   WorkerThread live(farm.endpoint(), "live", 4);
   const auto state = evolve(farm, 2);
   CHECK(state == reference);
-  CHECK(farm.counters().worker_deaths == 1);
+  CHECK(farm.counters().worker_deaths >= 1);
   CHECK(farm.counters().reissued > 0);
-  bool saw_reissue = false;
-  for (const auto& e : farm.drain_events()) saw_reissue = saw_reissue || e.kind == "task_reissued";
+  bool saw_reissue = false, zombie_left = false, live_left = false;
+  for (const auto& e : farm.drain_events()) {
+    saw_reissue = saw_reissue || e.kind == "task_reissued";
+    zombie_left = zombie_left || (e.kind == "worker_left" && e.text.rfind("zombie:", 0) == 0);
+    live_left = live_left || (e.kind == "worker_left" && e.text.rfind("live:", 0) == 0);
+  }
   CHECK(saw_reissue);
+  CHECK(zombie_left);
+  CHECK_FALSE(live_left);
 }
 
 TEST_CASE("an expired lease is reissued and the first result wins", "[farm]") {
   auto options = fast_options();
   options.lease = std::chrono::milliseconds(300);
+  options.liveness = 50;  // 5 s: the slow worker's heartbeat thread may be starved, the lease expires first
   evosun::FarmEvaluator farm(options, point_spec());
   // A slow worker that heartbeats (so it is alive) but never returns results.
   zmq::context_t ctx;
