@@ -123,9 +123,13 @@ TEST_CASE("killing a worker mid-run leaves the statistics identical to an inline
 
   const auto farm_dir = dir / "farm";
   const pid_t pid = spawn({kIsee, "run", exp.string(), "--run-dir", farm_dir.string(), "--log-level", "warn"});
-  // Once the first generation is saved, kill worker 0 with SIGKILL (in the middle of the next).
+  // Once the first generation is saved, kill worker 0 with SIGKILL. evosun is paused (SIGSTOP)
+  // meanwhile, so the kill lands while the run still goes, however fast the machine.
   wait_for_generation(farm_dir);
-  CHECK(sh("pkill -9 -f '[h]inton worker.*farm/w0'"));  // [h]: do not match this shell itself
+  const std::string server = "'[e]vosun .*" + farm_dir.string() + "'";  // [e]: not this shell itself
+  REQUIRE(sh("pkill -STOP -f " + server));
+  CHECK(sh("pkill -9 -f '[h]inton worker.*farm/w0'"));
+  REQUIRE(sh("pkill -CONT -f " + server));
   REQUIRE(wait_exit(pid) == 0);
   CHECK(stats_of(farm_dir) == reference);
   auto store = evosun::RunStore::open(farm_dir);
