@@ -41,8 +41,12 @@ TEST_CASE("farm-conformance --worker: every case passes against hinton worker + 
   CHECK(r.exit_code == 0);
   const auto n = count_prefix(run({farm_exe(), "--list", "--worker"}).out, "");
   CHECK(n >= 12);
-  CHECK(count_prefix(r.out, "PASS ") == n);
-  CHECK_THAT(r.out, Catch::EndsWith(std::to_string(n) + " passed, 0 failed\n"));
+  // heartbeat.busy judges the silences during an evaluation; on a machine fast enough to finish
+  // its task before it can tell, it is skipped (and says so) rather than failed or passed.
+  const auto skipped = count_prefix(r.out, "SKIP ");
+  CHECK(skipped == count_prefix(r.out, "SKIP Required heartbeat.busy"));
+  CHECK(count_prefix(r.out, "PASS ") + skipped == n);
+  CHECK_THAT(r.out, Catch::Contains(std::to_string(n - skipped) + " passed, 0 failed"));
   CHECK_THAT(r.out, Catch::Contains("PASS Required determinism: the same task twice: fitness "));
   const int status = yars.stop();
   CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
