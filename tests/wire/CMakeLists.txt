@@ -1,3 +1,3 @@
 isee_add_test(test_wire LABELS "wire;yars"
-  SOURCES sim_service_test.cpp sim_server_test.cpp
+  SOURCES sim_service_test.cpp sim_server_test.cpp reset_effects_test.cpp
   LIBS yars_wire)
