@@ -1,5 +1,5 @@
 // `isee run CONFIG --run-dir DIR [--seed S] [--generations G] [--workers N] [--inline]` and
-// `isee resume DIR [--generations G] [--inline]`.
+// `isee resume DIR [--generations G] [--inline] [--workers N]`.
 // By default the farm runs as separate processes on this machine: evosun, and per worker a yars
 // simulator and a hinton worker, supervised until the run ends. --inline evaluates in this
 // process instead (same results, handy for debugging). --keys DIR secures the farm with CURVE:
@@ -146,8 +146,8 @@ int hint_after(int code, const std::string& run_dir) {
 
 }  // namespace
 
-int run_inline(evosun::Session& session) {
-  const unsigned threads = std::max(1u, session.store.record().workers);
+int run_inline(evosun::Session& session, std::optional<unsigned> threads_override) {
+  const unsigned threads = std::max(1u, threads_override.value_or(session.store.record().workers));
   hinton::LocalSimPort port(yars::load_robot(session.experiment.robot), threads);
   evosun::InlineEvaluator evaluator(port, session.experiment.evaluation);
   return evosun::drive_session(session, evaluator, stop_signals(), std::to_string(threads) + " thread(s) in process");
@@ -198,12 +198,15 @@ void add_run_commands(Program& program) {
   auto gens = std::make_shared<std::optional<std::uint64_t>>();
   auto inline_resume = std::make_shared<bool>(false);
   auto keys = std::make_shared<std::string>();
+  auto resume_workers = std::make_shared<std::optional<unsigned>>();
   auto* res = program.add_command(
       "resume", "Continue a stopped or killed run with its recorded settings",
-      [dir, gens, inline_resume, keys, a, &program] {
+      [dir, gens, inline_resume, keys, resume_workers, a, &program] {
+        // A run is a function of its config and seed, not of how it is evaluated: it may resume
+        // in process after a farm start and the other way round, with any number of workers.
         if (*inline_resume) {
           auto session = evosun::resume_session(*dir, *gens);
-          return hint_after(run_inline(session), *dir);
+          return hint_after(run_inline(session, *resume_workers), *dir);
         }
         // Validate and look, without writing: evosun --resume records the resume (and a new budget).
         const auto preview = evosun::preview_resume(*dir, *gens);
@@ -211,7 +214,7 @@ void add_run_commands(Program& program) {
           spdlog::info("the run in '{}' is finished (generation {})", *dir, preview.generation);
           return kExitOk;
         }
-        const unsigned workers = preview.workers;
+        const unsigned workers = resume_workers->value_or(preview.workers);
         const std::string robot = preview.robot;
         std::vector<std::string> args{"--resume", *dir};
         if (*gens) args.insert(args.end(), {"--generations", std::to_string(**gens)});
@@ -221,6 +224,8 @@ void add_run_commands(Program& program) {
   res->add_option("dir", *dir, "Run directory")->required();
   res->add_option("--generations", *gens, "New generation budget (recorded in the run)")->check(CLI::PositiveNumber);
   res->add_flag("--inline", *inline_resume, "Evaluate in this process instead of a farm of processes");
+  res->add_option("--workers", *resume_workers, "Workers (threads with --inline); default: as the run started")
+      ->check(CLI::Range(1u, 1024u));
   res->add_option("--keys", *keys, "Secure the farm with CURVE: key directory (as for isee run)")->excludes("--inline");
 }
 

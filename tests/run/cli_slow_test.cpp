@@ -45,3 +45,34 @@ TEST_CASE("isee run 2 generations + resume --generations 3 equals a 3-generation
   CHECK(again.code == 0);
   CHECK(stats_of("split") == reference);
 }
+
+TEST_CASE("isee resume with another worker count, in process after a farm start and the other way round",
+          "[run][cli][slow]") {
+  ScratchDir tmp("cliresume");
+  const auto config = quoted(runtest::testdata("tiny_aibo.yaml").string());
+  auto stats_of = [&](const std::string& name) {
+    const auto r = run_isee(tmp, "stats --json " + quoted((tmp / name).string()));
+    REQUIRE(r.code == 0);
+    return generations_json(r.out);
+  };
+  auto ok = [&](const std::string& args) {
+    const auto r = run_isee(tmp, args);
+    INFO(args << "\n" << r.err);
+    REQUIRE(r.code == 0);
+  };
+  auto dir = [&](const std::string& name) { return quoted((tmp / name).string()); };
+  ok("run " + config + " --run-dir " + dir("straight") + " --generations 4 --workers 2");
+  // Started on a farm of 2, resumed in process with 1 thread, then on a farm of 1.
+  ok("run " + config + " --run-dir " + dir("farm-first") + " --workers 2");  // budget: 2 generations
+  ok("resume " + dir("farm-first") + " --inline --workers 1 --generations 3");
+  ok("resume " + dir("farm-first") + " --workers 1 --generations 4");
+  // Started in process, resumed on a farm of 2.
+  ok("run " + config + " --run-dir " + dir("inline-first") + " --inline --workers 1");
+  ok("resume " + dir("inline-first") + " --workers 2 --generations 4");
+  const auto reference = stats_of("straight");
+  CHECK(reference.find("\"index\": 3") != std::string::npos);
+  CHECK(stats_of("farm-first") == reference);
+  CHECK(stats_of("inline-first") == reference);
+  const auto bad = run_isee(tmp, "resume " + dir("straight") + " --workers 0");
+  CHECK(bad.code != 0);
+}
