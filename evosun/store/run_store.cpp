@@ -1,6 +1,8 @@
 #include "evosun/store/run_store.hpp"
 
 #include <chrono>
+#include <csignal>
+#include <cstdlib>
 #include <sstream>
 
 #include "common/app.hpp"
@@ -136,6 +138,18 @@ void RunStore::add_config_change(std::uint64_t generation, const std::string& wh
   s.bind(1, now_text()).bind(2, static_cast<std::int64_t>(generation)).bind(3, what).run();
 }
 
+namespace {
+
+// A test-only fault point: ISEE_FAULT_KILL_IN_COMMIT=G kills the process (SIGKILL) inside the
+// transaction that saves generation G, after every row of it is written and before the commit,
+// so a test can show that a kill there loses that generation's work and nothing else.
+void fault_point_in_commit(std::uint64_t generation) {
+  static const char* at = std::getenv("ISEE_FAULT_KILL_IN_COMMIT");
+  if (at != nullptr && std::to_string(generation) == at) std::raise(SIGKILL);
+}
+
+}  // namespace
+
 void RunStore::save_initial(const EvolutionState& state) {
   sql::Transaction tx(db_);
   sql::Statement s(db_, "INSERT OR REPLACE INTO checkpoint(slot, generation, state) VALUES (0, ?, ?)");
@@ -210,6 +224,7 @@ void RunStore::save_generation(const GenerationStats& stats, const std::vector<T
       .bind(1, static_cast<std::int64_t>(next.generation))
       .bind_blob(2, encode_checkpoint(next))
       .run();
+  fault_point_in_commit(stats.generation);
   tx.commit();
 }
 

@@ -2,6 +2,9 @@
 // larger one equals a run that went straight through, and the worker count changes nothing.
 #include <catch2/catch.hpp>
 
+#include <csignal>
+#include <cstdlib>
+
 #include "tests/run/cli_util.hpp"
 
 using runtest::generations_json;
@@ -75,4 +78,29 @@ TEST_CASE("isee resume with another worker count, in process after a farm start 
   CHECK(stats_of("inline-first") == reference);
   const auto bad = run_isee(tmp, "resume " + dir("straight") + " --workers 0");
   CHECK(bad.code != 0);
+}
+
+TEST_CASE("a run killed inside the transaction that saves a generation resumes bit-identically", "[run][cli][slow]") {
+  ScratchDir tmp("clikill");
+  const auto config = quoted(runtest::testdata("tiny_aibo.yaml").string());
+  auto dir = [&](const std::string& name) { return quoted((tmp / name).string()); };
+  auto stats_of = [&](const std::string& name) {
+    const auto r = run_isee(tmp, "stats --json " + dir(name));
+    REQUIRE(r.code == 0);
+    return generations_json(r.out);
+  };
+  REQUIRE(run_isee(tmp, "run " + config + " --run-dir " + dir("straight") + " --inline --generations 3").code == 0);
+  // The test-only fault point (evosun/store/run_store.cpp): SIGKILL after generation 1's rows are
+  // written, before its commit.
+  ::setenv("ISEE_FAULT_KILL_IN_COMMIT", "1", 1);
+  const auto killed = run_isee(tmp, "run " + config + " --run-dir " + dir("killed") + " --inline --generations 3");
+  ::unsetenv("ISEE_FAULT_KILL_IN_COMMIT");
+  CHECK(killed.code == 128 + SIGKILL);
+  const auto after_kill = stats_of("killed");
+  CHECK(after_kill.find("\"index\": 0") != std::string::npos);
+  CHECK(after_kill.find("\"index\": 1") == std::string::npos);  // rolled back, not half there
+  const auto resumed = run_isee(tmp, "resume " + dir("killed"));
+  INFO(resumed.err);
+  REQUIRE(resumed.code == 0);
+  CHECK(stats_of("killed") == stats_of("straight"));
 }
