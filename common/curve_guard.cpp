@@ -12,6 +12,8 @@
 #include <vector>
 #include <zmq_addon.hpp>
 
+#include "common/warn_limiter.hpp"
+
 namespace isee::curve {
 namespace {
 
@@ -71,13 +73,9 @@ struct CurveGuard::State {
   std::atomic<bool> stop{false};
   mutable std::mutex mutex;
   GuardCounters counters;
-  std::map<int, std::string> peers;  // accepted descriptor -> address
-  std::string pending;               // why the handshake now ending failed
-  struct Recent {
-    std::chrono::steady_clock::time_point last;
-    unsigned suppressed = 0;
-  };
-  std::map<std::string, Recent> recent;  // by peer host and reason
+  std::map<int, std::string> peers;                // accepted descriptor -> address
+  std::string pending;                             // why the handshake now ending failed
+  WarnLimiter warnings{std::chrono::seconds(10)};  // by peer host and reason
 
   // Refused clients reconnect every 100 ms or so: one warning per peer host and reason per 10 s,
   // the rest at debug level and counted in the next warning.
@@ -85,19 +83,14 @@ struct CurveGuard::State {
     bump(counter);
     const std::string host =
         peer.substr(0, peer.rfind(':') == std::string::npos || peer[0] == '[' ? peer.size() : peer.rfind(':'));
-    auto& r = recent[host + "\n" + reason];
-    const auto now = std::chrono::steady_clock::now();
-    if (r.last != std::chrono::steady_clock::time_point{} && now - r.last < std::chrono::seconds(10)) {
-      ++r.suppressed;
+    const auto v = warnings.note(host + "\n" + reason, WarnLimiter::Clock::now());
+    if (!v.warn)
       spdlog::debug("{}: refused {}: {}", domain, peer, reason);
-      return;
-    }
-    if (r.suppressed > 0)
-      spdlog::warn("{}: refused {}: {} ({} more from {} since the last warning)", domain, peer, reason, r.suppressed,
+    else if (v.suppressed > 0)
+      spdlog::warn("{}: refused {}: {} ({} more from {} since the last warning)", domain, peer, reason, v.suppressed,
                    host);
     else
       spdlog::warn("{}: refused {}: {}", domain, peer, reason);
-    r = {now, 0};
   }
 
   State(zmq::context_t& c) : zap(c, zmq::socket_type::rep), monitor(c, zmq::socket_type::pair) {}

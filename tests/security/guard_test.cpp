@@ -95,8 +95,12 @@ TEST_CASE("refusals of one host for one reason are warned about once per 10 s", 
     std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the polling interval
   const auto refused = echo.counters().refused_keys;
   CHECK(refused >= 2);  // a loaded machine may not finish every handshake in time
-  CHECK(log.count("[warning] test: refused 127.0.0.1: client key " + stranger.public_key) == 1);
-  CHECK(log.count("[debug] test: refused 127.0.0.1: client key " + stranger.public_key) == refused - 1);
+  // Usually one warning; two if a starved machine took over 10 s for the four (the interval
+  // itself is tested without a clock in warn_limiter_test.cpp). Every refusal is logged once.
+  const auto warned = log.count("[warning] test: refused 127.0.0.1: client key " + stranger.public_key);
+  const auto debug = log.count("[debug] test: refused 127.0.0.1: client key " + stranger.public_key);
+  CHECK(warned >= 1);
+  CHECK(warned + debug == refused);
 }
 
 TEST_CASE("a CURVE client whose key is not allowlisted is refused and logged with its key", "[security][zap]") {
