@@ -153,7 +153,15 @@ struct FarmEvaluator::Impl {
       ledger.reject(r.task_id(), worker_id, "after a bad result", w != nullptr);
       return;
     }
-    if (ledger.submit(worker_id, std::move(res), w != nullptr) == TaskLedger::Verdict::Accepted && w) ++w->results;
+    const auto task = res.task_id;
+    const auto verdict = ledger.submit(worker_id, std::move(res), w != nullptr);
+    if (verdict == TaskLedger::Verdict::Accepted && w) ++w->results;
+    // A late result (the task was reissued and answered, or belongs to an earlier generation) is
+    // dropped; the run database keeps a record of each, beside the reissues.
+    if (verdict == TaskLedger::Verdict::Duplicate)
+      event("late_result", "task " + std::to_string(task) + " from " + worker_id + ": a duplicate, dropped");
+    else if (verdict == TaskLedger::Verdict::Stale)
+      event("late_result", "task " + std::to_string(task) + " from " + worker_id + ": stale, dropped");
   }
 
   // Where a message came from, for the operator's view: ZeroMQ knows it for TCP peers only.

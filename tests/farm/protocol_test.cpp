@@ -151,6 +151,10 @@ TEST_CASE("stale and duplicate results are dropped and counted", "[farm][protoco
   CHECK(farm.counters().results == n_tasks);
   CHECK(farm.counters().duplicates + farm.counters().stale >= 2 * n_tasks);
   CHECK(farm.counters().stale >= 1);
+  // Each late result is an event of the run, beside the counters.
+  std::size_t late = 0;
+  for (const auto& e : farm.drain_events()) late += e.kind == "late_result";
+  CHECK(late == farm.counters().duplicates + farm.counters().stale);
 }
 
 TEST_CASE("a goodbye releases the worker's tasks at once", "[farm][protocol]") {
