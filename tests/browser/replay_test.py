@@ -49,7 +49,7 @@ def main():
                 browser.load(driver, "file://%s?t=%d&view=side" % (page, t), timeout=120)
                 check(browser.errors(driver) == "", "script errors at t=%d: %s" % (t, browser.errors(driver)))
                 s = browser.wait_for(driver, lambda d: (lambda st: st if st and abs(st["t"] - t) < 1e-9 else None)(browser.state(d)),
-                                     timeout=60, what="#isee-state at t=%d" % t)
+                                     timeout=240, what="#isee-state at t=%d" % t)
                 check(len(s["bodies"]) == bodies, "state has %d bodies, the robot %d" % (len(s["bodies"]), bodies))
                 trunk = s["bodies"][0]
                 check(trunk["name"] == "trunk", "first body is %r" % trunk["name"])
@@ -66,19 +66,19 @@ def main():
 
             # Playing moves time forward; pausing holds one recorded tick.
             driver.execute_script("window.IseeReplay.play();")
-            browser.wait_for(driver, lambda d: browser.state(d)["t"] > 4.2, timeout=60, what="playback past t=4.2")
+            browser.wait_for(driver, lambda d: browser.state(d)["t"] > 4.2, timeout=240, what="playback past t=4.2")
             driver.execute_script("window.IseeReplay.pause();")
             held = browser.state(driver)["t"]
             check(abs(held / data["control_period_s"] - round(held / data["control_period_s"])) < 1e-6,
                   "a paused frame is not a recorded tick: t=%r" % held)
             driver.execute_script("window.IseeReplay.seek(2.4);")  # 300 ticks
             browser.wait_for(driver, lambda d: abs(browser.state(d)["t"] - 300 * data["control_period_s"]) < 1e-9,
-                             timeout=30, what="seek to 2.4 s")
+                             timeout=120, what="seek to 2.4 s")
             check(browser.errors(driver) == "", "script errors: %s" % browser.errors(driver))
             if a.shots:
                 os.makedirs(a.shots, exist_ok=True)
                 browser.load(driver, "file://%s?t=4&view=follow" % page, timeout=120)
-                browser.wait_for(driver, lambda d: abs(browser.state(d)["t"] - 4) < 1e-9, timeout=60, what="t=4")
+                browser.wait_for(driver, lambda d: abs(browser.state(d)["t"] - 4) < 1e-9, timeout=240, what="t=4")
                 shutil.copy(browser.screenshot(driver, os.path.join(work, "doc.png")), os.path.join(a.shots, "viewing-replay.png"))
         finally:
             driver.quit()

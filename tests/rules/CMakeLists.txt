@@ -19,8 +19,9 @@ add_test(NAME "rules: the layout check refuses scaffolding and a daemon built el
          COMMAND sh -c "d=$(mktemp -d) && for x in evosun hinton yars isee; do mkdir -p $d/$x && echo \"add_executable($x main.cpp)\" > $d/$x/CMakeLists.txt; done && ${CMAKE_SOURCE_DIR}/scripts/check-cmake-layout $d && printf 'if(TARGET foo)\\nendif()\\n' >> $d/yars/CMakeLists.txt && ! ${CMAKE_SOURCE_DIR}/scripts/check-cmake-layout $d && echo 'add_executable(other main.cpp)' > $d/yars/CMakeLists.txt && ! ${CMAKE_SOURCE_DIR}/scripts/check-cmake-layout $d; r=$?; rm -rf $d; exit $r")
 set_tests_properties("rules: the layout check refuses scaffolding and a daemon built elsewhere"
                      PROPERTIES LABELS rules TIMEOUT 60)
-# scripts/stress-test reports a test that fails under load by name, run by run, and stops its load.
+# scripts/stress-test reports a test that fails under load by name, run by run, and stops its load
+# (its own: when the suite itself runs under scripts/stress-test, the outer load stays).
 add_test(NAME "rules: stress-test names every failing test of every run and stops its load"
-         COMMAND sh -c "d=$(mktemp -d) && printf 'add_test(fine true)\\nadd_test(fails-under-load false)\\n' > $d/CTestTestfile.cmake && out=$(ISEE_BUILD_DIR=$d ${CMAKE_SOURCE_DIR}/scripts/stress-test 2); r=$?; echo \"$out\"; rm -rf $d; [ $r -eq 1 ] && echo \"$out\" | grep -q 'run 1: 2 - fails-under-load' && echo \"$out\" | grep -q 'run 2: 2 - fails-under-load' && echo \"$out\" | grep -q '2 of 2 run(s) had failures' && ! pgrep stress-ng > /dev/null")
+         COMMAND sh -c "before=$(pgrep stress-ng | sort); d=$(mktemp -d) && printf 'add_test(fine true)\\nadd_test(fails-under-load false)\\n' > $d/CTestTestfile.cmake && out=$(ISEE_BUILD_DIR=$d ${CMAKE_SOURCE_DIR}/scripts/stress-test 2); r=$?; echo \"$out\"; rm -rf $d; [ $r -eq 1 ] && echo \"$out\" | grep -q 'run 1: 2 - fails-under-load' && echo \"$out\" | grep -q 'run 2: 2 - fails-under-load' && echo \"$out\" | grep -q '2 of 2 run(s) had failures' && [ \"$(pgrep stress-ng | sort)\" = \"$before\" ]")
 set_tests_properties("rules: stress-test names every failing test of every run and stops its load"
                      PROPERTIES LABELS rules TIMEOUT 120)
