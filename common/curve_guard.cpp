@@ -8,6 +8,7 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 #include <zmq_addon.hpp>
@@ -73,17 +74,18 @@ struct CurveGuard::State {
   std::atomic<bool> stop{false};
   mutable std::mutex mutex;
   GuardCounters counters;
-  std::map<int, std::string> peers;                // accepted descriptor -> address
-  std::string pending;                             // why the handshake now ending failed
-  WarnLimiter warnings{std::chrono::seconds(10)};  // by peer host and reason
+  std::map<int, std::string> peers;     // accepted descriptor -> address
+  std::string pending;                  // why the handshake now ending failed
+  std::optional<WarnLimiter> warnings;  // by peer host and reason
 
-  // Refused clients reconnect every 100 ms or so: one warning per peer host and reason per 10 s,
-  // the rest at debug level and counted in the next warning.
+  // Refused clients reconnect every 100 ms or so: one warning per peer host and reason per
+  // interval (ServerSecurity::refusal_warning_interval), the rest at debug level and counted in
+  // the next warning.
   void refuse(const std::string& peer, const std::string& reason, std::uint64_t GuardCounters::*counter) {
     bump(counter);
     const std::string host =
         peer.substr(0, peer.rfind(':') == std::string::npos || peer[0] == '[' ? peer.size() : peer.rfind(':'));
-    const auto v = warnings.note(host + "\n" + reason, WarnLimiter::Clock::now());
+    const auto v = warnings->note(host + "\n" + reason, WarnLimiter::Clock::now());
     if (!v.warn)
       spdlog::debug("{}: refused {}: {}", domain, peer, reason);
     else if (v.suppressed > 0)
@@ -203,6 +205,7 @@ CurveGuard::CurveGuard(zmq::context_t& context, zmq::socket_t& server, const Ser
   State& s = *state_;
   s.domain = std::move(domain);
   s.allowed = security.allowed;
+  s.warnings.emplace(security.refusal_warning_interval);
   s.zap.set(zmq::sockopt::linger, 0);
   try {
     s.zap.bind(kZapEndpoint);  // before the server binds: from now on every handshake asks us

@@ -8,6 +8,7 @@
 //             logs show (a NAME.pub is an allowlist of one), or a directory: every *.pub in it,
 //             named after the file
 // Errors are isee::InputError naming the file (and line).
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -48,6 +49,9 @@ std::map<std::string, std::string> load_allowlist(const std::filesystem::path& f
 struct ServerSecurity {
   KeyPair keys;
   std::map<std::string, std::string> allowed;
+  // Refusals of one peer host for one reason are warned about once per this interval, the rest
+  // logged at debug level and counted in the next warning (refused clients retry every ~100 ms).
+  std::chrono::seconds refusal_warning_interval{10};
   bool enabled() const { return !keys.secret_key.empty(); }
 };
 

@@ -23,7 +23,6 @@ namespace {
 struct Shared {
   SearchSpec spec;
   Objective objective;
-  unsigned generation = 0;
   std::uint64_t evaluations = 0;
   // A step's two passes: the dry one records what pagmo asks for, the real one answers it.
   bool recording = false;
@@ -40,17 +39,6 @@ struct Shared {
     std::vector<double> u(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) u[i] = (x[i] - spec.lower[i]) / (spec.upper[i] - spec.lower[i]);
     return u;
-  }
-  std::vector<Candidate> score(const std::vector<std::vector<double>>& xs) {
-    const auto values = objective(xs, generation);
-    if (values.size() != xs.size()) throw std::runtime_error("the objective returned a wrong number of scores");
-    std::vector<Candidate> out;
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-      if (!std::isfinite(values[i])) throw std::runtime_error("the objective returned a score that is not finite");
-      out.push_back({xs[i], values[i], generation});
-    }
-    evaluations += xs.size();
-    return out;
   }
   double answer(const pagmo::vector_double& u) {
     if (recording) {
@@ -72,6 +60,14 @@ struct UnitCubeProblem {
     return {pagmo::vector_double(dim, 0.0), pagmo::vector_double(dim, 1.0)};
   }
 };
+
+// Scores for `n` candidates: one each, finite.
+void check_scores(const std::vector<double>& scores, std::size_t n) {
+  if (scores.size() != n)
+    throw std::invalid_argument(std::to_string(scores.size()) + " scores for " + std::to_string(n) + " candidates");
+  for (double v : scores)
+    if (!std::isfinite(v)) throw std::invalid_argument("a score that is not finite");
+}
 
 void check(const SearchSpec& s) {
   const auto n = s.start.size();
@@ -148,7 +144,10 @@ CmaesSearch::CmaesSearch(const SearchSpec& spec) : impl_(std::make_unique<Impl>(
 CmaesSearch::CmaesSearch(const SearchSpec& spec, Objective objective) : CmaesSearch(spec) {
   auto& sh = *impl_->shared;
   sh.objective = std::move(objective);
-  impl_->start = impl_->best = sh.score({spec.start}).at(0);
+  const auto scores = sh.objective({spec.start}, 0);
+  check_scores(scores, 1);
+  impl_->start = impl_->best = {spec.start, scores[0], 0};
+  sh.evaluations = 1;
 }
 
 CmaesSearch::CmaesSearch(const std::string& state, Objective objective) : impl_(std::make_unique<Impl>()) {
@@ -165,7 +164,7 @@ CmaesSearch::CmaesSearch(const std::string& state, Objective objective) : impl_(
     check(sh.spec);
     sh.objective = std::move(objective);
     sh.evaluations = j.at("evaluations").get<std::uint64_t>();
-    sh.generation = impl_->generations = j.at("generations").get<unsigned>();
+    impl_->generations = j.at("generations").get<unsigned>();
     impl_->start = candidate_of(j.at("start"));
     impl_->best = candidate_of(j.at("best"));
     std::istringstream in(j.at("cmaes").get<std::string>());
@@ -212,11 +211,7 @@ std::vector<std::vector<double>> CmaesSearch::ask() {
 std::vector<Candidate> CmaesSearch::tell(const std::vector<double>& scores) {
   auto& sh = *impl_->shared;
   if (sh.asked.empty()) throw std::logic_error("tell() without ask(): no candidates are waiting for scores");
-  if (scores.size() != sh.asked.size())
-    throw std::invalid_argument(std::to_string(scores.size()) + " scores for " + std::to_string(sh.asked.size()) +
-                                " candidates");
-  for (double v : scores)
-    if (!std::isfinite(v)) throw std::invalid_argument("a score that is not finite");
+  check_scores(scores, sh.asked.size());
   const unsigned generation = impl_->generations + 1;
   std::vector<Candidate> scored;
   for (std::size_t i = 0; i < scores.size(); ++i) scored.push_back({sh.to_box(sh.asked[i]), scores[i], generation});
@@ -233,13 +228,7 @@ std::vector<Candidate> CmaesSearch::tell(const std::vector<double>& scores) {
 std::vector<Candidate> CmaesSearch::step() {
   auto& sh = *impl_->shared;
   if (!sh.objective) throw std::logic_error("step() needs a search made with an objective");
-  const auto xs = ask();
-  sh.generation = impl_->generations + 1;
-  const auto values = sh.objective(xs, sh.generation);
-  if (values.size() != xs.size()) throw std::runtime_error("the objective returned a wrong number of scores");
-  for (double v : values)
-    if (!std::isfinite(v)) throw std::runtime_error("the objective returned a score that is not finite");
-  return tell(values);
+  return tell(sh.objective(ask(), impl_->generations + 1));
 }
 
 unsigned CmaesSearch::generations() const { return impl_->generations; }

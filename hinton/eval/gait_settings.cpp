@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/parse_number.hpp"
+
 namespace hinton {
 namespace {
 
@@ -43,13 +45,9 @@ GaitSettings read_gait_settings(const NetSpec& net) {
     g.robot = it->second;
   }
   if (auto it = net.metadata.find(kNoise); it != net.metadata.end()) {
-    std::size_t used = 0;
-    double v = NAN;
-    try {
-      v = std::stod(it->second, &used);
-    } catch (const std::exception&) {}
-    if (used != it->second.size() || !(v >= 0.0 && v <= 1.0)) bad(kNoise, it->second, "must be a number in [0, 1]");
-    g.sensor_noise = v;
+    const auto v = isee::parse_number(it->second);
+    if (!v || !(*v >= 0.0 && *v <= 1.0)) bad(kNoise, it->second, "must be a number in [0, 1]");
+    g.sensor_noise = *v;
   }
   if (auto it = net.metadata.find(kContact); it != net.metadata.end()) {
     if (it->second != "true" && it->second != "false") bad(kContact, it->second, "must be true or false");

@@ -3,6 +3,8 @@
 #include <array>
 #include <stdexcept>
 
+#include "common/parse_number.hpp"
+
 namespace isee::analysis {
 namespace {
 
@@ -37,6 +39,12 @@ std::optional<RobustAxis> axis_named(std::string_view name) {
   for (const auto& a : kAxes)
     if (name == a.name) return a.axis;
   return std::nullopt;
+}
+
+std::string axis_names() {
+  std::string names;
+  for (const auto& a : kAxes) names += (names.empty() ? "" : ", ") + std::string(a.name);
+  return names;
 }
 
 std::vector<AxisGrid> default_grids() {
@@ -74,24 +82,16 @@ void apply_axis(RobustAxis axis, double value, EpisodeSettings& s) {
 AxisGrid parse_axis_grid(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos) throw std::invalid_argument("'" + text + "' is not AXIS=v1,v2,...");
-  std::string names;
-  for (const auto& a : kAxes) names += (names.empty() ? "" : ", ") + std::string(a.name);
   const auto axis = axis_named(std::string_view(text).substr(0, eq));
-  if (!axis) throw std::invalid_argument("unknown axis '" + text.substr(0, eq) + "' (axes: " + names + ")");
+  if (!axis) throw std::invalid_argument("unknown axis '" + text.substr(0, eq) + "' (axes: " + axis_names() + ")");
   AxisGrid grid{*axis, {}};
   std::size_t start = eq + 1;
   while (start <= text.size()) {
     const auto end = std::min(text.find(',', start), text.size());
     const std::string item = text.substr(start, end - start);
-    double v = 0;
-    std::size_t used = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size())
-      throw std::invalid_argument("'" + item + "' in '" + text + "' is not a number");
+    const auto parsed = parse_number(item);
+    if (!parsed) throw std::invalid_argument("'" + item + "' in '" + text + "' is not a number");
+    const double v = *parsed;
     if (*axis == RobustAxis::BarrierHeight && v < 0)  // else a negative height would pass as flat ground
       throw std::invalid_argument("barrier_cm " + item + ": a height must be >= 0");
     EpisodeSettings probe;

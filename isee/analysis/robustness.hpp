@@ -22,6 +22,7 @@ struct AxisGrid {
 // mass, strength, friction, noise, barrier_cm.
 std::string_view axis_name(RobustAxis axis);
 std::optional<RobustAxis> axis_named(std::string_view name);
+std::string axis_names();  // "mass, strength, friction, noise, barrier_cm", for messages
 // What a value means, for a table's header: "x body mass", "cm barrier height", ...
 std::string_view axis_meaning(RobustAxis axis);
 // The value that leaves the episode as it was: 1 for the scales, 0 cm of barriers (flat ground);

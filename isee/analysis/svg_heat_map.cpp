@@ -51,7 +51,9 @@ std::string render_heat_map_svg(const HeatMap& m, int cw, int ch) {
   if (!(lo <= hi)) lo = hi = 0;
   const double span = hi > lo ? hi - lo : 1.0;
   const int L = 110, T = 72, scale_w = 18;
-  const int W = L + cw * static_cast<int>(m.columns.size()) + 100, H = T + ch * static_cast<int>(m.rows.size()) + 60;
+  // Wide enough for the grid and its scale, and for the title (about 8 px a character at 15 px).
+  const int W = std::max(L + cw * static_cast<int>(m.columns.size()) + 100, 8 * static_cast<int>(m.title.size()) + 40);
+  const int H = T + ch * static_cast<int>(m.rows.size()) + 30;
   std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
     << ' ' << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n"

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "common/app.hpp"
+#include "common/parse_number.hpp"
 #include "hinton/eval/evaluate.hpp"
 #include "hinton/sim/local_sim_port.hpp"
 #include "yars/load/robot_loader.hpp"
@@ -103,16 +104,10 @@ std::string terrain_name(const hinton::SimSettings& sim) {
 CLI::Validator settings_check(void (*set)(isee::EpisodeSettings&, double)) {
   return CLI::Validator(
       [set](std::string& text) -> std::string {
-        double value = 0;
-        try {
-          std::size_t used = 0;
-          value = std::stod(text, &used);
-          if (used != text.size()) return "'" + text + "' is not a number";
-        } catch (const std::exception&) {
-          return "'" + text + "' is not a number";
-        }
+        const auto value = isee::parse_number(text);
+        if (!value) return "'" + text + "' is not a number";
         isee::EpisodeSettings s;
-        set(s, value);
+        set(s, *value);
         const auto problems = isee::settings_problems(s);
         return problems.empty() ? std::string() : problems.front().message;
       },

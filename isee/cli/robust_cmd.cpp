@@ -6,7 +6,6 @@
 // same seeds (common random numbers), so a difference between two cells is the condition's.
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "common/app.hpp"
 #include "common/paths.hpp"
@@ -38,8 +37,7 @@ struct RobustArgs {
 
 RobustAxis axis_or_throw(const std::string& name, const char* flag) {
   if (const auto a = analysis::axis_named(name)) return *a;
-  throw InputError(std::string(flag) + ": unknown axis '" + name +
-                   "' (axes: mass, strength, friction, noise, barrier_cm)");
+  throw InputError(std::string(flag) + ": unknown axis '" + name + "' (axes: " + analysis::axis_names() + ")");
 }
 
 // The conditions to measure, each once: cells of the tables and of the map that are the same

@@ -287,8 +287,10 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
 
 void add_tune_command(Program& program) {
   auto a = std::make_shared<TuneArgs>();
+  auto budget_given = std::make_shared<CLI::Option*>(nullptr);
   auto* cmd = program.add_command(
-      "tune", "Tune named parameters of a controller by CMA-ES for speed under randomisation (resumable)", [a] {
+      "tune", "Tune named parameters of a controller by CMA-ES for speed under randomisation (resumable)",
+      [a, budget_given] {
         if (!a->resume.empty()) {
           const fs::path dir = a->resume;
           if (!fs::exists(dir / "tune.json")) throw InputError("'" + a->resume + "' holds no tuning (no tune.json)");
@@ -298,8 +300,12 @@ void add_tune_command(Program& program) {
           } catch (const json::exception& e) {
             throw InputError("'" + (dir / "tune.json").string() + "' is damaged: " + e.what());
           }
-          if (a->budget != 300) stored.budget = a->budget;  // a resume may extend the budget
-          if (!a->out.empty()) stored.out = a->out;
+          // A resume may extend the budget (recorded, so a later resume keeps it) or write elsewhere.
+          if ((*budget_given)->count() > 0 || !a->out.empty()) {
+            if ((*budget_given)->count() > 0) stored.budget = a->budget;
+            if (!a->out.empty()) stored.out = a->out;
+            write_atomically(dir / "tune.json", args_json(stored).dump(2));
+          }
           return run_tune(stored, dir, true);
         }
         if (a->net.empty() || a->params.empty() || a->run_dir.empty() || a->out.empty())
@@ -319,38 +325,45 @@ void add_tune_command(Program& program) {
         write_atomically(dir / "tune.json", args_json(*a).dump(2));
         return run_tune(*a, dir, false);
       });
-  cmd->add_option("--net", a->net, "Controller network to tune (JSON)");
-  cmd->add_option("--param", a->params,
-                  "A parameter as isee sweep names it, optionally with bounds: w:47:28+w:45:39=0.5:1.2 (repeatable)");
-  cmd->add_option("--budget", a->budget, "Candidates to evaluate in all")
-      ->check(CLI::Range(std::uint64_t{2}, std::uint64_t{1'000'000}))
-      ->capture_default_str();
-  cmd->add_option("--runs", a->runs, "Randomised course runs per candidate")
-      ->check(CLI::Range(1u, 100u))
-      ->capture_default_str();
-  cmd->add_option("--final-runs", a->final_runs, "Runs of the final measurement of start and result")
-      ->check(CLI::Range(1u, 1000u))
-      ->capture_default_str();
-  cmd->add_option("--seed", a->seed, "Seed of the search and of the candidates' runs")->capture_default_str();
-  cmd->add_option("--population", a->population, "Candidates per generation (default: max(5, 4 + 3 ln n))")
-      ->check(CLI::Range(5u, 10'000u));
-  cmd->add_option("--sigma", a->sigma, "First step size, a fraction of each parameter's range")
-      ->check(CLI::Range(0.001, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--mass", a->mass, "Randomise body masses by +-this fraction")
-      ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_body_mass = v; }))
-      ->capture_default_str();
-  cmd->add_option("--strength", a->strength, "Randomise motor strength by +-this fraction")
-      ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_motor_strength = v; }))
-      ->capture_default_str();
-  cmd->add_option("--friction", a->friction, "Randomise ground friction by +-this fraction")
-      ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_ground_friction = v; }))
-      ->capture_default_str();
-  cmd->add_option("--robot", a->robot, "Robot (default: the file's metadata, else aibo)");
-  cmd->add_flag("--no-gait-check", a->no_gait_check, "Do not charge candidates that fail isee gait's checks");
-  cmd->add_option("--run-dir", a->run_dir, "Directory of the search (settings, state, result)");
+  std::vector<CLI::Option*> settings;  // what a resume takes from DIR, never from the command line
+  settings.push_back(cmd->add_option("--net", a->net, "Controller network to tune (JSON)"));
+  settings.push_back(cmd->add_option(
+      "--param", a->params,
+      "A parameter as isee sweep names it, optionally with bounds: w:47:28+w:45:39=0.5:1.2 (repeatable)"));
+  *budget_given = cmd->add_option("--budget", a->budget, "Candidates to evaluate in all")
+                      ->check(CLI::Range(std::uint64_t{2}, std::uint64_t{1'000'000}))
+                      ->capture_default_str();
+  settings.push_back(cmd->add_option("--runs", a->runs, "Randomised course runs per candidate")
+                         ->check(CLI::Range(1u, 100u))
+                         ->capture_default_str());
+  settings.push_back(cmd->add_option("--final-runs", a->final_runs, "Runs of the final measurement of start and result")
+                         ->check(CLI::Range(1u, 1000u))
+                         ->capture_default_str());
+  settings.push_back(
+      cmd->add_option("--seed", a->seed, "Seed of the search and of the candidates' runs")->capture_default_str());
+  settings.push_back(
+      cmd->add_option("--population", a->population, "Candidates per generation (default: max(5, 4 + 3 ln n))")
+          ->check(CLI::Range(5u, 10'000u)));
+  settings.push_back(cmd->add_option("--sigma", a->sigma, "First step size, a fraction of each parameter's range")
+                         ->check(CLI::Range(0.001, 1.0))
+                         ->capture_default_str());
+  settings.push_back(cmd->add_option("--mass", a->mass, "Randomise body masses by +-this fraction")
+                         ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_body_mass = v; }))
+                         ->capture_default_str());
+  settings.push_back(cmd->add_option("--strength", a->strength, "Randomise motor strength by +-this fraction")
+                         ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_motor_strength = v; }))
+                         ->capture_default_str());
+  settings.push_back(cmd->add_option("--friction", a->friction, "Randomise ground friction by +-this fraction")
+                         ->check(settings_check([](isee::EpisodeSettings& s, double v) { s.rand_ground_friction = v; }))
+                         ->capture_default_str());
+  settings.push_back(cmd->add_option("--robot", a->robot, "Robot (default: the file's metadata, else aibo)"));
+  settings.push_back(
+      cmd->add_flag("--no-gait-check", a->no_gait_check, "Do not charge candidates that fail isee gait's checks"));
+  settings.push_back(cmd->add_option("--run-dir", a->run_dir, "Directory of the search (settings, state, result)"));
   cmd->add_option("--out", a->out, "Write the tuned network here");
-  cmd->add_option("--resume", a->resume, "Continue the search in this directory (--budget extends it)");
+  auto* resume = cmd->add_option("--resume", a->resume,
+                                 "Continue the search in this directory (--budget extends it, --out writes elsewhere)");
+  for (auto* o : settings) resume->excludes(o);
 }
 
 }  // namespace isee::cli

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/parse_number.hpp"
 #include "common/rng.hpp"
 #include "isee/cli/gait_run.hpp"
 
@@ -11,16 +12,9 @@ namespace isee::cli {
 namespace {
 
 double number(const std::string& text, const std::string& what) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !std::isfinite(v))
-    throw std::invalid_argument(what + " '" + text + "' is not a number");
-  return v;
+  const auto v = isee::parse_number(text);
+  if (!v || !std::isfinite(*v)) throw std::invalid_argument(what + " '" + text + "' is not a number");
+  return *v;
 }
 
 }  // namespace

@@ -83,6 +83,10 @@ TEST_CASE("heat map: one coloured cell per value, its number written in it, labe
   CHECK_THAT(svg, Contains(">5 fell<") && Contains("speed &lt;of&gt; a &amp; b"));
   // The lowest value is the darkest end of the scale, the highest the brightest.
   CHECK_THAT(svg, Contains("fill=\"#440154\"") && Contains("fill=\"#fde725\""));
+  // The image is wide enough for a title longer than its grid.
+  m.title = std::string(200, 't');
+  const auto wide = render_heat_map_svg(m);
+  CHECK_THAT(wide, Contains("width=\"" + std::to_string(8 * 200 + 40) + "\""));
   m.value[1].pop_back();
   CHECK_THROWS_AS(render_heat_map_svg(m), std::invalid_argument);
 }

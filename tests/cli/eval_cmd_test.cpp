@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "tests/cli/run_binary.hpp"
+#include "tests/wait_until.hpp"
 
 using clitest::run;
 
@@ -75,12 +76,12 @@ TEST_CASE("hinton eval against yars serve equals the in-process evaluation", "[c
                           base + ".ep 2>&1 & echo $! > " + base + ".pid";
   REQUIRE(std::system(cmd.c_str()) == 0);
   std::string ep;
-  for (int i = 0; i < 100 && ep.empty(); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  testwait::wait_until([&] {  // the simulator announces its endpoint once bound
     const auto text = clitest::slurp(base + ".ep");
     if (text.rfind("endpoint ", 0) == 0 && text.find('\n') != std::string::npos)
       ep = text.substr(9, text.find('\n') - 9);
-  }
+    return !ep.empty();
+  });
   REQUIRE_FALSE(ep.empty());
   const auto remote = run("hinton", "eval --net " + kNet + " --steps 150 --seed 9 --json --sim " + ep);
   const auto local = run("hinton", "eval --net " + kNet + " --steps 150 --seed 9 --json");

@@ -88,6 +88,12 @@ TEST_CASE("isee tune: the same seed gives the same search, and a resumed search 
   INFO(b.err);
   REQUIRE(b.code == 0);
   CHECK_THAT(b.err, Contains("resuming"));
+  // The extended budget is recorded: a later resume keeps it.
+  CHECK(json::parse(clitest::slurp(s / "b/tune.json"))["budget"] == 21);
+  // A resume takes the search's settings from its directory; a flag that would change them is refused.
+  const auto changed = run("isee", "tune --resume " + (s / "b") + " --runs 3");
+  CHECK(changed.code != 0);
+  CHECK_THAT(changed.err, Contains("--resume") && Contains("--runs"));
   CHECK(outcome_of(s / "a") == outcome_of(s / "b"));
   const auto ra = json::parse(clitest::slurp(s / "a/result.json")),
              rb = json::parse(clitest::slurp(s / "b/result.json"));

@@ -35,18 +35,16 @@ TEST_CASE("farm-conformance --worker: every case passes against hinton worker + 
           "[conformance][farm][process]") {
   ServerProcess yars(
       {std::string(ISEE_BIN_DIR) + "/yars", "serve", "--bind", "tcp://127.0.0.1:*", "--log-level", "error"});
-  const auto r = run({farm_exe(), "--worker", "--", std::string(ISEE_BIN_DIR) + "/hinton", "worker", "--server",
-                      "{endpoint}", "--sim", yars.endpoint(), "--capacity", "2", "--log-level", "error"});
+  // --steps 200 (default 50): heartbeat.busy's task (100 x steps) then takes seconds, so even a
+  // fast machine cannot finish it before the case can judge the silences (it would skip).
+  const auto r = run({farm_exe(), "--worker", "--steps", "200", "--", std::string(ISEE_BIN_DIR) + "/hinton", "worker",
+                      "--server", "{endpoint}", "--sim", yars.endpoint(), "--capacity", "2", "--log-level", "error"});
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
   const auto n = count_prefix(run({farm_exe(), "--list", "--worker"}).out, "");
   CHECK(n >= 12);
-  // heartbeat.busy judges the silences during an evaluation; on a machine fast enough to finish
-  // its task before it can tell, it is skipped (and says so) rather than failed or passed.
-  const auto skipped = count_prefix(r.out, "SKIP ");
-  CHECK(skipped == count_prefix(r.out, "SKIP Required heartbeat.busy"));
-  CHECK(count_prefix(r.out, "PASS ") + skipped == n);
-  CHECK_THAT(r.out, Catch::Contains(std::to_string(n - skipped) + " passed, 0 failed"));
+  CHECK(count_prefix(r.out, "PASS ") == n);
+  CHECK_THAT(r.out, Catch::EndsWith(std::to_string(n) + " passed, 0 failed\n"));
   CHECK_THAT(r.out, Catch::Contains("PASS Required determinism: the same task twice: fitness "));
   const int status = yars.stop();
   CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));

@@ -10,6 +10,7 @@
 #include "evosun/wire/run_control.hpp"
 #include "proto/farm.pb.h"
 #include "tests/farm/farm_fixture.hpp"
+#include "tests/wait_until.hpp"
 
 using namespace farmtest;
 namespace fs = std::filesystem;
@@ -97,11 +98,9 @@ TEST_CASE("status, pause, reload and stop through the control endpoint", "[farm]
   const auto resumed_at = generation_of(ask(endpoint, fpb::ControlRequest::STATUS).status_json());
   CHECK(ask(endpoint, fpb::ControlRequest::RESUME).ok());
   // The reload takes effect at the next generation boundary: wait for one to pass.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (generation_of(ask(endpoint, fpb::ControlRequest::STATUS).status_json()) <= resumed_at + 1 &&
-         std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the polling interval, not a guess
-  CHECK(generation_of(ask(endpoint, fpb::ControlRequest::STATUS).status_json()) > resumed_at + 1);
+  CHECK(testwait::wait_until(
+      [&] { return generation_of(ask(endpoint, fpb::ControlRequest::STATUS).status_json()) > resumed_at + 1; },
+      std::chrono::seconds(120)));
   CHECK(ask(endpoint, fpb::ControlRequest::STOP).ok());
   run.join();
 

@@ -63,7 +63,7 @@ TEST_CASE("a worker that goes silent mid-generation has its tasks reissued", "[f
   WorkerThread live(farm.endpoint(), "live", 4);
   const auto state = evolve(farm, 2);
   CHECK(state == reference);
-  CHECK(farm.counters().worker_deaths >= 1);
+  CHECK(farm.counters().worker_deaths == 1);
   CHECK(farm.counters().reissued > 0);
   bool saw_reissue = false, zombie_left = false, live_left = false;
   for (const auto& e : farm.drain_events()) {

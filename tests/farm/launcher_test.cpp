@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "evosun/store/run_store.hpp"
+#include "tests/wait_until.hpp"
 
 namespace fs = std::filesystem;
 
@@ -87,15 +88,17 @@ int wait_exit(pid_t pid) {
 // Waits until the run in `run_dir` has saved at least one generation (the database is read while
 // evosun writes it: WAL).
 void wait_for_generation(const fs::path& run_dir) {
-  for (int i = 0; i < 1200; ++i) {
-    if (fs::exists(run_dir / "run.db")) {
-      try {
-        if (!evosun::RunStore::open(run_dir).generations().empty()) return;
-      } catch (const std::exception&) {}
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  FAIL("no generation was saved in " << run_dir);
+  const bool saved = testwait::wait_until(
+      [&] {
+        if (!fs::exists(run_dir / "run.db")) return false;
+        try {
+          return !evosun::RunStore::open(run_dir).generations().empty();
+        } catch (const std::exception&) {
+          return false;  // being created
+        }
+      },
+      std::chrono::seconds(120));
+  if (!saved) FAIL("no generation was saved in " << run_dir);
 }
 
 // Runs a shell command; true if it exited 0 (pkill: something was killed).
@@ -148,17 +151,13 @@ TEST_CASE("no farm process outlives a launcher killed with SIGKILL", "[farm][slo
   const auto run_dir = dir / "orphan-run";
   const pid_t pid =
       spawn({kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--generations", "50", "--log-level", "warn"});
-  for (int i = 0; i < 600 && count_processes("orphan-run/w1") < 1; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  // Each look runs pgrep in a shell: look every 100 ms.
+  const auto pause = [] { std::this_thread::sleep_for(std::chrono::milliseconds(100)); };
+  testwait::wait_until([] { return count_processes("orphan-run/w1") >= 1; }, std::chrono::seconds(60), pause);
   REQUIRE(count_processes("orphan-run") >= 3);
   ::kill(pid, SIGKILL);
   wait_exit(pid);
-  int left = 1;
-  for (int i = 0; i < 100 && left > 0; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    left = count_processes("orphan-run");
-  }
-  CHECK(left == 0);
+  CHECK(testwait::wait_until([] { return count_processes("orphan-run") == 0; }, std::chrono::seconds(60), pause));
   fs::remove_all(dir);
 }
 

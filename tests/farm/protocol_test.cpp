@@ -7,6 +7,7 @@
 #include "evosun/core/evolution.hpp"
 #include "hinton/wire/eval_codec.hpp"
 #include "tests/farm/farm_fixture.hpp"
+#include "tests/wait_until.hpp"
 
 using namespace farmtest;
 namespace fpb = isee::farm::v1;
@@ -141,10 +142,8 @@ TEST_CASE("stale and duplicate results are dropped and counted", "[farm][protoco
   evosun::run_generation(evo, farm, {});
   // Serve until the worker's last duplicates and stale results have arrived (each task was
   // answered twice and followed by a stale result), with a generous deadline.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while ((farm.counters().duplicates + farm.counters().stale < 2 * n_tasks) &&
-         std::chrono::steady_clock::now() < deadline)
-    farm.serve_idle(std::chrono::milliseconds(20));
+  testwait::wait_until([&] { return farm.counters().duplicates + farm.counters().stale >= 2 * n_tasks; },
+                       std::chrono::seconds(60), [&] { farm.serve_idle(std::chrono::milliseconds(20)); });
   done.store(true);
   worker.join();
   CHECK(evo.state() == expected.state());
@@ -165,10 +164,8 @@ TEST_CASE("a goodbye releases the worker's tasks at once", "[farm][protocol]") {
   fpb::WorkerMessage bye;
   bye.mutable_goodbye()->set_reason("test");
   p.send(bye);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!farm.workers().empty() && std::chrono::steady_clock::now() < deadline)
-    farm.serve_idle(std::chrono::milliseconds(20));
-  CHECK(farm.workers().empty());
+  CHECK(testwait::wait_until([&] { return farm.workers().empty(); }, std::chrono::seconds(60),
+                             [&] { farm.serve_idle(std::chrono::milliseconds(20)); }));
   bool left = false;
   for (const auto& e : farm.drain_events())
     left = left || (e.kind == "worker_left" && e.text.find("test") != std::string::npos);

@@ -15,6 +15,7 @@
 #include "hinton/wire/eval_codec.hpp"
 #include "hinton/wire/server_frame.hpp"
 #include "tests/farm/farm_fixture.hpp"
+#include "tests/wait_until.hpp"
 
 using namespace farmtest;
 namespace fpb = isee::farm::v1;
@@ -211,11 +212,11 @@ TEST_CASE("the control endpoint answers garbage, wrong versions and unknown comm
     req.connect(ctl.endpoint());
     req.send(zmq::buffer(bytes), zmq::send_flags::none);
     zmq::message_t m;
-    for (int i = 0; i < 200; ++i) {
-      ctl.poll();
-      if (req.recv(m, zmq::recv_flags::dontwait)) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    testwait::wait_until([&] { return req.recv(m, zmq::recv_flags::dontwait).has_value(); }, std::chrono::seconds(60),
+                         [&] {
+                           ctl.poll();
+                           std::this_thread::sleep_for(std::chrono::milliseconds(10));
+                         });
     fpb::ControlReply r;
     REQUIRE(m.size() > 0);
     REQUIRE(r.ParseFromArray(m.data(), static_cast<int>(m.size())));

@@ -95,8 +95,7 @@ TEST_CASE("secure farm endpoint: Welcome for an allowlisted worker, nothing for 
   CHECK_FALSE(round_trip(farm.endpoint(), farm_hello(), {}, kShort));
   // The peer is named when the monitor saw its accept before the handshake broke off; else the
   // refusal names the endpoint ("an unknown peer ... a plaintext client, or a port probe").
-  CHECK((log.wait_for({"farm: refused 127.0.0.1:", "plaintext"}) ||
-         log.wait_for({"farm: refused an unknown peer", "plaintext"})));
+  CHECK(log.wait_for_any({{"farm: refused 127.0.0.1:", "plaintext"}, {"farm: refused an unknown peer", "plaintext"}}));
   CHECK_FALSE(round_trip(farm.endpoint(), farm_hello(), client_security(k.server.public_key, k.stranger), kShort));
   CHECK(log.wait_for({"farm: refused 127.0.0.1", k.stranger.public_key, "not in the allowlist"}));
   CHECK_FALSE(round_trip(farm.endpoint(), farm_hello(), client_security(k.other_server.public_key, k.client), kShort));
@@ -121,8 +120,7 @@ TEST_CASE("secure sim endpoint: the client library with keys, refusals without",
   CHECK_THROWS_AS(SimClient(sim.endpoint(), kShort), yars::wire::SimClientError);
   // The peer is named when the monitor saw its accept before the handshake broke off; else the
   // refusal names the endpoint ("an unknown peer ... a plaintext client, or a port probe").
-  CHECK((log.wait_for({"sim: refused 127.0.0.1:", "plaintext"}) ||
-         log.wait_for({"sim: refused an unknown peer", "plaintext"})));
+  CHECK(log.wait_for_any({{"sim: refused 127.0.0.1:", "plaintext"}, {"sim: refused an unknown peer", "plaintext"}}));
   CHECK_THROWS_AS(SimClient(sim.endpoint(), kShort, "x", client_security(k.server.public_key, k.stranger)),
                   yars::wire::SimClientError);
   CHECK(log.wait_for({"sim: refused 127.0.0.1", k.stranger.public_key}));

@@ -10,6 +10,7 @@
 #include <zmq_addon.hpp>
 
 #include "tests/security/security_fixture.hpp"
+#include "tests/wait_until.hpp"
 
 using namespace sectest;
 
@@ -60,9 +61,7 @@ TEST_CASE("an allowlisted CURVE client gets through", "[security][zap]") {
   EchoServer echo(server_security(server, {client}));
   CHECK(round_trip(echo.endpoint(), "ping", client_security(server.public_key, client)) == "echo:ping");
   // The handshake is counted by the socket monitor's thread, which may lag the round trip.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (echo.counters().accepted == 0 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));  // the polling interval
+  testwait::wait_until([&] { return echo.counters().accepted > 0; });
   CHECK(echo.counters().accepted == 1);
   CHECK(echo.counters().refused_keys == 0);
 }
@@ -74,33 +73,30 @@ TEST_CASE("a plaintext client is refused and logged", "[security][zap]") {
   CHECK_FALSE(round_trip(echo.endpoint(), "ping", {}, kShort));
   // The peer is named when the monitor saw its accept before the handshake broke off; else the
   // refusal names the endpoint ("an unknown peer ... a plaintext client, or a port probe").
-  CHECK((log.wait_for({"test: refused 127.0.0.1:", "plaintext"}) ||
-         log.wait_for({"test: refused an unknown peer", "plaintext"})));
+  CHECK(log.wait_for_any({{"test: refused 127.0.0.1:", "plaintext"}, {"test: refused an unknown peer", "plaintext"}}));
   CHECK(echo.counters().refused_handshakes >= 1);
   CHECK(echo.counters().accepted == 0);
 }
 
-TEST_CASE("refusals of one host for one reason are warned about once per 10 s", "[security][zap]") {
+TEST_CASE("refusals of one host for one reason are warned about once per interval", "[security][zap]") {
   const auto server = curve::generate_key_pair(), allowed = curve::generate_key_pair(),
              stranger = curve::generate_key_pair();
   LogCapture log;
-  EchoServer echo(server_security(server, {allowed}));
+  // An interval no machine can outlast in this test (the default is 10 s; the interval's end is
+  // tested with time passed in, warn_limiter_test.cpp): exactly one warning.
+  auto security = server_security(server, {allowed});
+  security.refusal_warning_interval = std::chrono::hours(1);
+  EchoServer echo(security);
   // E.g. a host of workers that all hold a key the server does not know.
   for (int i = 0; i < 4; ++i)
     CHECK_FALSE(round_trip(echo.endpoint(), "ping", client_security(server.public_key, stranger),
                            std::chrono::milliseconds(400)));
   // Every refused handshake is counted by the monitor's thread; wait for the count to settle.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (echo.counters().refused_keys < 4 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the polling interval
+  testwait::wait_until([&] { return echo.counters().refused_keys >= 4; }, std::chrono::seconds(30));
   const auto refused = echo.counters().refused_keys;
   CHECK(refused >= 2);  // a loaded machine may not finish every handshake in time
-  // Usually one warning; two if a starved machine took over 10 s for the four (the interval
-  // itself is tested without a clock in warn_limiter_test.cpp). Every refusal is logged once.
-  const auto warned = log.count("[warning] test: refused 127.0.0.1: client key " + stranger.public_key);
-  const auto debug = log.count("[debug] test: refused 127.0.0.1: client key " + stranger.public_key);
-  CHECK(warned >= 1);
-  CHECK(warned + debug == refused);
+  CHECK(log.count("[warning] test: refused 127.0.0.1: client key " + stranger.public_key) == 1);
+  CHECK(log.count("[debug] test: refused 127.0.0.1: client key " + stranger.public_key) == refused - 1);
 }
 
 TEST_CASE("a CURVE client whose key is not allowlisted is refused and logged with its key", "[security][zap]") {
@@ -135,8 +131,8 @@ TEST_CASE("CURVE holds on ipc endpoints too", "[security][zap]") {
   CHECK_FALSE(round_trip(echo.endpoint(), "ping", {}, kShort));
   // The peer is named when the monitor saw its accept before the handshake broke off; else the
   // refusal names the endpoint ("an unknown peer ... a plaintext client, or a port probe").
-  CHECK((log.wait_for({"refused ipc peer pid " + std::to_string(::getpid()), "plaintext"}) ||
-         log.wait_for({"refused an unknown peer", "plaintext"})));
+  CHECK(log.wait_for_any(
+      {{"refused ipc peer pid " + std::to_string(::getpid()), "plaintext"}, {"refused an unknown peer", "plaintext"}}));
 }
 
 TEST_CASE("the guard stops promptly and only one runs per context", "[security][zap]") {

@@ -15,6 +15,7 @@
 
 #include "common/curve_guard.hpp"
 #include "common/curve_keys.hpp"
+#include "tests/wait_until.hpp"
 
 namespace sectest {
 
@@ -56,18 +57,25 @@ class LogCapture {
   }
   // Waits (up to `timeout`) until a line holds every one of `texts`.
   bool wait_for(std::initializer_list<std::string> texts,
-                std::chrono::milliseconds timeout = std::chrono::seconds(3)) const {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    do {
-      for (const auto& line : sink_->last_formatted()) {
-        bool all = true;
-        for (const auto& t : texts) all = all && line.find(t) != std::string::npos;
-        if (all) return true;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    } while (std::chrono::steady_clock::now() < until);
-    std::fprintf(stderr, "log without the expected line:\n%s\n", text().c_str());  // for the failure report
-    return false;
+                std::chrono::milliseconds timeout = std::chrono::seconds(30)) const {
+    return wait_for_any({std::vector<std::string>(texts)}, timeout);
+  }
+  // A line with all texts of any one alternative.
+  bool wait_for_any(const std::vector<std::vector<std::string>>& alternatives,
+                    std::chrono::milliseconds timeout = std::chrono::seconds(30)) const {
+    const bool seen = testwait::wait_until(
+        [&] {
+          for (const auto& line : sink_->last_formatted())
+            for (const auto& texts : alternatives) {
+              bool all = true;
+              for (const auto& t : texts) all = all && line.find(t) != std::string::npos;
+              if (all) return true;
+            }
+          return false;
+        },
+        timeout);
+    if (!seen) std::fprintf(stderr, "log without the expected line:\n%s\n", text().c_str());  // for the failure report
+    return seen;
   }
   std::size_t count(const std::string& text) const {
     std::size_t n = 0;

@@ -131,8 +131,12 @@ TEST_CASE("cmaes search: a malformed spec or state is refused, naming the proble
   CHECK_THROWS_WITH(CmaesSearch(spec, bowl), Catch::Contains("no parameter"));
   CHECK_THROWS_WITH(CmaesSearch("{not json", bowl), Catch::Contains("not a tuning state"));
   CHECK_THROWS_WITH(CmaesSearch("{\"lower\": [0]}", bowl), Catch::Contains("not a tuning state"));
-  CHECK_THROWS_AS(CmaesSearch(box2(), evosun::one_at_a_time([](const std::vector<double>&, unsigned) { return NAN; })),
-                  std::runtime_error);
+  const auto not_finite = evosun::one_at_a_time([](const std::vector<double>&, unsigned) { return NAN; });
+  CHECK_THROWS_WITH(CmaesSearch(box2(), not_finite), Catch::Contains("a score that is not finite"));
+  CmaesSearch later(box2(), [](const std::vector<std::vector<double>>& xs, unsigned g) {
+    return std::vector<double>(xs.size(), g == 0 ? 0.0 : NAN);  // the start scores, the first generation not
+  });
+  CHECK_THROWS_WITH(later.step(), Catch::Contains("a score that is not finite"));
 }
 
 TEST_CASE("cmaes search: ask and tell, the caller scoring, is the same search as step", "[tune]") {
