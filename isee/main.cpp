@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   isee::cli::add_report_command(program);
   isee::cli::add_dashboard_command(program);
   isee::cli::add_replicate_command(program);
+  isee::cli::add_solve_command(program);
   isee::cli::add_robust_command(program);
   isee::cli::add_tune_command(program);
   return program.run(argc, argv);

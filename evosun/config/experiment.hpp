@@ -17,6 +17,9 @@ struct Budget {
   std::optional<std::uint64_t> generations;  // generations evaluated
   std::optional<std::uint64_t> evaluations;  // tasks evaluated
   std::optional<double> time_s;              // wall time of this process
+  // An evaluation (one group, one trial) scored at least this: the task is solved (e.g. 100,000
+  // steps of pole balancing). Checked after every generation, so deterministic like `generations`.
+  std::optional<double> fitness;
   bool operator==(const Budget&) const = default;
 };
 

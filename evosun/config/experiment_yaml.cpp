@@ -277,11 +277,12 @@ Experiment parse_experiment(const std::string& text, const std::string& origin, 
   r.read(root, "", "seed", e.seed);
   r.read(root, "", "workers", e.workers, 1u, 1024u);
   if (const auto b = root["budget"]) {
-    r.expect_map(b, "budget", {"generations", "evaluations", "time_s"});
+    r.expect_map(b, "budget", {"generations", "evaluations", "time_s", "fitness"});
     e.budget.generations = r.optional<std::uint64_t>(b, "budget", "generations");
     e.budget.evaluations = r.optional<std::uint64_t>(b, "budget", "evaluations");
     e.budget.time_s = r.optional<double>(b, "budget", "time_s");
     if (e.budget.time_s && *e.budget.time_s <= 0) r.fail(b["time_s"], "budget.time_s", "must be positive");
+    e.budget.fitness = r.optional<double>(b, "budget", "fitness");
   }
   if (auto v = r.optional<std::string>(root, "", "pairing")) {
     const auto pairing = parse_pairing(*v);

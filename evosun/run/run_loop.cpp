@@ -1,14 +1,16 @@
 #include "evosun/run/run_loop.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "common/json_text.hpp"
 
 namespace evosun {
 
-bool budget_reached(const Budget& b, std::uint64_t generations, std::uint64_t evaluations, double time_s) {
+bool budget_reached(const Budget& b, std::uint64_t generations, std::uint64_t evaluations, double time_s,
+                    double best_fitness) {
   return (b.generations && generations >= *b.generations) || (b.evaluations && evaluations >= *b.evaluations) ||
-         (b.time_s && time_s >= *b.time_s);
+         (b.time_s && time_s >= *b.time_s) || (b.fitness && best_fitness >= *b.fitness);
 }
 
 TrialCombining trial_combining(const Experiment& experiment) {
@@ -68,8 +70,9 @@ RunEnd run_generations(Evolution& evo, RunEvaluator& evaluator, const TrialCombi
                        const Budget& budget, const RunHooks& hooks) {
   const double start = hooks.clock();
   std::uint64_t evaluations = store.evaluations_done();
+  double best = store.best_task_fitness();
   for (;;) {
-    if (budget_reached(budget, evo.generation(), evaluations, hooks.clock() - start)) return RunEnd::Budget;
+    if (budget_reached(budget, evo.generation(), evaluations, hooks.clock() - start, best)) return RunEnd::Budget;
     if (hooks.stop_requested && hooks.stop_requested()) return RunEnd::Stopped;
     const double t0 = hooks.clock();
     const auto tasks = evo.tasks();
@@ -86,6 +89,7 @@ RunEnd run_generations(Evolution& evo, RunEvaluator& evaluator, const TrialCombi
     const double wall = hooks.clock() - t0;
     store.save_generation(stats, records, evo.state(), wall);
     evaluations += tasks.size();
+    for (const auto& r : records) best = std::max(best, r.fitness);
     if (hooks.on_generation)
       hooks.on_generation(
           RunProgress{stats, evaluations, wall, wall > 0 ? static_cast<double>(tasks.size()) / wall : 0});

@@ -4,6 +4,7 @@
 // middle of a generation discards that generation's partial work: the run continues from the
 // last checkpoint, so the outcome is the same as without the stop.
 #include <functional>
+#include <limits>
 
 #include "evosun/config/experiment.hpp"
 #include "evosun/core/evolution.hpp"
@@ -28,9 +29,10 @@ struct RunHooks {
   std::function<void(const RunProgress&)> on_generation;
 };
 
-// True when `budget` is used up for a run at this point.
+// True when `budget` is used up for a run at this point; `best_fitness` is the best fitness of
+// any evaluation so far (RunStore::best_task_fitness).
 bool budget_reached(const Budget& budget, std::uint64_t generations_done, std::uint64_t evaluations_done,
-                    double session_time_s);
+                    double session_time_s, double best_fitness = -std::numeric_limits<double>::infinity());
 
 // An experiment's trial combining: its evaluation's `combine` over `evolution.trials` trials.
 TrialCombining trial_combining(const Experiment& experiment);

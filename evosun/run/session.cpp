@@ -33,7 +33,10 @@ std::string progress_line(const RunProgress& p) {
   return line.str();
 }
 
-Budget budget_of(const RunRecord& r) { return Budget{r.generations, r.evaluations, r.time_s}; }
+// The budgets in force: the record's (overrides included) and the experiment's fitness target.
+Budget budget_of(const RunRecord& r, const Experiment& e) {
+  return Budget{r.generations, r.evaluations, r.time_s, e.budget.fitness};
+}
 
 }  // namespace
 
@@ -81,7 +84,8 @@ Session resume_session(const std::string& dir, std::optional<std::uint64_t> gene
   }
   auto experiment = recorded_experiment(rec);
   auto evolution = std::make_unique<Evolution>(checkpoint_of(store, dir));
-  const bool finished = budget_reached(budget_of(rec), evolution->generation(), store.evaluations_done(), 0.0);
+  const bool finished = budget_reached(budget_of(rec, experiment), evolution->generation(), store.evaluations_done(),
+                                       0.0, store.best_task_fitness());
   store.add_config_change(evolution->generation(),
                           generations ? "resume --generations " + std::to_string(*generations) : "resume");
   return Session{dir, std::move(store), std::move(experiment), std::move(evolution), finished};
@@ -92,10 +96,12 @@ ResumePreview preview_resume(const std::string& dir, std::optional<std::uint64_t
   auto rec = store.record();
   if (generations) rec.generations = *generations;
   ResumePreview p;
-  p.robot = recorded_experiment(rec).robot;
+  const auto experiment = recorded_experiment(rec);
+  p.robot = experiment.robot;
   p.workers = std::max(1u, rec.workers);
   p.generation = checkpoint_of(store, dir).generation;
-  p.finished = budget_reached(budget_of(rec), p.generation, store.evaluations_done(), 0.0);
+  p.finished =
+      budget_reached(budget_of(rec, experiment), p.generation, store.evaluations_done(), 0.0, store.best_task_fitness());
   return p;
 }
 
@@ -126,10 +132,13 @@ int drive_session(Session& s, RunEvaluator& evaluator, const std::atomic<int>& i
     if (extra.on_generation) extra.on_generation(p);
   };
   const auto end =
-      run_generations(*s.evolution, evaluator, trial_combining(s.experiment), s.store, budget_of(rec), hooks);
+      run_generations(*s.evolution, evaluator, trial_combining(s.experiment), s.store, budget_of(rec, s.experiment), hooks);
   s.store.add_event(s.evolution->generation(), end == RunEnd::Budget ? "budget_reached" : "stopped", "");
   if (end == RunEnd::Stopped)
     spdlog::info("stopped at generation {}; continue with: isee resume {}", s.evolution->generation(), s.dir);
+  else if (s.experiment.budget.fitness && s.store.best_task_fitness() >= *s.experiment.budget.fitness)
+    spdlog::info("solved: an evaluation reached fitness {} by generation {} ({} evaluations)",
+                 *s.experiment.budget.fitness, s.evolution->generation(), s.store.evaluations_done());
   else
     spdlog::info("budget reached after generation {}", s.evolution->generation());
   return 0;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "common/app.hpp"
@@ -260,6 +261,12 @@ std::uint64_t RunStore::evaluations_done() {
   sql::Statement s(db_, "SELECT COALESCE(SUM(evaluations), 0) FROM generations");
   s.step();
   return static_cast<std::uint64_t>(s.int64(0));
+}
+
+double RunStore::best_task_fitness() {
+  sql::Statement s(db_, "SELECT COUNT(*), COALESCE(MAX(fitness), 0) FROM tasks");
+  s.step();
+  return s.int64(0) == 0 ? -std::numeric_limits<double>::infinity() : s.real(1);
 }
 
 std::map<std::string, std::uint64_t> RunStore::event_counts() {

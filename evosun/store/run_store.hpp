@@ -85,6 +85,8 @@ class RunStore {
 
   std::vector<GenerationRow> generations();
   std::uint64_t evaluations_done();
+  // The best fitness of any task so far (-infinity before the first): for budget.fitness.
+  double best_task_fitness();
   std::map<std::string, std::uint64_t> event_counts();
   // The last `limit` events, oldest first.
   std::vector<EventRow> events(std::size_t limit);

@@ -17,6 +17,7 @@ void add_replay_command(Program& program);     // isee replay
 void add_report_command(Program& program);     // isee report
 void add_dashboard_command(Program& program);  // isee dashboard
 void add_replicate_command(Program& program);  // isee replicate
+void add_solve_command(Program& program);      // isee solve
 void add_robust_command(Program& program);     // isee robust
 void add_tune_command(Program& program);       // isee tune
 }  // namespace isee::cli

@@ -9,16 +9,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "common/paths.hpp"
 #include "isee/analysis/spread.hpp"
-#include "isee/cli/best_controller.hpp"
 #include "isee/cli/commands.hpp"
 #include "isee/cli/replicate.hpp"
 #include "isee/cli/run_inline.hpp"
+#include "isee/cli/seed_runs.hpp"
 
 namespace isee::cli {
 namespace {
@@ -35,48 +32,8 @@ struct ReplicateArgs {
   ReplicateOptions measure;
 };
 
-// The experiment as a run records it (start networks not read: the run's checkpoint has them).
-evosun::Experiment as_recorded(const std::string& experiment) {
-  const auto path = resolve_data_file(experiment);
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in) throw InputError("cannot read experiment '" + path.string() + "'");
-  return evosun::parse_experiment(text.str(), path.string(), path.parent_path(), false);
-}
-
-// The run of one seed: created, resumed, or (--no-run) only opened. A directory holding a run of
-// another experiment (other than in seed and budget; start network files are compared by the
-// experiment's settings, not by their contents) is refused, so seeds are never mixed.
-void run_seed(const ReplicateArgs& a, std::uint64_t seed, const fs::path& dir) {
-  const auto wanted = as_recorded(a.experiment);
-  if (fs::exists(dir / "run.db")) {
-    auto store = evosun::RunStore::open(dir);
-    auto recorded = recorded_experiment(store.record());
-    recorded.seed = wanted.seed;
-    recorded.budget = wanted.budget;
-    recorded.workers = wanted.workers;
-    if (!(recorded == wanted))
-      throw InputError("'" + dir.string() + "' holds a run of another experiment (" + store.record().experiment_path +
-                       "); give another --run-dir");
-    if (store.record().seed != seed)
-      throw InputError("'" + dir.string() + "' holds the run of seed " + std::to_string(store.record().seed) +
-                       ", not " + std::to_string(seed));
-    if (a.no_run || evosun::preview_resume(dir.string(), a.generations).finished) return;
-    auto session = evosun::resume_session(dir.string(), a.generations);
-    run_inline(session);
-    return;
-  }
-  if (a.no_run) throw InputError("no run of seed " + std::to_string(seed) + " in '" + dir.string() + "' (--no-run)");
-  evosun::NewRunArgs n;
-  n.config = a.experiment;
-  n.run_dir = dir.string();
-  n.seed = seed;
-  n.generations = a.generations;
-  n.workers = a.threads;
-  n.command_line = "isee replicate " + a.experiment + " (seed " + std::to_string(seed) + ")";
-  auto session = evosun::start_session(n);
-  run_inline(session);
+SeedRunArgs seed_run_args(const ReplicateArgs& a) {
+  return SeedRunArgs{a.experiment, "isee replicate", a.generations, a.threads, a.no_run};
 }
 
 json course_json(const CourseSummary& s) {
@@ -211,8 +168,8 @@ void add_replicate_command(Program& program) {
         a->measure.generations = a->generations;  // with --no-run: runs made longer are measured at this budget
         std::vector<SeedReport> reports;
         for (const auto seed : a->seeds) {
-          const fs::path dir = fs::path(a->run_dir) / ("seed-" + std::to_string(seed));
-          run_seed(*a, seed, dir);
+          const fs::path dir = seed_dir(a->run_dir, seed);
+          run_seed(seed_run_args(*a), seed, dir);
           if (inline_run_interrupted()) {
             spdlog::info("stopped; continue with the same command");
             return kExitFailure;

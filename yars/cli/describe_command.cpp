@@ -1,6 +1,7 @@
 #include "yars/cli/describe_command.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -31,8 +32,10 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
-// Shortest text that reads back as the same double.
+// Shortest text that reads back as the same double; null for an unbounded range (JSON has no
+// infinity).
 std::string number(double v) {
+  if (!std::isfinite(v)) return "null";
   char buf[32];
   const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
   return std::string(buf, end);
@@ -41,6 +44,13 @@ std::string number(double v) {
 std::string fixed(double v, int width, int precision) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%*.*f", width, precision, v);
+  return buf;
+}
+
+// A range end for the table: -1, 0.5, inf.
+std::string short_number(double v, int width) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%*g", width, v);
   return buf;
 }
 
@@ -72,10 +82,13 @@ std::string description_table(const RobotDescription& d) {
   std::string out = "robot " + d.robot + ", mass " + fixed(d.mass_kg, 0, 3) + " kg, control period " +
                     fixed(d.control_period_s * 1000.0, 0, 1) + " ms\n\nmotors (command -1 .. 1 -> angle):\n";
   for (const auto& m : d.motors)
-    out += "  " + pad(m.name, 14) + fixed(m.min_rad, 8, 4) + " .. " + fixed(m.max_rad, 7, 4) + " rad\n";
+    out += "  " + pad(m.name, 14) +
+           (m.min_rad == 0.0 && m.max_rad == 0.0 ? std::string("    (not a joint)")
+                                                 : fixed(m.min_rad, 8, 4) + " .. " + fixed(m.max_rad, 7, 4) + " rad") +
+           "\n";
   out += "\nsensors:\n";
   for (const auto& s : d.sensors)
-    out += "  " + pad(s.name, 14) + fixed(s.min, 3, 0) + " .. " + fixed(s.max, 1, 0) + "\n";
+    out += "  " + pad(s.name, 14) + short_number(s.min, 5) + " .. " + short_number(s.max, 0) + "\n";
   out += "\nobservables:\n";
   for (const auto& o : d.observables) out += "  " + pad(o.name, 14) + o.unit + "\n";
   return out;
@@ -94,7 +107,7 @@ void add_describe_command(isee::Program& program) {
     std::fwrite(text.data(), 1, text.size(), stdout);
     return isee::kExitOk;
   });
-  cmd->add_option("--robot", args->robot, "Robot name (aibo, aibo-nopaws, arm) or path to a .urdf/.yaml file")
+  cmd->add_option("--robot", args->robot, "Robot name (aibo, aibo-nopaws, arm, single-pole, double-pole) or path to a .urdf/.yaml file")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print JSON instead of a table");
 }

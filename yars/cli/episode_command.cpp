@@ -55,12 +55,18 @@ int run_episode(const EpisodeArgs& a) {
   spec.environment.terrain = a.env == "barriers" ? Terrain::Barriers : Terrain::Flat;
   spec.substeps = a.substeps;
   spec.sensor_noise = a.noise;
+  const bool cart_pole = model->cart_pole.has_value();
+  if (cart_pole && a.motors == "sine")
+    throw isee::InputError("--motors sine is the trot of a legged robot; the cart-pole takes --motors zero");
   Episode episode(model, spec);
   const RobotDescription d = describe(*model);
 
   CsvFile csv(a.csv);
-  std::vector<double> commands(model->dofs.size(), 0.0);
-  if (csv.file != nullptr) {
+  std::vector<double> commands(d.motors.size(), 0.0);
+  if (csv.file != nullptr && cart_pole) {
+    write_csv_header(csv.file, d, true);
+    write_csv_row(csv.file, episode.observation(), commands, true);
+  } else if (csv.file != nullptr) {
     write_csv_header(csv.file, d);
     // Row 0 shows the servo targets before the first command: the start pose.
     std::vector<double> hold(model->dofs.size());
@@ -73,11 +79,17 @@ int run_episode(const EpisodeArgs& a) {
     const double t = episode.observation().t;
     if (a.motors == "sine") commands = sine_gait_commands(*model, t);
     const Observation& obs = episode.step(commands);
-    if (csv.file != nullptr) write_csv_row(csv.file, obs, commands);
+    if (csv.file != nullptr) write_csv_row(csv.file, obs, commands, cart_pole);
   }
   if (csv.file != nullptr && std::fflush(csv.file) != 0) throw isee::InputError("--csv: write failed");
 
   const Observation& end = episode.observation();
+  if (cart_pole) {
+    std::fprintf(stderr, "%s: %llu steps (%.3f s), cart at x %.4f m, status %s\n", model->name.c_str(),
+                 static_cast<unsigned long long>(end.step), end.t, end.observables[0],
+                 std::string(to_string(end.status)).c_str());
+    return isee::kExitOk;
+  }
   const double dx = end.observables[0] - x0, dy = end.observables[1] - y0;
   std::fprintf(stderr,
                "%s: %llu steps (%.3f s), dx %.4f m, dy %.4f m, distance %.4f m, mean speed %.2f cm/s, status %s\n",
@@ -92,10 +104,10 @@ void add_episode_command(isee::Program& program) {
   auto a = std::make_shared<EpisodeArgs>();
   auto* cmd = program.add_command("episode", "Run one scripted episode in-process and write its trajectory as CSV",
                                   [a] { return run_episode(*a); });
-  cmd->add_option("--robot", a->robot, "Robot name (aibo, aibo-nopaws, arm) or path to a .urdf/.yaml file")
+  cmd->add_option("--robot", a->robot, "Robot name (aibo, aibo-nopaws, arm, single-pole, double-pole) or path to a .urdf/.yaml file")
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Episode seed (sensor noise, randomisation)")->capture_default_str();
-  cmd->add_option("--steps", a->steps, "Control ticks of 8 ms to run (stops earlier if the robot falls)")
+  cmd->add_option("--steps", a->steps, "Control ticks to run (8 ms on the Aibo; stops earlier if the robot falls)")
       ->check(CLI::Range(1u, 100000000u))
       ->capture_default_str();
   cmd->add_option("--motors", a->motors, "Motor script: zero (all commands 0) or sine (the trot of docs/robot.md)")

@@ -1,7 +1,8 @@
 #pragma once
 // CSV of a scripted episode: one row per observation, columns
-// step,t,x,y,z,roll,pitch,yaw,<sensors...>,<motor commands...>; numbers as %.17g so that runs can
-// be compared byte for byte.
+// step,t,x,y,z,roll,pitch,yaw,<sensors...>,<motor commands...> (a cart-pole, without a pose:
+// step,t,<observables...>,<sensors...>,<motor commands...>); numbers as %.17g so that runs can be
+// compared byte for byte.
 #include <cstdio>
 #include <span>
 
@@ -10,7 +11,7 @@
 
 namespace yars {
 
-void write_csv_header(std::FILE* out, const RobotDescription& d);
-void write_csv_row(std::FILE* out, const Observation& obs, std::span<const double> commands);
+void write_csv_header(std::FILE* out, const RobotDescription& d, bool cart_pole = false);
+void write_csv_row(std::FILE* out, const Observation& obs, std::span<const double> commands, bool cart_pole = false);
 
 }  // namespace yars

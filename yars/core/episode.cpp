@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "yars/core/cart_pole_episode.hpp"
 #include "yars/core/episode_state.hpp"
 #include "yars/core/joint_mapping.hpp"
 
@@ -34,6 +35,10 @@ Episode::Episode(std::shared_ptr<const RobotModel> model, const EpisodeSpec& spe
   if (!model) throw std::invalid_argument("episode: no robot model");
   validate(*model);
   check_spec(spec);
+  if (model->cart_pole) {
+    cart_pole_ = start_cart_pole(std::move(model), spec);
+    return;
+  }
   state_ = std::make_unique<EpisodeState>();
   EpisodeState& s = *state_;
   s.model = std::move(model);
@@ -60,10 +65,11 @@ Episode::~Episode() = default;
 Episode::Episode(Episode&&) noexcept = default;
 Episode& Episode::operator=(Episode&&) noexcept = default;
 
-const Observation& Episode::observation() const { return state_->obs; }
-const RobotModel& Episode::model() const { return *state_->model; }
+const Observation& Episode::observation() const { return cart_pole_ ? cart_pole_->obs : state_->obs; }
+const RobotModel& Episode::model() const { return cart_pole_ ? *cart_pole_->model : *state_->model; }
 
 std::vector<BodyPose> Episode::body_poses() const {
+  if (cart_pole_) return cart_pole_poses(*cart_pole_);
   std::vector<BodyPose> out(state_->bodies.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
     const dReal* p = dBodyGetPosition(state_->bodies[i]);
@@ -73,18 +79,25 @@ std::vector<BodyPose> Episode::body_poses() const {
   }
   return out;
 }
-const EpisodeSpec& Episode::spec() const { return state_->spec; }
+const EpisodeSpec& Episode::spec() const { return cart_pole_ ? cart_pole_->spec : state_->spec; }
 
 const Observation& Episode::step(std::span<const double> motor_commands) {
-  EpisodeState& s = *state_;
-  const RobotModel& m = *s.model;
-  if (s.obs.done) throw std::logic_error("episode is done (" + std::string(to_string(s.obs.status)) + ")");
-  if (motor_commands.size() != m.dofs.size())
-    throw std::invalid_argument("expected " + std::to_string(m.dofs.size()) + " motor commands, got " +
+  const Observation& now = observation();
+  const RobotModel& m = model();
+  if (now.done) throw std::logic_error("episode is done (" + std::string(to_string(now.status)) + ")");
+  const std::size_t motors = m.cart_pole ? 1 : m.dofs.size();
+  if (motor_commands.size() != motors)
+    throw std::invalid_argument("expected " + std::to_string(motors) + " motor commands, got " +
                                 std::to_string(motor_commands.size()));
   for (std::size_t i = 0; i < motor_commands.size(); ++i)
     if (!std::isfinite(motor_commands[i]))
-      throw std::invalid_argument("motor command '" + m.dofs[i].name + ".cmd' is not finite");
+      throw std::invalid_argument("motor command '" + (m.cart_pole ? std::string("cart") : m.dofs[i].name) +
+                                  ".cmd' is not finite");
+  if (cart_pole_) {
+    step_cart_pole(*cart_pole_, motor_commands);
+    return cart_pole_->obs;
+  }
+  EpisodeState& s = *state_;
   for (std::size_t i = 0; i < motor_commands.size(); ++i) {
     const double target = to_angle(m.dofs[i], motor_commands[i]);
     s.target_rate[i] = (target - s.target[i]) / m.control_period_s;

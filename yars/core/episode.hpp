@@ -1,5 +1,6 @@
 #pragma once
-// One simulated episode of a robot: owns its ODE world, advances it one control tick at a time.
+// One simulated episode of a robot: owns its ODE world (or, for a cart-pole robot, the analytic
+// cart-pole of cart_pole.hpp), advances it one control tick at a time.
 // Episodes share nothing mutable, so several can run in parallel threads (each used by one thread
 // at a time) and give bit-identical results regardless of threads: one world per episode with its
 // own threading implementation, dWorldStep (QuickStep draws from ODE's process-global RNG), and
@@ -18,6 +19,7 @@
 namespace yars {
 
 struct EpisodeState;
+struct CartPoleRun;
 
 // Where a rigid body is: its frame origin (= centre of mass, RobotModel::Body) in the world (m) and
 // its orientation. For the root body, pos is the x, y, z of the observation.
@@ -52,7 +54,8 @@ class Episode {
   const EpisodeSpec& spec() const;
 
  private:
-  std::unique_ptr<EpisodeState> state_;
+  std::unique_ptr<EpisodeState> state_;     // a robot of rigid bodies in ODE
+  std::unique_ptr<CartPoleRun> cart_pole_;  // or the cart-pole (RobotModel::cart_pole)
 };
 
 }  // namespace yars

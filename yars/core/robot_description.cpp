@@ -1,17 +1,55 @@
 #include "yars/core/robot_description.hpp"
 
+#include <cmath>
 #include <limits>
+#include <string>
 
 #include "yars/core/joint_mapping.hpp"
 
 namespace yars {
 
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The cart-pole's channels (cart_pole_episode.hpp): the network sees the state scaled (not clamped:
+// a pole about to fail reads beyond 1), commands the force, and the fitness counts `balanced`.
+void describe_cart_pole(const RobotModel& m, RobotDescription& d) {
+  const CartPole& p = *m.cart_pole;
+  const double x = p.track_half_m / p.scale_x_m, a = m.fall.max_tilt_rad / p.scale_angle_rad;
+  d.sensors.push_back({"cart.x", -x, x, "1"});
+  d.sensors.push_back({"cart.v", -kInf, kInf, "1"});
+  for (int i = 1; i <= p.poles; ++i) {
+    d.sensors.push_back({"pole" + std::to_string(i) + ".angle", -a, a, "1"});
+    d.sensors.push_back({"pole" + std::to_string(i) + ".omega", -kInf, kInf, "1"});
+  }
+  MotorChannelInfo force;
+  force.name = "cart.cmd";  // force = cmd * force_n, N
+  force.unit = "1";
+  d.motors.push_back(force);
+  d.observables.push_back({"x", -p.track_half_m, p.track_half_m, "m"});
+  d.observables.push_back({"vx", -kInf, kInf, "m/s"});
+  for (int i = 1; i <= p.poles; ++i) {
+    d.observables.push_back({"pole" + std::to_string(i) + ".q", -M_PI, M_PI, "rad"});
+    d.observables.push_back({"pole" + std::to_string(i) + ".qd", -kInf, kInf, "rad/s"});
+  }
+  d.observables.push_back({"force", -p.force_n, p.force_n, "N"});
+  d.observables.push_back({"t", 0, kInf, "s"});
+  d.observables.push_back({"fell", 0, 1, "1"});
+  d.observables.push_back({"balanced", 0, 1, "1"});  // 1 while every pole is up and the cart on the track
+}
+
+}  // namespace
+
 RobotDescription describe(const RobotModel& m) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   RobotDescription d;
   d.robot = m.name;
   d.mass_kg = m.total_mass();
   d.control_period_s = m.control_period_s;
+  if (m.cart_pole) {
+    describe_cart_pole(m, d);
+    return d;
+  }
   for (const auto& dof : m.dofs) d.sensors.push_back({dof.name + ".angle", -1, 1, "1"});
   for (const auto& c : m.contact_sensors) d.sensors.push_back({c.name + ".contact", 0, 1, "1"});
   for (const auto& dof : m.dofs) {

@@ -14,6 +14,25 @@ namespace {
 
 bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 
+void validate_cart_pole(const RobotModel& m) {
+  const CartPole& p = *m.cart_pole;
+  if (p.poles != 1 && p.poles != 2) fail(m, "a cart-pole has 1 or 2 poles");
+  if (!m.dofs.empty() || !m.joints.empty()) fail(m, "a cart-pole has no joints or motors of its own");
+  if (m.bodies.size() != static_cast<std::size_t>(1 + p.poles)) fail(m, "a cart-pole's bodies are its cart and poles");
+  if (!positive_finite(p.cart_mass_kg)) fail(m, "cart mass must be > 0");
+  for (int i = 0; i < p.poles; ++i)
+    if (!positive_finite(p.pole_mass_kg[i]) || !positive_finite(p.pole_length_m[i]))
+      fail(m, "pole " + std::to_string(i + 1) + " needs a mass and a length > 0");
+  if (!(p.force_n >= 0.0 && std::isfinite(p.force_n))) fail(m, "force must be >= 0");
+  if (!(p.cart_friction >= 0.0 && std::isfinite(p.cart_friction)) ||
+      !(p.pole_friction >= 0.0 && std::isfinite(p.pole_friction)))
+    fail(m, "frictions must be >= 0");
+  if (!positive_finite(p.track_half_m)) fail(m, "the track's half length must be > 0");
+  if (!std::isfinite(p.start_angle_rad)) fail(m, "the start angle is not finite");
+  for (double scale : {p.scale_x_m, p.scale_v_m_s, p.scale_angle_rad, p.scale_omega_rad_s})
+    if (!positive_finite(scale)) fail(m, "every sensor scale must be > 0");
+}
+
 }  // namespace
 
 double RobotModel::total_mass() const {
@@ -82,6 +101,7 @@ void validate(const RobotModel& m) {
   if (m.contact.max_contacts < 1 || m.contact.max_contacts > 64) fail(m, "max contacts must be in [1, 64]");
   if (!(m.contact.threshold_n >= 0.0)) fail(m, "contact threshold must be >= 0");
   if (!std::isfinite(m.fall.min_height_m) || !(m.fall.max_tilt_rad > 0.0)) fail(m, "fall thresholds are invalid");
+  if (m.cart_pole) validate_cart_pole(m);
 }
 
 }  // namespace yars

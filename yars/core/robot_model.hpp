@@ -7,8 +7,11 @@
 // angles 0) in the robot frame: x forward, y left, z up, before the start pose is applied.
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "yars/core/cart_pole.hpp"
 
 namespace yars {
 
@@ -113,6 +116,10 @@ struct RobotModel {
   ServoParams servo;
   ContactParams contact;
   FallParams fall;
+  // Set: the robot is the analytic cart-pole (cart_pole.hpp), not rigid bodies in ODE. Its bodies
+  // and geometries (the cart, then each pole, upright) are for viewers only; it has no joints or
+  // DOFs; fall.max_tilt_rad is the angle at which a pole has failed.
+  std::optional<CartPole> cart_pole;
 
   double total_mass() const;
   int n_dof() const { return static_cast<int>(dofs.size()); }

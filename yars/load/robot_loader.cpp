@@ -6,6 +6,7 @@
 
 #include "common/app.hpp"
 #include "common/paths.hpp"
+#include "yars/load/cart_pole_model.hpp"
 #include "yars/load/side_file.hpp"
 #include "yars/load/urdf_model.hpp"
 
@@ -30,6 +31,7 @@ std::shared_ptr<const RobotModel> load_pair(const fs::path& urdf, const SideFile
 
 std::shared_ptr<const RobotModel> load_side_file(const fs::path& yaml) {
   const SideFile side = read_side_file(yaml);
+  if (side.cart_pole) return std::make_shared<const RobotModel>(cart_pole_model(side));
   if (!side.urdf) throw isee::InputError(yaml.string() + ": 'urdf' (the robot's URDF file) is missing");
   const fs::path urdf = side.urdf->is_absolute() ? *side.urdf : yaml.parent_path() / *side.urdf;
   if (!fs::exists(urdf)) throw isee::InputError(yaml.string() + ": 'urdf' file " + urdf.string() + " does not exist");

@@ -66,6 +66,59 @@ class Reader {
   std::string file_;
 };
 
+// `cart_pole:` (docs/robot.md): the parameters of cart_pole.hpp, the defaults those of the
+// double pole of the literature.
+void read_cart_pole(const Reader& r, const YAML::Node& n, SideFile& s) {
+  r.only(n, "cart_pole",
+         {"poles", "cart_mass_kg", "pole_mass_kg", "pole_length_m", "force_n", "cart_friction", "pole_friction",
+          "track_half_m", "start_angle_rad", "sensor_scale"});
+  CartPole p;
+  r.get(n, "poles", "cart_pole", p.poles);
+  if (p.poles != 1 && p.poles != 2) r.fail("cart_pole.poles", "must be 1 or 2");
+  r.get(n, "cart_mass_kg", "cart_pole", p.cart_mass_kg);
+  r.positive(p.cart_mass_kg, "cart_pole.cart_mass_kg");
+  for (const char* key : {"pole_mass_kg", "pole_length_m"}) {
+    const YAML::Node list = n[key];
+    if (!list) continue;
+    const std::string name = std::string("cart_pole.") + key;
+    if (!list.IsSequence() || list.size() != static_cast<std::size_t>(p.poles))
+      r.fail(name, "must be a list of " + std::to_string(p.poles) + " number(s), one per pole");
+    auto& out = std::string(key) == "pole_mass_kg" ? p.pole_mass_kg : p.pole_length_m;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      double v = 0;
+      try {
+        v = list[i].as<double>();
+      } catch (const YAML::Exception&) {
+        r.fail(name + "[" + std::to_string(i) + "]", "is not a number");
+      }
+      r.positive(v, name + "[" + std::to_string(i) + "]");
+      if (!std::isfinite(v)) r.fail(name + "[" + std::to_string(i) + "]", "is not finite");
+      out[i] = v;
+    }
+  }
+  r.get(n, "force_n", "cart_pole", p.force_n);
+  r.get(n, "cart_friction", "cart_pole", p.cart_friction);
+  r.get(n, "pole_friction", "cart_pole", p.pole_friction);
+  r.get(n, "track_half_m", "cart_pole", p.track_half_m);
+  r.get(n, "start_angle_rad", "cart_pole", p.start_angle_rad);
+  if (p.force_n < 0.0) r.fail("cart_pole.force_n", "must be >= 0");
+  if (p.cart_friction < 0.0) r.fail("cart_pole.cart_friction", "must be >= 0");
+  if (p.pole_friction < 0.0) r.fail("cart_pole.pole_friction", "must be >= 0");
+  r.positive(p.track_half_m, "cart_pole.track_half_m");
+  if (const YAML::Node sc = n["sensor_scale"]) {
+    r.only(sc, "cart_pole.sensor_scale", {"x_m", "v_m_s", "angle_rad", "omega_rad_s"});
+    r.get(sc, "x_m", "cart_pole.sensor_scale", p.scale_x_m);
+    r.get(sc, "v_m_s", "cart_pole.sensor_scale", p.scale_v_m_s);
+    r.get(sc, "angle_rad", "cart_pole.sensor_scale", p.scale_angle_rad);
+    r.get(sc, "omega_rad_s", "cart_pole.sensor_scale", p.scale_omega_rad_s);
+    r.positive(p.scale_x_m, "cart_pole.sensor_scale.x_m");
+    r.positive(p.scale_v_m_s, "cart_pole.sensor_scale.v_m_s");
+    r.positive(p.scale_angle_rad, "cart_pole.sensor_scale.angle_rad");
+    r.positive(p.scale_omega_rad_s, "cart_pole.sensor_scale.omega_rad_s");
+  }
+  s.cart_pole = p;
+}
+
 SideFile parse_side_file_unchecked(const std::string& text, const std::filesystem::path& path) {
   Reader r(path);
   YAML::Node root;
@@ -79,7 +132,7 @@ SideFile parse_side_file_unchecked(const std::string& text, const std::filesyste
   if (root.IsNull()) return s;
   r.only(root, "",
          {"robot", "urdf", "control_period_s", "physics", "motors", "servo", "sensors", "contact", "fall",
-          "capsule_links", "exclude_links"});
+          "capsule_links", "exclude_links", "cart_pole"});
   RobotModel& d = s.defaults;
   if (root["robot"]) s.robot = root["robot"].as<std::string>();
   if (root["urdf"]) s.urdf = root["urdf"].as<std::string>();
@@ -139,6 +192,10 @@ SideFile parse_side_file_unchecked(const std::string& text, const std::filesyste
         s.contact_sensors.push_back(c);
       }
     }
+  }
+  if (const YAML::Node n = root["cart_pole"]) {
+    r.only(root, "", {"robot", "control_period_s", "physics", "sensors", "fall", "cart_pole"});  // no URDF, motors, contacts
+    read_cart_pole(r, n, s);
   }
   if (const YAML::Node n = root["fall"]) {
     r.only(n, "fall", {"min_height_m", "max_tilt_rad"});

@@ -21,6 +21,7 @@ struct SideFile {
   std::vector<ContactSensor> contact_sensors;
   double stop_margin_rad = 0.0873;  // ODE stops this far outside the command range (5 deg)
   RobotModel defaults;              // the scalar parameters (period, physics, servo, ...)
+  std::optional<CartPole> cart_pole;  // `cart_pole:` given: the analytic cart-pole, no URDF
 };
 
 // Parses YAML text; `path` only names the file in messages. Throws isee::InputError naming the
