@@ -174,7 +174,7 @@ TEST_CASE("sim settings: environment, randomization and sensors are read as writ
                              "                barrier_spacing_m: 0.5, barrier_count: 7, barrier_first_x_m: -0.25}\n"
                              "  randomization: {body_mass: 0.1, motor_strength: 0.2, ground_friction: 0.3,\n"
                              "                  start_position_m: 0.05, start_yaw_rad: 0.5, start_joint_rad: 0.1}\n"
-                             "budget: {generations: 3, evaluations: 1000, time_s: 2.5}\n"
+                             "budget: {generations: 3, evaluations: 1000, time_s: 2.5, fitness: 1e5}\n"
                              "pairing: index\n");
   hinton::SimSettings s;
   s.terrain = hinton::SimSettings::Terrain::Barriers;
@@ -198,7 +198,7 @@ TEST_CASE("sim settings: environment, randomization and sensors are read as writ
   CHECK(e.evaluation.warmup_steps == 10);
   CHECK(e.evaluation.net_updates_per_tick == 3);
   CHECK(e.evaluation.combine == hinton::Combine::Sum);
-  CHECK(e.budget == evosun::Budget{3, 1000, 2.5});
+  CHECK(e.budget == evosun::Budget{3, 1000, 2.5, 1e5});
   CHECK(e.evolution.pairing == evosun::PairingPolicy::Index);
 }
 
@@ -254,6 +254,8 @@ TEST_CASE("out-of-range and negative values are errors naming the key path and l
              Contains(at_line(5)) && Contains("'evaluation.steps'") && Contains("outside"));
   CHECK_THAT(error_of(kPopulations + "workers: 0\n"), Contains(at_line(4)) && Contains("'workers'"));
   CHECK_THAT(error_of(kPopulations + "budget: {time_s: 0}\n"), Contains(at_line(4)) && Contains("'budget.time_s'"));
+  CHECK_THAT(error_of(kPopulations + "budget: {fitness: many}\n"),
+             Contains(at_line(4)) && Contains("'budget.fitness'"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  environment: {barrier_height_m: 3}\n"),
              Contains(at_line(5)) && Contains("'evaluation.environment.barrier_height_m'"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  randomization: {body_mass: 0.95}\n"),

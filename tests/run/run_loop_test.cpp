@@ -3,7 +3,9 @@
 // store handle) against a run that never stopped.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <limits>
+#include <vector>
 
 #include "evosun/store/sqlite.hpp"
 #include "tests/run/run_fixture.hpp"
@@ -60,6 +62,40 @@ TEST_CASE("budget_reached: each budget alone and together", "[run][loop]") {
   CHECK(budget_reached(all, 0, 100, 0));
   CHECK(budget_reached(all, 0, 0, 2.0));
   CHECK(budget_reached(Budget{0, std::nullopt, std::nullopt}, 0, 0, 0));
+  const Budget solved{std::nullopt, std::nullopt, std::nullopt, 100.0};
+  CHECK_FALSE(budget_reached(solved, 50, 50, 50));  // no evaluation yet
+  CHECK_FALSE(budget_reached(solved, 50, 50, 50, 99.9));
+  CHECK(budget_reached(solved, 0, 0, 0, 100.0));
+}
+
+TEST_CASE("run_generations: budget.fitness stops after the generation of a solver, also on resume",
+          "[run][loop]") {
+  ScratchDir tmp("solve");
+  REQUIRE(run_in(tmp / "free", Budget{6, {}, {}}) == RunEnd::Budget);
+  // The target: the best evaluation of generation 3, which earlier generations did not reach.
+  evosun::sql::Db db(tmp / "free/run.db", false);
+  auto best_of = [&](int g) {
+    evosun::sql::Statement s(db, "SELECT MAX(fitness) FROM tasks WHERE generation = " + std::to_string(g));
+    REQUIRE(s.step());
+    return s.real(0);
+  };
+  double best = best_of(0);
+  for (int g = 1; g < 6; ++g) best = std::max(best, best_of(g));
+  // Reached in generation 0: the run stops after it, and a resume does nothing more.
+  CHECK(run_in(tmp / "solve", Budget{100, {}, {}, best_of(0)}) == RunEnd::Budget);
+  auto store = evosun::RunStore::open(tmp / "solve");
+  CHECK(store.generations().size() == 1);
+  CHECK(store.best_task_fitness() == best_of(0));
+  CHECK(run_in(tmp / "solve", Budget{100, {}, {}, best_of(0)}) == RunEnd::Budget);
+  CHECK(evosun::RunStore::open(tmp / "solve").generations().size() == 1);
+  // Never reached: the generation budget ends the run, as without a target.
+  CHECK(run_in(tmp / "unsolved", Budget{6, {}, {}, best + 1}) == RunEnd::Budget);
+  CHECK(evosun::RunStore::open(tmp / "unsolved").generations().size() == 6);
+  CHECK(evosun::RunStore::open(tmp / "unsolved").best_task_fitness() == best);
+  // A fresh store knows no best.
+  ScratchDir none("solve0");
+  auto empty = evosun::RunStore::create(none.path(), runtest::record_for(runtest::FakeRun{}.experiment, "x"));
+  CHECK(empty.best_task_fitness() == -std::numeric_limits<double>::infinity());
 }
 
 TEST_CASE("run_generations: 4 generations at once equal 2 + resume + 2, bit for bit", "[run][loop]") {
