@@ -71,15 +71,26 @@ json series(const std::string& name, const std::vector<float>& data) {
 json charts_json(const Recording& r, const hinton::NetSpec& net, const std::vector<std::uint32_t>& chart_neurons) {
   const auto& obs = r.layout.observables;
   json charts = json::array();
-  json trunk = json::array();
-  for (const char* n : {"x", "y", "z"}) trunk.push_back(series(n, column(r, hinton::observable_index(obs, n))));
-  {
-    const auto ivx = hinton::observable_index(obs, "vx"), ivy = hinton::observable_index(obs, "vy");
-    std::vector<float> speed;
-    for (const auto& row : r.observables) speed.push_back(static_cast<float>(std::hypot(row[ivx], row[ivy])));
-    trunk.push_back(series("speed", speed));
+  if (r.model->cart_pole) {  // the cart-pole has no trunk: the cart and the pole angles
+    json cart = json::array(), poles = json::array();
+    for (const char* n : {"x", "vx"}) cart.push_back(series(n, column(r, hinton::observable_index(obs, n))));
+    charts.push_back({{"title", "Cart position and speed"}, {"unit", "m, m/s"}, {"series", cart}});
+    for (int i = 1; i <= r.model->cart_pole->poles; ++i) {
+      const std::string name = "pole" + std::to_string(i) + ".q";
+      poles.push_back(series(name, column(r, hinton::observable_index(obs, name))));
+    }
+    charts.push_back({{"title", "Pole angles"}, {"unit", "rad"}, {"series", poles}});
+  } else {
+    json trunk = json::array();
+    for (const char* n : {"x", "y", "z"}) trunk.push_back(series(n, column(r, hinton::observable_index(obs, n))));
+    {
+      const auto ivx = hinton::observable_index(obs, "vx"), ivy = hinton::observable_index(obs, "vy");
+      std::vector<float> speed;
+      for (const auto& row : r.observables) speed.push_back(static_cast<float>(std::hypot(row[ivx], row[ivy])));
+      trunk.push_back(series("speed", speed));
+    }
+    charts.push_back({{"title", "Trunk position and speed"}, {"unit", "m, m/s"}, {"series", trunk}});
   }
-  charts.push_back({{"title", "Trunk position and speed"}, {"unit", "m, m/s"}, {"series", trunk}});
 
   json motors = json::array(), angles = json::array();
   for (std::size_t m = 0; m < r.layout.motors.size(); ++m) {
@@ -90,7 +101,7 @@ json charts_json(const Recording& r, const hinton::NetSpec& net, const std::vect
   for (const auto& dof : r.model->dofs)
     angles.push_back(series(dof.name, column(r, hinton::observable_index(obs, dof.name + ".q"))));
   charts.push_back({{"title", "Motor commands"}, {"unit", "normalised"}, {"series", motors}});
-  charts.push_back({{"title", "Joint angles"}, {"unit", "rad"}, {"series", angles}});
+  if (!angles.empty()) charts.push_back({{"title", "Joint angles"}, {"unit", "rad"}, {"series", angles}});
 
   if (!r.model->contact_sensors.empty()) {
     json forces = json::array();

@@ -173,3 +173,28 @@ TEST_CASE("replay data: any robot yars loads (the arm: two bodies, default colou
   CHECK(data["barriers"][0]["size"].size() == 3);
   CHECK(data["ticks"] == 51);
 }
+
+TEST_CASE("replay data: the cart-pole (cart and poles drawn, its own charts, poses follow the state)", "[view]") {
+  hinton::NetSpec net;
+  net.neurons = {{0, hinton::Role::Input, 0, "pole1.angle", ""}, {1, hinton::Role::Output, 0, "cart.cmd", ""}};
+  net.synapses = {{0, 1, 2.0}};
+  auto model = yars::load_robot("double-pole");
+  hinton::EvalTask t;
+  t.network = net;
+  t.spec.steps = 30;
+  t.spec.trial_seeds = {1};
+  const auto rec = record_episode(model, t, "flat");
+  const auto data = replay_data(rec, net, {});
+  REQUIRE(data["bodies"].size() == 3);
+  CHECK(data["bodies"][0]["name"] == "cart");
+  CHECK(data["bodies"][2]["geoms"][0]["type"] == "capsule");
+  std::vector<std::string> titles;
+  for (const auto& c : data["charts"]) titles.push_back(c["title"]);
+  CHECK(titles == std::vector<std::string>{"Cart position and speed", "Pole angles", "Motor commands", "Neuron outputs"});
+  // The cart's pose is the x observable of every tick.
+  const auto pos = decode<double>(data["poses"]["pos"]);
+  const std::size_t ticks = data["ticks"];
+  REQUIRE(pos.size() == ticks * 3 * 3);
+  const auto x = hinton::observable_index(rec.layout.observables, "x");
+  for (std::size_t k = 0; k < ticks; ++k) CHECK(pos[k * 9] == rec.observables[k][x]);
+}
