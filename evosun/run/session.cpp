@@ -100,8 +100,8 @@ ResumePreview preview_resume(const std::string& dir, std::optional<std::uint64_t
   p.robot = experiment.robot;
   p.workers = std::max(1u, rec.workers);
   p.generation = checkpoint_of(store, dir).generation;
-  p.finished =
-      budget_reached(budget_of(rec, experiment), p.generation, store.evaluations_done(), 0.0, store.best_task_fitness());
+  p.finished = budget_reached(budget_of(rec, experiment), p.generation, store.evaluations_done(), 0.0,
+                              store.best_task_fitness());
   return p;
 }
 
@@ -131,8 +131,8 @@ int drive_session(Session& s, RunEvaluator& evaluator, const std::atomic<int>& i
     spdlog::info("{}{}", progress_line(p), note.empty() ? "" : " | " + note);
     if (extra.on_generation) extra.on_generation(p);
   };
-  const auto end =
-      run_generations(*s.evolution, evaluator, trial_combining(s.experiment), s.store, budget_of(rec, s.experiment), hooks);
+  const auto end = run_generations(*s.evolution, evaluator, trial_combining(s.experiment), s.store,
+                                   budget_of(rec, s.experiment), hooks);
   s.store.add_event(s.evolution->generation(), end == RunEnd::Budget ? "budget_reached" : "stopped", "");
   if (end == RunEnd::Stopped)
     spdlog::info("stopped at generation {}; continue with: isee resume {}", s.evolution->generation(), s.dir);

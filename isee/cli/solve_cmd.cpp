@@ -54,12 +54,9 @@ json report_json(const SolveReport& r) {
             {"wall_s", r.wall_s},
             {"best_fitness", r.best_fitness}};
   if (r.solved)
-    j["solved"] = {{"generation", r.solved->generation},
-                   {"evaluations", r.solved->evaluations},
-                   {"wall_s", r.solved->wall_s},
-                   {"solver", r.solved->solver},
-                   {"hidden", r.solved->size.hidden},
-                   {"synapses", r.solved->size.synapses}};
+    j["solved"] = {{"generation", r.solved->generation}, {"evaluations", r.solved->evaluations},
+                   {"wall_s", r.solved->wall_s},         {"solver", r.solved->solver},
+                   {"hidden", r.solved->size.hidden},    {"synapses", r.solved->size.synapses}};
   else
     j["solved"] = nullptr;
   return j;

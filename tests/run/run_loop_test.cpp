@@ -68,8 +68,7 @@ TEST_CASE("budget_reached: each budget alone and together", "[run][loop]") {
   CHECK(budget_reached(solved, 0, 0, 0, 100.0));
 }
 
-TEST_CASE("run_generations: budget.fitness stops after the generation of a solver, also on resume",
-          "[run][loop]") {
+TEST_CASE("run_generations: budget.fitness stops after the generation of a solver, also on resume", "[run][loop]") {
   ScratchDir tmp("solve");
   REQUIRE(run_in(tmp / "free", Budget{6, {}, {}}) == RunEnd::Budget);
   // The target: the best evaluation of generation 3, which earlier generations did not reach.

@@ -20,8 +20,8 @@ std::string double_pole() { return quoted(std::string(ISEE_SOURCE_DIR) + "/exper
 
 runtest::CommandResult run_hinton(const ScratchDir& tmp, const std::string& args) {
   const auto out = tmp / "hinton.out";
-  const std::string cmd = quoted(std::string(ISEE_BIN_DIR) + "/hinton") + " " + args + " >" + quoted(out.string()) +
-                          " 2>&1";
+  const std::string cmd =
+      quoted(std::string(ISEE_BIN_DIR) + "/hinton") + " " + args + " >" + quoted(out.string()) + " 2>&1";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, runtest::read_file(out), ""};
 }
@@ -32,7 +32,8 @@ TEST_CASE("isee solve: the double pole solved over two seeds, evaluations counte
           "[run][solve]") {
   ScratchDir tmp("solve");
   const auto dir = (tmp / "runs").string();
-  const auto r = run_isee(tmp, "solve " + double_pole() + " --seeds 1,2 --run-dir " + quoted(dir) + " --threads 1 --json");
+  const auto r =
+      run_isee(tmp, "solve " + double_pole() + " --seeds 1,2 --run-dir " + quoted(dir) + " --threads 1 --json");
   INFO(r.err);
   REQUIRE(r.code == 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -66,7 +67,8 @@ TEST_CASE("isee solve: the double pole solved over two seeds, evaluations counte
   CHECK(s["median"].get<double>() <= s["max"].get<double>());
 
   SECTION("--no-run measures the same runs again; the table says it in words") {
-    const auto again = run_isee(tmp, "solve " + double_pole() + " --seeds 1,2 --run-dir " + quoted(dir) + " --no-run --json");
+    const auto again =
+        run_isee(tmp, "solve " + double_pole() + " --seeds 1,2 --run-dir " + quoted(dir) + " --no-run --json");
     REQUIRE(again.code == 0);
     auto a = nlohmann::json::parse(again.out), b = j;
     for (auto* x : {&a, &b})

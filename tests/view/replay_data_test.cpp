@@ -190,7 +190,8 @@ TEST_CASE("replay data: the cart-pole (cart and poles drawn, its own charts, pos
   CHECK(data["bodies"][2]["geoms"][0]["type"] == "capsule");
   std::vector<std::string> titles;
   for (const auto& c : data["charts"]) titles.push_back(c["title"]);
-  CHECK(titles == std::vector<std::string>{"Cart position and speed", "Pole angles", "Motor commands", "Neuron outputs"});
+  CHECK(titles ==
+        std::vector<std::string>{"Cart position and speed", "Pole angles", "Motor commands", "Neuron outputs"});
   // The cart's pose is the x observable of every tick.
   const auto pos = decode<double>(data["poses"]["pos"]);
   const std::size_t ticks = data["ticks"];

@@ -107,7 +107,8 @@ void add_describe_command(isee::Program& program) {
     std::fwrite(text.data(), 1, text.size(), stdout);
     return isee::kExitOk;
   });
-  cmd->add_option("--robot", args->robot, "Robot name (aibo, aibo-nopaws, arm, single-pole, double-pole) or path to a .urdf/.yaml file")
+  cmd->add_option("--robot", args->robot,
+                  "Robot name (aibo, aibo-nopaws, arm, single-pole, double-pole) or path to a .urdf/.yaml file")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print JSON instead of a table");
 }

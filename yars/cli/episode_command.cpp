@@ -104,7 +104,8 @@ void add_episode_command(isee::Program& program) {
   auto a = std::make_shared<EpisodeArgs>();
   auto* cmd = program.add_command("episode", "Run one scripted episode in-process and write its trajectory as CSV",
                                   [a] { return run_episode(*a); });
-  cmd->add_option("--robot", a->robot, "Robot name (aibo, aibo-nopaws, arm, single-pole, double-pole) or path to a .urdf/.yaml file")
+  cmd->add_option("--robot", a->robot,
+                  "Robot name (aibo, aibo-nopaws, arm, single-pole, double-pole) or path to a .urdf/.yaml file")
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Episode seed (sensor noise, randomisation)")->capture_default_str();
   cmd->add_option("--steps", a->steps, "Control ticks to run (8 ms on the Aibo; stops earlier if the robot falls)")

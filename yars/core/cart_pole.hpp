@@ -10,15 +10,15 @@
 namespace yars {
 
 struct CartPole {
-  int poles = 2;                                   // 1 or 2
+  int poles = 2;  // 1 or 2
   double cart_mass_kg = 1.0;
   std::array<double, 2> pole_mass_kg = {0.1, 0.01};
   std::array<double, 2> pole_length_m = {1.0, 0.1};  // full lengths; the equations use half of each
-  double force_n = 10.0;                           // the motor command in [-1, 1] times this
-  double cart_friction = 5e-4;                     // mu_c, cart on the track (Coulomb)
-  double pole_friction = 2e-6;                     // mu_p, every pole's hinge (viscous)
-  double track_half_m = 2.4;                       // the cart fails beyond +-this
-  double start_angle_rad = 0.07;                   // the long pole's start angle (NEAT's 4 degrees)
+  double force_n = 10.0;                             // the motor command in [-1, 1] times this
+  double cart_friction = 5e-4;                       // mu_c, cart on the track (Coulomb)
+  double pole_friction = 2e-6;                       // mu_p, every pole's hinge (viscous)
+  double track_half_m = 2.4;                         // the cart fails beyond +-this
+  double start_angle_rad = 0.07;                     // the long pole's start angle (NEAT's 4 degrees)
   // What the network sees, each state value divided by its scale (NEAT's scaling of the
   // double-pole inputs): cart x, cart velocity, pole angle, pole angular velocity.
   double scale_x_m = 4.8, scale_v_m_s = 2.0, scale_angle_rad = 0.52, scale_omega_rad_s = 2.0;
@@ -26,9 +26,9 @@ struct CartPole {
 };
 
 struct CartPoleState {
-  double x = 0, v = 0;                  // cart position (m) and velocity (m/s)
-  std::array<double, 2> angle = {0, 0}; // from upright, rad; positive leans towards +x
-  std::array<double, 2> omega = {0, 0}; // rad/s
+  double x = 0, v = 0;                   // cart position (m) and velocity (m/s)
+  std::array<double, 2> angle = {0, 0};  // from upright, rad; positive leans towards +x
+  std::array<double, 2> omega = {0, 0};  // rad/s
   bool operator==(const CartPoleState&) const = default;
 };
 

@@ -9,9 +9,7 @@
 namespace yars {
 namespace {
 
-void refuse(const std::string& what) {
-  throw std::invalid_argument("the cart-pole has no " + what);
-}
+void refuse(const std::string& what) { throw std::invalid_argument("the cart-pole has no " + what); }
 
 void sense(CartPoleRun& r) {
   const CartPole& p = r.plant;

@@ -23,7 +23,8 @@ RobotModel cart_pole_model(const SideFile& side) {
   const CartPole& p = *m.cart_pole;
   const Eigen::Vector3d cart_size(0.4, 0.25, 0.12);
   const double cart_z = 0.1;  // the cart's centre above the track
-  m.bodies.push_back({"cart", p.cart_mass_kg, box_inertia(p.cart_mass_kg, cart_size), {0, 0, cart_z}, Eigen::Matrix3d::Identity()});
+  m.bodies.push_back(
+      {"cart", p.cart_mass_kg, box_inertia(p.cart_mass_kg, cart_size), {0, 0, cart_z}, Eigen::Matrix3d::Identity()});
   Geom cart;
   cart.type = GeomType::Box;
   cart.size = cart_size;
@@ -39,7 +40,8 @@ RobotModel cart_pole_model(const SideFile& side) {
     const Eigen::Vector3d centre(0, 0.06 * (i == 0 ? -1 : 1), top + length / 2);
     const double mass = p.pole_mass_kg[i];
     const double across = mass * length * length / 12.0, along = mass * radius * radius / 2;
-    m.bodies.push_back({name, mass, Eigen::Vector3d(across, across, along).asDiagonal(), centre, Eigen::Matrix3d::Identity()});
+    m.bodies.push_back(
+        {name, mass, Eigen::Vector3d(across, across, along).asDiagonal(), centre, Eigen::Matrix3d::Identity()});
     Geom g;
     g.type = GeomType::Capsule;
     g.size = {radius, length, 0};

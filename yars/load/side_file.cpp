@@ -194,7 +194,8 @@ SideFile parse_side_file_unchecked(const std::string& text, const std::filesyste
     }
   }
   if (const YAML::Node n = root["cart_pole"]) {
-    r.only(root, "", {"robot", "control_period_s", "physics", "sensors", "fall", "cart_pole"});  // no URDF, motors, contacts
+    r.only(root, "",
+           {"robot", "control_period_s", "physics", "sensors", "fall", "cart_pole"});  // no URDF, motors, contacts
     read_cart_pole(r, n, s);
   }
   if (const YAML::Node n = root["fall"]) {

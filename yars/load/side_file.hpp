@@ -19,8 +19,8 @@ struct SideFile {
   std::vector<std::string> capsule_links;          // links whose URDF cylinders are capped cylinders
   std::vector<std::string> exclude_links;          // links whose mass and geometry are dropped
   std::vector<ContactSensor> contact_sensors;
-  double stop_margin_rad = 0.0873;  // ODE stops this far outside the command range (5 deg)
-  RobotModel defaults;              // the scalar parameters (period, physics, servo, ...)
+  double stop_margin_rad = 0.0873;    // ODE stops this far outside the command range (5 deg)
+  RobotModel defaults;                // the scalar parameters (period, physics, servo, ...)
   std::optional<CartPole> cart_pole;  // `cart_pole:` given: the analytic cart-pole, no URDF
 };
 
