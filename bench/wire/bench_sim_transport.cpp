@@ -1,7 +1,12 @@
 // Ticks per second of the Aibo, measured side by side in one run: stepping yars::Episode in process
 // against the same episodes driven over isee.sim (ZeroMQ tcp and ipc), with 1 episode per message
-// and with a batch of many. Prints ratios to the in-process rate; the goal for a batched TCP
-// connection is >= 0.9. Usage: bench_sim_transport [ticks] [batch]
+// and with a batch of many. Prints ratios to the in-process rate of as many episodes on one thread
+// (the physics limit of the simulator's one thread); the goals (issue 16): >= 0.9 for 32 per
+// message, >= 0.6 for 1 per message over TCP. The headline lines use every lever hinton uses (two
+// messages in flight); the lines below them switch one lever off or on:
+//   lockstep          one message in flight: the client waits for each reply
+//   server 2 threads  yars serve --threads 2 steps a message's episodes in parallel
+// Usage: bench_sim_transport [ticks] [batch]
 #include <unistd.h>
 #include <chrono>
 #include <cmath>
@@ -40,16 +45,20 @@ double in_process(const std::shared_ptr<const yars::RobotModel>& model, std::siz
   return static_cast<double>(ticks * episodes) / std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-double over_wire(const std::shared_ptr<const yars::RobotModel>& model, const std::string& bind, std::size_t episodes,
-                 std::uint64_t ticks) {
+// `episodes` episodes in messages of `per_message`, `in_flight` messages outstanding at a time
+// (the next tick of a message goes out as soon as its reply is in).
+double over_wire(const std::shared_ptr<const yars::RobotModel>& model, const std::string& bind, std::size_t per_message,
+                 std::size_t in_flight, std::uint64_t ticks, unsigned server_threads = 1) {
   yars::wire::ServerOptions options;
   options.bind = bind;
+  options.threads = server_threads;
   yars::wire::SimServer server(model, options);
   std::thread thread([&] { server.run(); });
   double rate = 0;
   {
     yars::wire::SimClient client(server.endpoint());
     const auto n = static_cast<std::size_t>(client.welcome().robot().motors_size());
+    const std::size_t episodes = per_message * in_flight;
     pb::Request resets;
     for (std::size_t e = 0; e < episodes; ++e) {
       auto* r = resets.add_commands()->mutable_reset();
@@ -57,23 +66,34 @@ double over_wire(const std::shared_ptr<const yars::RobotModel>& model, const std
       r->set_seed(e + 1);
     }
     client.call(resets);
-    const auto t0 = Clock::now();
-    for (std::uint64_t k = 0; k < ticks; ++k) {
+    auto tick = [&](std::size_t group, std::uint64_t k) {
       pb::Request req;
-      for (std::size_t e = 0; e < episodes; ++e) {
+      for (std::size_t e = group * per_message; e < (group + 1) * per_message; ++e) {
         auto* s = req.add_commands()->mutable_step();
         s->set_episode_id(e);
         s->set_step(k);
         const auto& m = gait(n, k, e);
         s->mutable_motors()->Assign(m.begin(), m.end());
       }
-      client.call(req);
-    }
+      return client.send(req);
+    };
+    std::vector<std::uint64_t> sent(in_flight);
+    const auto t0 = Clock::now();
+    for (std::size_t g = 0; g < in_flight; ++g) sent[g] = tick(g, 0);
+    for (std::uint64_t k = 0; k < ticks; ++k)
+      for (std::size_t g = 0; g < in_flight; ++g) {
+        client.receive(sent[g]);
+        if (k + 1 < ticks) sent[g] = tick(g, k + 1);
+      }
     rate = static_cast<double>(ticks * episodes) / std::chrono::duration<double>(Clock::now() - t0).count();
   }
   server.stop();
   thread.join();
   return rate;
+}
+
+void line(const std::string& mode, double rate, double base) {
+  std::printf("%-44s %12.0f %8.3f\n", mode.c_str(), rate, rate / base);
 }
 
 }  // namespace
@@ -86,16 +106,22 @@ int main(int argc, char** argv) {
     g_gait.push_back(yars::sine_gait_commands(*model, 0.008 * static_cast<double>(k)));
   const std::string ipc =
       "ipc://" + (std::filesystem::temp_directory_path() / ("bench-yars-" + std::to_string(::getpid()))).string();
-  std::printf("%-34s %12s %8s\n", "mode", "ticks/s", "ratio");
-  for (std::size_t episodes : {std::size_t{1}, batch}) {
-    const std::uint64_t t = episodes == 1 ? ticks * 4 : ticks;
-    const double base = in_process(model, episodes, t);
-    const double tcp = over_wire(model, "tcp://127.0.0.1:*", episodes, t);
-    const double unix_socket = over_wire(model, ipc, episodes, t);
-    std::printf("%-34s %12.0f %8.3f\n", ("in process, " + std::to_string(episodes) + " episode(s)").c_str(), base, 1.0);
-    std::printf("%-34s %12.0f %8.3f\n", ("tcp, " + std::to_string(episodes) + " per message").c_str(), tcp, tcp / base);
-    std::printf("%-34s %12.0f %8.3f\n", ("ipc, " + std::to_string(episodes) + " per message").c_str(), unix_socket,
-                unix_socket / base);
+  std::printf("%-44s %12s %8s\n", "mode", "ticks/s", "ratio");
+  for (std::size_t per : {std::size_t{1}, batch}) {
+    const std::uint64_t t = per == 1 ? ticks * 4 : ticks;
+    const std::string p = std::to_string(per) + " per message";
+    const double one = in_process(model, per, t), two = in_process(model, 2 * per, t);
+    const double tcp = over_wire(model, "tcp://127.0.0.1:*", per, 2, t);
+    const double tcp4 = over_wire(model, "tcp://127.0.0.1:*", per, 4, t);
+    const double unix_socket = over_wire(model, ipc, per, 2, t);
+    const double lockstep = over_wire(model, "tcp://127.0.0.1:*", per, 1, t);
+    const double threads2 = over_wire(model, "tcp://127.0.0.1:*", per, 2, t, 2);
+    line("in process, " + std::to_string(2 * per) + " episode(s), 1 thread", two, two);
+    line("tcp, " + p, tcp, two);
+    line("ipc, " + p, unix_socket, two);
+    line("  4 in flight: tcp, " + p, tcp4, in_process(model, 4 * per, t));
+    line("  lever off: tcp, " + p + ", lockstep", lockstep, one);
+    line("  lever on: tcp, " + p + ", server 2 threads", threads2, two);
   }
   std::printf("real-time factor per core in process: %.0f x\n", in_process(model, 1, ticks) * 0.008);
   return 0;

@@ -4,6 +4,8 @@
 //   start_episodes  reset new episodes up to the concurrency limit, first motor commands
 //   retire_ended    episodes that ended at reset leave before stepping
 //   step_episodes   one tick of every running episode in one simulator batch, fitness, next motors
+//                   (begin_tick + end_tick over a group of episodes)
+//   run_overlapped  the whole evaluation with two groups in flight, on a port that overlaps
 //   abort_running   a cancelled evaluation closes what still runs
 //   combine_trials  trial fitness and terms -> one EvalResult per task
 // Internal to hinton_eval: the header is not part of its interface.
@@ -62,6 +64,7 @@ struct EpisodeBatch {
   std::vector<TaskAccount> accounts;
   std::deque<std::pair<std::size_t, std::size_t>> pending;  // (task, trial) not started, in order
   std::vector<std::unique_ptr<RunningEpisode>> active;
+  std::size_t elsewhere = 0;  // running episodes held outside `active` (run_overlapped's groups)
   // Scratch buffers reused from tick to tick.
   std::vector<SimReset> resets;
   std::vector<SimStep> steps;
@@ -75,7 +78,13 @@ struct EpisodeBatch {
 void prepare_tasks(EpisodeBatch& batch);
 void start_episodes(EpisodeBatch& batch);
 void retire_ended(EpisodeBatch& batch);
+using Group = std::vector<std::unique_ptr<RunningEpisode>>;
+std::uint64_t begin_tick(EpisodeBatch& batch, const Group& group);
+void end_tick(EpisodeBatch& batch, Group& group, std::uint64_t ticket);
 void step_episodes(EpisodeBatch& batch);
+// Runs every pending and running episode to its end; true when cancelled (the episodes still
+// running are back in `active` for abort_running).
+bool run_overlapped(EpisodeBatch& batch);
 void abort_running(EpisodeBatch& batch);
 std::vector<EvalResult> combine_trials(const EpisodeBatch& batch, double wall_time_s);
 

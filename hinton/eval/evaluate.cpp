@@ -41,7 +41,11 @@ std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks, SimPort& port,
   EpisodeBatch batch(tasks, port, options);
   prepare_tasks(batch);
   bool cancelled = false;
-  while (!batch.pending.empty() || !batch.active.empty()) {
+  // Two batches in flight where the port has a wire to hide; a trace keeps lockstep, so that its
+  // rows come tick by tick.
+  const bool overlapped = port.overlaps() && !options.trace && options.overlap;
+  if (overlapped) cancelled = run_overlapped(batch);
+  while (!overlapped && (!batch.pending.empty() || !batch.active.empty())) {
     if (options.cancelled && options.cancelled()) {
       cancelled = true;
       break;

@@ -76,6 +76,7 @@ struct TraceTick {
 
 struct EvaluateOptions {
   std::size_t max_concurrent_episodes = 256;    // episodes in flight on the port
+  bool overlap = true;                          // two batches in flight on a port that overlaps
   std::function<double()> clock;                // seconds; for wall_time_s (cores read no clock)
   std::function<void(const TraceTick&)> trace;  // called for every tick of every episode
   std::function<bool()> cancelled;              // polled every tick; true = stop, status Aborted

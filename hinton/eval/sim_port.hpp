@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,31 @@ class SimPort {
   virtual void close(std::span<const std::uint64_t> episode_ids) = 0;
   // A fresh episode id, unique for this port.
   virtual std::uint64_t new_episode_id() = 0;
+
+  // Two batches in flight: start_step sends a tick of some episodes and returns a ticket at once,
+  // finish_step(ticket, out) waits for it. Between the two the caller may start another batch
+  // (other episodes) and work on the last one's results, so the network and the controller
+  // overlap the physics. The motor spans must stay valid until finish_step. A port that cannot
+  // overlap (in process: there is no wire to hide) steps in finish_step; overlaps() says which.
+  virtual bool overlaps() const { return false; }
+  virtual std::uint64_t start_step(std::span<const SimStep> steps) {
+    started_.emplace_back(next_ticket_, std::vector<SimStep>(steps.begin(), steps.end()));
+    return next_ticket_++;
+  }
+  virtual void finish_step(std::uint64_t ticket, std::span<SimObservation> out) {
+    for (auto it = started_.begin(); it != started_.end(); ++it)
+      if (it->first == ticket) {
+        const auto steps = std::move(it->second);
+        started_.erase(it);
+        step(steps, out);
+        return;
+      }
+    throw std::logic_error("finish_step: ticket " + std::to_string(ticket) + " was not started");
+  }
+
+ private:
+  std::vector<std::pair<std::uint64_t, std::vector<SimStep>>> started_;
+  std::uint64_t next_ticket_ = 1;
 };
 
 }  // namespace hinton

@@ -3,6 +3,9 @@
 // Timing (the one-tick sensor->motor delay): the observation of tick k feeds the network; the
 // motor commands it computes act during the tick k -> k+1; their effect first shows in
 // observation k+1.
+#include <array>
+#include <optional>
+
 #include "hinton/core/step.hpp"
 #include "hinton/eval/episode_batch.hpp"
 
@@ -46,7 +49,7 @@ void finish(EpisodeBatch& b, RunningEpisode& r, bool counted) {
 void start_episodes(EpisodeBatch& b) {
   const std::size_t first_new = b.active.size();
   b.resets.clear();
-  while (!b.pending.empty() && b.active.size() < b.options.max_concurrent_episodes) {
+  while (!b.pending.empty() && b.active.size() + b.elsewhere < b.options.max_concurrent_episodes) {
     auto [ti, trial] = b.pending.front();
     b.pending.pop_front();
     const PreparedTask& p = b.prepared[ti];
@@ -94,15 +97,19 @@ void retire_ended(EpisodeBatch& b) {
   if (!b.to_close.empty()) b.port.close(b.to_close);
 }
 
-void step_episodes(EpisodeBatch& b) {
+std::uint64_t begin_tick(EpisodeBatch& b, const Group& group) {
   b.steps.clear();
-  for (auto& r : b.active) b.steps.push_back(SimStep{r->episode_id, r->obs.step, r->motors});
-  b.out.assign(b.steps.size(), {});
-  b.port.step(b.steps, b.out);
+  for (const auto& r : group) b.steps.push_back(SimStep{r->episode_id, r->obs.step, r->motors});
+  return b.port.start_step(b.steps);
+}
+
+void end_tick(EpisodeBatch& b, Group& group, std::uint64_t ticket) {
+  b.out.assign(group.size(), {});
+  b.port.finish_step(ticket, b.out);
   b.to_close.clear();
   b.kept.clear();
-  for (std::size_t i = 0; i < b.active.size(); ++i) {
-    RunningEpisode& r = *b.active[i];
+  for (std::size_t i = 0; i < group.size(); ++i) {
+    RunningEpisode& r = *group[i];
     r.obs = std::move(b.out[i]);
     const auto& spec = b.tasks[r.task].spec;
     if (r.obs.status == SimStatus::Error) {
@@ -122,10 +129,51 @@ void step_episodes(EpisodeBatch& b) {
       continue;
     }
     compute_motors(b.prepared[r.task], r, spec.net_updates_per_tick);
-    b.kept.push_back(std::move(b.active[i]));
+    b.kept.push_back(std::move(group[i]));
   }
-  b.active.swap(b.kept);
+  group.swap(b.kept);
   if (!b.to_close.empty()) b.port.close(b.to_close);
+}
+
+void step_episodes(EpisodeBatch& b) { end_tick(b, b.active, begin_tick(b, b.active)); }
+
+// Two groups, each a tick ahead or behind the other: while the simulator steps one, its reply
+// travels or the network computes the other's next motors. An episode's ticks are the same as
+// in lockstep, so are its results; only the order of the calls differs.
+bool run_overlapped(EpisodeBatch& b) {
+  std::array<Group, 2> groups;
+  std::array<std::optional<std::uint64_t>, 2> tickets;
+  auto refill = [&](Group& g) {  // new episodes join this group (b.active is where they start)
+    b.elsewhere = groups[0].size() + groups[1].size();
+    start_episodes(b);
+    retire_ended(b);
+    for (auto& r : b.active) g.push_back(std::move(r));
+    b.active.clear();
+  };
+  refill(groups[0]);
+  // Half of the first episodes go to the second group.
+  for (std::size_t i = groups[0].size() / 2; i > 0; --i) {
+    groups[1].push_back(std::move(groups[0].back()));
+    groups[0].pop_back();
+  }
+  bool cancelled = false;
+  while (!groups[0].empty() || !groups[1].empty() || !b.pending.empty()) {
+    for (std::size_t g = 0; g < 2; ++g) {
+      if (tickets[g]) {
+        end_tick(b, groups[g], *tickets[g]);
+        tickets[g].reset();
+      }
+      if (b.options.cancelled && b.options.cancelled()) cancelled = true;
+      if (cancelled) continue;
+      refill(groups[g]);
+      if (!groups[g].empty()) tickets[g] = begin_tick(b, groups[g]);
+    }
+    if (cancelled && !tickets[0] && !tickets[1]) break;
+  }
+  b.elsewhere = 0;
+  for (auto& g : groups)
+    for (auto& r : g) b.active.push_back(std::move(r));
+  return cancelled;
 }
 
 void abort_running(EpisodeBatch& b) {

@@ -85,6 +85,11 @@ void RemoteSimPort::reset(std::span<const SimReset> resets, std::span<SimObserva
 }
 
 void RemoteSimPort::step(std::span<const SimStep> steps, std::span<SimObservation> out) {
+  finish_step(start_step(steps), out);
+}
+
+std::uint64_t RemoteSimPort::start_step(std::span<const SimStep> steps) {
+  auto& sent = tickets_[next_ticket_];
   for (std::size_t begin = 0; begin < steps.size(); begin += max_commands_) {
     const std::size_t end = std::min(steps.size(), begin + max_commands_);
     pb::Request req;
@@ -94,8 +99,22 @@ void RemoteSimPort::step(std::span<const SimStep> steps, std::span<SimObservatio
       s->set_step(steps[i].step);
       s->mutable_motors()->Assign(steps[i].motors.begin(), steps[i].motors.end());
     }
-    const auto reply = client_.call(req);
-    for (std::size_t i = begin; i < end; ++i) decode(reply.results(static_cast<int>(i - begin)), out[i]);
+    sent.emplace_back(client_.send(req), end - begin);
+  }
+  return next_ticket_++;
+}
+
+void RemoteSimPort::finish_step(std::uint64_t ticket, std::span<SimObservation> out) {
+  const auto it = tickets_.find(ticket);
+  if (it == tickets_.end())
+    throw std::logic_error("finish_step: ticket " + std::to_string(ticket) + " was not started");
+  const auto sent = std::move(it->second);
+  tickets_.erase(it);
+  std::size_t at = 0;
+  for (const auto& [id, count] : sent) {
+    const auto reply = client_.receive(id);
+    for (std::size_t i = 0; i < count; ++i) decode(reply.results(static_cast<int>(i)), out[at + i]);
+    at += count;
   }
 }
 

@@ -150,6 +150,60 @@ TEST_CASE("results do not depend on how many episodes run at once", "[eval][loop
   }
 }
 
+TEST_CASE("two batches in flight give the results of lockstep, with any concurrency limit", "[eval][loop]") {
+  std::vector<EvalTask> tasks;
+  for (int i = 0; i < 9; ++i) {
+    auto t = task(static_cast<std::uint64_t>(i), feedback_net(-0.1 * i, 0.05 * i), 3 + static_cast<std::uint32_t>(i));
+    t.spec.trial_seeds = {static_cast<std::uint64_t>(i), 7, 9};
+    tasks.push_back(t);
+  }
+  tasks[4].spec.warmup_steps = 2;
+  FakeSim lockstep;
+  const auto want = evaluate(tasks, lockstep);
+  CHECK(lockstep.max_tickets == 1);
+  for (std::size_t limit : {std::size_t{1}, std::size_t{2}, std::size_t{5}, std::size_t{256}}) {
+    INFO("at most " << limit << " episodes at once");
+    FakeSim sim;
+    sim.overlapping = true;
+    EvaluateOptions opt;
+    opt.max_concurrent_episodes = limit;
+    const auto r = evaluate(tasks, sim, opt);
+    CHECK(sim.max_tickets == (limit == 1 ? 1u : 2u));
+    CHECK(sim.max_in_flight <= (limit + 1) / 2);  // each batch holds half of the running episodes
+    CHECK(sim.open() == 0);
+    CHECK(sim.tickets == 0);
+    REQUIRE(r.size() == want.size());
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      CHECK(r[i].fitness == want[i].fitness);
+      CHECK(r[i].trial_fitness == want[i].trial_fitness);
+      CHECK(r[i].ticks == want[i].ticks);
+      CHECK(r[i].status == want[i].status);
+    }
+  }
+  // A trace keeps lockstep, so its rows come tick by tick.
+  FakeSim traced;
+  traced.overlapping = true;
+  EvaluateOptions opt;
+  opt.trace = [](const TraceTick&) {};
+  evaluate(tasks, traced, opt);
+  CHECK(traced.max_tickets == 1);
+}
+
+TEST_CASE("cancellation with two batches in flight waits for both, then aborts and closes", "[eval][loop]") {
+  FakeSim sim;
+  sim.overlapping = true;
+  int polls = 0;
+  EvaluateOptions opt;
+  opt.cancelled = [&] { return ++polls > 6; };
+  std::vector<EvalTask> tasks{task(1, constant_speed_net(0.1), 100), task(2, constant_speed_net(0.1), 100),
+                              task(3, constant_speed_net(0.1), 100)};
+  const auto r = evaluate(tasks, sim, opt);
+  for (const auto& x : r) CHECK(x.status == EvalStatus::Aborted);
+  CHECK(sim.max_tickets == 2);
+  CHECK(sim.tickets == 0);
+  CHECK(sim.open() == 0);
+}
+
 TEST_CASE("cancellation aborts every unfinished task and closes its episodes", "[eval][loop]") {
   FakeSim sim;
   int polls = 0;

@@ -15,6 +15,8 @@ class FakeSim final : public hinton::SimPort {
   double fall_x = 1e9;
   std::size_t max_in_flight = 0;  // largest number of episodes stepped in one batch
   std::size_t resets = 0, steps = 0, closes = 0;
+  bool overlapping = false;                  // claim a wire to hide: evaluate keeps two batches in flight
+  std::size_t tickets = 0, max_tickets = 0;  // batches started and not finished, and the most at once
 
   FakeSim() {
     layout_.robot = "point";
@@ -54,6 +56,15 @@ class FakeSim final : public hinton::SimPort {
     for (auto id : ids) closes += eps_.erase(id);
   }
   std::uint64_t new_episode_id() override { return next_++; }
+  bool overlaps() const override { return overlapping; }
+  std::uint64_t start_step(std::span<const hinton::SimStep> s) override {
+    max_tickets = std::max(max_tickets, ++tickets);
+    return SimPort::start_step(s);
+  }
+  void finish_step(std::uint64_t ticket, std::span<hinton::SimObservation> out) override {
+    --tickets;
+    SimPort::finish_step(ticket, out);
+  }
   std::size_t open() const { return eps_.size(); }
 
  private:

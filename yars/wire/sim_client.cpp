@@ -58,11 +58,35 @@ std::string SimClient::call_raw(const std::string& payload) {
   return msg.to_string();
 }
 
-isee::sim::v1::Reply SimClient::call(isee::sim::v1::Request& request) {
+isee::sim::v1::Reply SimClient::call(isee::sim::v1::Request& request) { return receive(send(request)); }
+
+std::uint64_t SimClient::send(isee::sim::v1::Request& request) {
   const std::uint64_t id = next_request_id_++;
   request.set_request_id(id);
+  socket_->dealer.send(zmq::buffer(request.SerializeAsString()), zmq::send_flags::none);
+  expected_[id] = request.commands_size();
+  return id;
+}
+
+isee::sim::v1::Reply SimClient::receive(std::uint64_t id) {
+  const auto wanted = expected_.find(id);
+  if (wanted == expected_.end()) throw SimClientError(fmt::format("request {} is not in flight", id));
+  const int commands = wanted->second;
+  expected_.erase(wanted);
+  auto checked = [&](isee::sim::v1::Reply reply) {
+    if (reply.has_error())
+      throw SimClientError(fmt::format("simulator refused the request: {} ({})", reply.error().text(),
+                                       isee::sim::v1::ErrorCode_Name(reply.error().code())));
+    if (reply.results_size() != commands)
+      throw SimClientError(fmt::format("simulator answered {} of {} commands", reply.results_size(), commands));
+    return reply;
+  };
+  if (auto early = arrived_.find(id); early != arrived_.end()) {
+    auto reply = std::move(early->second);
+    arrived_.erase(early);
+    return checked(std::move(reply));
+  }
   auto& s = socket_->dealer;
-  s.send(zmq::buffer(request.SerializeAsString()), zmq::send_flags::none);
   const auto deadline = std::chrono::steady_clock::now() + timeout_;
   for (;;) {
     const auto left =
@@ -78,14 +102,9 @@ isee::sim::v1::Reply SimClient::call(isee::sim::v1::Request& request) {
     isee::sim::v1::Reply reply;
     if (!reply.ParseFromArray(msg.data(), static_cast<int>(msg.size())))
       throw SimClientError("the simulator sent an unparsable reply");
-    if (reply.request_id() != id) continue;  // a late answer to an earlier request
-    if (reply.has_error())
-      throw SimClientError(fmt::format("simulator refused the request: {} ({})", reply.error().text(),
-                                       isee::sim::v1::ErrorCode_Name(reply.error().code())));
-    if (static_cast<int>(reply.results_size()) != request.commands_size())
-      throw SimClientError(
-          fmt::format("simulator answered {} of {} commands", reply.results_size(), request.commands_size()));
-    return reply;
+    if (reply.request_id() == id) return checked(std::move(reply));
+    // Another request in flight: kept for its receive. A late answer to a timed-out one: dropped.
+    if (expected_.count(reply.request_id()) != 0) arrived_.emplace(reply.request_id(), std::move(reply));
   }
 }
 

@@ -1,8 +1,11 @@
 #pragma once
 // Client side of isee.sim over ZeroMQ: a DEALER that says Hello and then exchanges batched
-// requests in lockstep. Used by hinton, the tests and the benchmarks.
+// requests, in lockstep (call) or with several in flight (send, then receive), so that the
+// network and the client's own work overlap the simulator's physics. Used by hinton, the tests
+// and the benchmarks.
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -35,10 +38,17 @@ class SimClient {
 
   const isee::sim::v1::Welcome& welcome() const { return welcome_; }
 
-  // Sends the request (request_id is filled in) and waits for its reply. Replies to other
-  // (earlier, timed-out) requests are discarded. Throws SimClientError on timeout or when the
-  // reply carries a request-level error.
+  // Sends the request (request_id is filled in) and waits for its reply: receive(send(request)).
   isee::sim::v1::Reply call(isee::sim::v1::Request& request);
+
+  // Sends the request (request_id is filled in) without waiting; returns its id for receive.
+  std::uint64_t send(isee::sim::v1::Request& request);
+  // Waits for the reply to a sent request. Replies to other requests in flight that arrive first
+  // are kept for their own receive; replies to requests no longer awaited (timed out) are
+  // discarded. Throws SimClientError on timeout, on an unparsable reply or when the reply carries
+  // a request-level error or the wrong number of results.
+  isee::sim::v1::Reply receive(std::uint64_t request_id);
+  std::size_t in_flight() const { return expected_.size(); }
 
   // Sends raw bytes and returns the raw reply (conformance tests send malformed frames).
   std::string call_raw(const std::string& payload);
@@ -52,6 +62,8 @@ class SimClient {
   std::unique_ptr<Socket> socket_;
   std::chrono::milliseconds timeout_;
   std::uint64_t next_request_id_ = 1;
+  std::map<std::uint64_t, int> expected_;                  // request id -> commands, for requests in flight
+  std::map<std::uint64_t, isee::sim::v1::Reply> arrived_;  // replies that came before their receive
   isee::sim::v1::Welcome welcome_;
   std::function<bool()> interrupted_;
 };

@@ -78,17 +78,17 @@ void SimServer::run(const std::function<bool()>& also_stop) {
       envelopes.push_back(std::move(envelope));
       if (batch.size() >= 1024) break;
     }
-    if (!batch.empty()) {
-      auto replies = service_.handle(batch);
-      for (std::size_t i = 0; i < replies.size(); ++i) {
+    // Each reply goes out as soon as its group of requests is stepped (SimService::handle_each), so
+    // a client with several requests in flight gets the first back while the next is stepped.
+    if (!batch.empty())
+      service_.handle_each(batch, [&](std::size_t i, const std::string& reply) {
         try {
           for (auto& f : envelopes[i]) s.send(f, zmq::send_flags::sndmore);
-          s.send(zmq::buffer(replies[i]), zmq::send_flags::none);
+          s.send(zmq::buffer(reply), zmq::send_flags::none);
         } catch (const zmq::error_t& e) {  // the client went away (EHOSTUNREACH): drop the reply
           spdlog::debug("reply dropped: {}", e.what());
         }
-      }
-    }
+      });
     const auto now = std::chrono::steady_clock::now();
     if (now - last_reap > std::chrono::seconds(10)) {
       if (auto n = service_.reap_idle(now); n > 0) spdlog::info("dropped {} idle connection(s)", n);

@@ -17,39 +17,47 @@ std::size_t SimService::episode_count() const {
 }
 
 std::vector<std::string> SimService::handle(const std::vector<Incoming>& incoming) {
-  std::vector<std::string> sessions;
+  std::vector<std::string> out(incoming.size());
+  handle_each(incoming, [&](std::size_t i, const std::string& reply) { out[i] = reply; });
+  return out;
+}
+
+void SimService::handle_each(const std::vector<Incoming>& incoming, const Answer& answer) {
   std::vector<pb::Request> requests(incoming.size());
   std::vector<bool> parsed(incoming.size());
-  sessions.reserve(incoming.size());
-  for (std::size_t i = 0; i < incoming.size(); ++i) {
-    sessions.push_back(incoming[i].session);
+  for (std::size_t i = 0; i < incoming.size(); ++i)
     parsed[i] = incoming[i].refusal.empty() && requests[i].ParseFromString(incoming[i].payload);
-  }
-  // Unparsable requests get a MALFORMED reply and take no part in the batch.
-  std::vector<std::string> good_sessions;
-  std::vector<pb::Request> good;
+  std::vector<std::string> sessions;
+  std::vector<pb::Request> group;
+  std::vector<std::size_t> where;  // the group's indices into `incoming`
+  std::size_t commands = 0;
+  auto run_group = [&] {
+    if (group.empty()) return;
+    const auto replies = handle_parsed(sessions, group);
+    for (std::size_t k = 0; k < replies.size(); ++k) answer(where[k], replies[k].SerializeAsString());
+    sessions.clear();
+    group.clear();
+    where.clear();
+    commands = 0;
+  };
   for (std::size_t i = 0; i < incoming.size(); ++i) {
-    if (!parsed[i]) continue;
-    good_sessions.push_back(sessions[i]);
-    good.push_back(std::move(requests[i]));
-  }
-  auto replies = handle_parsed(good_sessions, good);
-  std::vector<std::string> out(incoming.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < incoming.size(); ++i) {
-    if (parsed[i]) {
-      out[i] = replies[k++].SerializeAsString();
-    } else {
+    if (!parsed[i]) {  // a MALFORMED reply; it takes no part in a group
       ++stats_.errors;
       pb::Reply r;
       set_error(*r.mutable_error(), pb::MALFORMED,
                 !incoming[i].refusal.empty() ? incoming[i].refusal
                                              : fmt::format("request of {} bytes is not a parsable isee.sim.v1.Request",
                                                            incoming[i].payload.size()));
-      out[i] = r.SerializeAsString();
+      answer(i, r.SerializeAsString());
+      continue;
     }
+    sessions.push_back(incoming[i].session);
+    commands += static_cast<std::size_t>(std::max(1, requests[i].commands_size()));
+    group.push_back(std::move(requests[i]));
+    where.push_back(i);
+    if (commands >= threads()) run_group();
   }
-  return out;
+  run_group();
 }
 
 std::vector<pb::Reply> SimService::handle_parsed(const std::vector<std::string>& keys,

@@ -6,9 +6,11 @@
 // one file each: admit (sim_admit.cpp: Hello, limits, commands grouped by episode), execute
 // (sim_execute.cpp: Reset, Step and Close of one episode on a pool thread), then closed episodes
 // are dropped (sim_service.cpp).
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -46,6 +48,13 @@ class SimService {
 
   // Parses and executes every request; returns one serialised Reply per request, same order.
   std::vector<std::string> handle(const std::vector<Incoming>& requests);
+
+  // The same, answering each request through answer(index, serialised reply) as soon as it is
+  // done: the requests run in groups, in arrival order, each group as many requests as keep the
+  // threads busy (a group's commands run concurrently; one thread takes one request at a time).
+  using Answer = std::function<void(std::size_t, const std::string&)>;
+  void handle_each(const std::vector<Incoming>& requests, const Answer& answer);
+  unsigned threads() const { return std::max(1u, pool_.size()); }
 
   // The same for already-parsed requests (tests).
   std::vector<isee::sim::v1::Reply> handle_parsed(const std::vector<std::string>& sessions,
