@@ -2,18 +2,24 @@
 // against the same episodes driven over isee.sim (ZeroMQ tcp and ipc), with 1 episode per message
 // and with a batch of many. Prints ratios to the in-process rate of as many episodes on one thread
 // (the physics limit of the simulator's one thread); the goals (issue 16): >= 0.9 for 32 per
-// message, >= 0.6 for 1 per message over TCP. The headline lines use every lever hinton uses (two
-// messages in flight); the lines below them switch one lever off or on:
+// message, >= 0.6 for 1 per message over TCP. The headline lines use the levers hinton uses (two
+// messages in flight, each answered as soon as it is stepped); the lines below them switch one
+// lever off or on:
 //   lockstep          one message in flight: the client waits for each reply
-//   server 2 threads  yars serve --threads 2 steps a message's episodes in parallel
+//   4 in flight       four messages in flight (a client with many single-episode messages)
+//   server 2 threads  yars serve --threads 2 steps a message's episodes in parallel (its ratio is
+//                     to one thread in process, so above 1 on two cores)
 // Usage: bench_sim_transport [ticks] [batch]
 #include <unistd.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <thread>
+#include <vector>
 
 #include "yars/core/episode.hpp"
 #include "yars/core/sine_gait.hpp"
@@ -92,10 +98,6 @@ double over_wire(const std::shared_ptr<const yars::RobotModel>& model, const std
   return rate;
 }
 
-void line(const std::string& mode, double rate, double base) {
-  std::printf("%-44s %12.0f %8.3f\n", mode.c_str(), rate, rate / base);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -107,21 +109,34 @@ int main(int argc, char** argv) {
   const std::string ipc =
       "ipc://" + (std::filesystem::temp_directory_path() / ("bench-yars-" + std::to_string(::getpid()))).string();
   std::printf("%-44s %12s %8s\n", "mode", "ticks/s", "ratio");
+  // Each ratio is the median of `rounds` pairs measured back to back (in process, then over the
+  // wire), so a machine whose speed drifts during the run affects both sides of a pair alike.
+  constexpr int rounds = 3;
+  auto paired = [&](std::size_t episodes, std::uint64_t t, const std::function<double()>& wire) {
+    std::vector<double> ratios, rates;
+    for (int r = 0; r < rounds; ++r) {
+      const double base = in_process(model, episodes, t);
+      const double rate = wire();
+      ratios.push_back(rate / base);
+      rates.push_back(rate);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    std::sort(rates.begin(), rates.end());
+    return std::pair{rates[rounds / 2], ratios[rounds / 2]};
+  };
+  auto line = [](const std::string& mode, std::pair<double, double> m) {
+    std::printf("%-44s %12.0f %8.3f\n", mode.c_str(), m.first, m.second);
+  };
+  const std::string tcp = "tcp://127.0.0.1:*";
   for (std::size_t per : {std::size_t{1}, batch}) {
     const std::uint64_t t = per == 1 ? ticks * 4 : ticks;
     const std::string p = std::to_string(per) + " per message";
-    const double one = in_process(model, per, t), two = in_process(model, 2 * per, t);
-    const double tcp = over_wire(model, "tcp://127.0.0.1:*", per, 2, t);
-    const double tcp4 = over_wire(model, "tcp://127.0.0.1:*", per, 4, t);
-    const double unix_socket = over_wire(model, ipc, per, 2, t);
-    const double lockstep = over_wire(model, "tcp://127.0.0.1:*", per, 1, t);
-    const double threads2 = over_wire(model, "tcp://127.0.0.1:*", per, 2, t, 2);
-    line("in process, " + std::to_string(2 * per) + " episode(s), 1 thread", two, two);
-    line("tcp, " + p, tcp, two);
-    line("ipc, " + p, unix_socket, two);
-    line("  4 in flight: tcp, " + p, tcp4, in_process(model, 4 * per, t));
-    line("  lever off: tcp, " + p + ", lockstep", lockstep, one);
-    line("  lever on: tcp, " + p + ", server 2 threads", threads2, two);
+    line("tcp, " + p, paired(2 * per, t, [&] { return over_wire(model, tcp, per, 2, t); }));
+    line("ipc, " + p, paired(2 * per, t, [&] { return over_wire(model, ipc, per, 2, t); }));
+    line("  lever off: tcp, " + p + ", lockstep", paired(per, t, [&] { return over_wire(model, tcp, per, 1, t); }));
+    line("  4 in flight: tcp, " + p, paired(4 * per, t, [&] { return over_wire(model, tcp, per, 4, t); }));
+    line("  lever on: tcp, " + p + ", server 2 threads",
+         paired(2 * per, t, [&] { return over_wire(model, tcp, per, 2, t, 2); }));
   }
   std::printf("real-time factor per core in process: %.0f x\n", in_process(model, 1, ticks) * 0.008);
   return 0;

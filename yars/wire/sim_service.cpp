@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "yars/wire/codec.hpp"
 #include "yars/wire/sim_error.hpp"
 
@@ -51,6 +53,9 @@ void SimService::handle_each(const std::vector<Incoming>& incoming, const Answer
       answer(i, r.SerializeAsString());
       continue;
     }
+    // One request per connection in a group: a client's requests in flight are answered one
+    // by one, so that its first reply does not wait for its second request's physics.
+    if (std::find(sessions.begin(), sessions.end(), incoming[i].session) != sessions.end()) run_group();
     sessions.push_back(incoming[i].session);
     commands += static_cast<std::size_t>(std::max(1, requests[i].commands_size()));
     group.push_back(std::move(requests[i]));

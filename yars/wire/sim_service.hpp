@@ -50,8 +50,9 @@ class SimService {
   std::vector<std::string> handle(const std::vector<Incoming>& requests);
 
   // The same, answering each request through answer(index, serialised reply) as soon as it is
-  // done: the requests run in groups, in arrival order, each group as many requests as keep the
-  // threads busy (a group's commands run concurrently; one thread takes one request at a time).
+  // done: the requests run in groups, in arrival order, each group as many requests of different
+  // connections as keep the threads busy (a group's commands run concurrently; one thread takes
+  // one request at a time, and a connection's requests in flight are taken one at a time).
   using Answer = std::function<void(std::size_t, const std::string&)>;
   void handle_each(const std::vector<Incoming>& requests, const Answer& answer);
   unsigned threads() const { return std::max(1u, pool_.size()); }
