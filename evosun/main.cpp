@@ -45,6 +45,10 @@ int main(int argc, char** argv) {
   app.add_option("--heartbeat-ms", heartbeat_ms, "Heartbeat interval")
       ->check(CLI::Range(10u, 60000u))
       ->capture_default_str();
+  app.add_option("--min-workers", farm.min_workers,
+                 "Deal out the first generation once this many workers have joined (or after 30 s)")
+      ->check(CLI::Range(1u, 1024u))
+      ->capture_default_str();
   app.add_option("--liveness", farm.liveness, "Missed heartbeats before a worker is dead")
       ->check(CLI::Range(2u, 100u))
       ->capture_default_str();

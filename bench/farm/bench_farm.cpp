@@ -5,7 +5,14 @@
 //     driving its own yars server over TCP) divided by the same tasks evaluated in process on the
 //     same number of threads (goal >= 0.9). Workers and simulators run as threads of this process
 //     here; `isee run` runs them as processes.
+//  3. worker scaling: the farm's evaluations/s with 2 workers over 1 (goal >= 1.8 on 2 cores);
+//  4. cost per evaluation as the population grows (20 / 50 / 200 offspring per leg population,
+//     whole generations: ENS3 variation and selection included) and as the network grows (20 /
+//     100 / 500 hidden and output neurons, in process): it should grow no faster than the physics
+//     and the network step.
+// Ratios are medians of three back-to-back pairs: these machines are shared and their speed drifts.
 // Usage: bench_farm [tasks-for-dispatch]
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -14,9 +21,11 @@
 #include <zmq.hpp>
 
 #include "common/paths.hpp"
+#include "common/rng.hpp"
 #include "evosun/config/experiment.hpp"
 #include "evosun/core/evolution.hpp"
 #include "evosun/run/inline_evaluator.hpp"
+#include "evosun/run/run_loop.hpp"
 #include "evosun/wire/farm_evaluator.hpp"
 #include "hinton/sim/local_sim_port.hpp"
 #include "hinton/sim/remote_sim_port.hpp"
@@ -69,6 +78,94 @@ std::vector<evosun::EvalTask> demo_tasks(const evosun::Experiment& e, std::size_
   return out;
 }
 
+// Evaluations/s of `tasks` on a farm of `workers` hinton workers, each with its own yars server
+// over TCP, all threads of this process.
+double farm_rate(const evosun::Experiment& experiment, const std::shared_ptr<const yars::RobotModel>& model,
+                 const std::vector<evosun::EvalTask>& tasks, unsigned workers) {
+  std::vector<std::unique_ptr<yars::wire::SimServer>> sims;
+  std::vector<std::thread> sim_threads, worker_threads;
+  std::atomic<bool> stop{false};
+  evosun::FarmOptions o;
+  o.min_workers = workers;
+  evosun::FarmEvaluator farm(o, experiment.evaluation);
+  for (unsigned i = 0; i < workers; ++i) {
+    yars::wire::ServerOptions so;
+    so.bind = "tcp://127.0.0.1:*";
+    sims.push_back(std::make_unique<yars::wire::SimServer>(model, so));
+    sim_threads.emplace_back([s = sims.back().get()] { s->run(); });
+  }
+  for (unsigned i = 0; i < workers; ++i)
+    worker_threads.emplace_back([&, i] {
+      hinton::RemoteSimPort port(sims[i]->endpoint());
+      hinton::wire::WorkerOptions wo;
+      wo.server = farm.endpoint();
+      wo.worker_id = "bench/" + std::to_string(i);
+      wo.capacity = 64;
+      hinton::wire::FarmWorker worker(wo, port);
+      worker.run([&] { return stop.load(); });
+    });
+  farm.evaluate(std::vector<evosun::EvalTask>{});  // waits for the workers to join
+  const auto t0 = Clock::now();
+  farm.evaluate(tasks);
+  const double rate = static_cast<double>(tasks.size()) / seconds_since(t0);
+  stop.store(true);
+  for (auto& t : worker_threads) t.join();
+  for (auto& s : sims) s->stop();
+  for (auto& t : sim_threads) t.join();
+  return rate;
+}
+
+double inline_rate(const evosun::Experiment& experiment, const std::shared_ptr<const yars::RobotModel>& model,
+                   const std::vector<evosun::EvalTask>& tasks, unsigned threads) {
+  hinton::LocalSimPort port(model, threads);
+  evosun::InlineEvaluator inline_eval(port, experiment.evaluation);
+  const auto t0 = Clock::now();
+  inline_eval.evaluate(tasks);
+  return static_cast<double>(tasks.size()) / seconds_since(t0);
+}
+
+// The median of three ratios a()/b(), each pair measured back to back.
+double median_ratio(const std::function<double()>& a, const std::function<double()>& b, double* a_rate = nullptr,
+                    double* b_rate = nullptr) {
+  std::vector<double> r, ra, rb;
+  for (int k = 0; k < 3; ++k) {
+    ra.push_back(a());
+    rb.push_back(b());
+    r.push_back(ra.back() / rb.back());
+  }
+  std::sort(r.begin(), r.end());
+  std::sort(ra.begin(), ra.end());
+  std::sort(rb.begin(), rb.end());
+  if (a_rate) *a_rate = ra[1];
+  if (b_rate) *b_rate = rb[1];
+  return r[1];
+}
+
+// A random network of `size` hidden and output neurons on the Aibo's sensors and motors, about
+// five synapses per hidden neuron (an evolved gait has 4). The outputs get no synapse, so every
+// network stands the robot still: the physics is the same for every size and the difference in
+// cost is the network step alone.
+evosun::Genome random_net(const yars::RobotDescription& d, std::size_t size, std::uint64_t seed) {
+  isee::Rng rng(seed);
+  evosun::Genome n;
+  std::uint32_t id = 0;
+  for (const auto& c : d.sensors) n.neurons.push_back({id++, hinton::Role::Input, 0.0, c.name, ""});
+  const std::uint32_t first = id;
+  for (const auto& c : d.motors) n.neurons.push_back({id++, hinton::Role::Output, 0.0, c.name, ""});
+  while (n.neurons.size() < d.sensors.size() + size) n.neurons.push_back({id++, hinton::Role::Hidden, 0.0, "", ""});
+  for (std::uint32_t t = first + static_cast<std::uint32_t>(d.motors.size()); t < id; ++t)
+    for (int k = 0; k < 5; ++k)
+      n.synapses.push_back({static_cast<std::uint32_t>(rng.uniform() * id), t, rng.uniform(-0.5, 0.5)});
+  std::sort(n.synapses.begin(), n.synapses.end(), [](const auto& a, const auto& b) {
+    return std::pair{a.source, a.target} < std::pair{b.source, b.target};
+  });
+  n.synapses.erase(
+      std::unique(n.synapses.begin(), n.synapses.end(),
+                  [](const auto& a, const auto& b) { return a.source == b.source && a.target == b.target; }),
+      n.synapses.end());
+  return n;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,48 +195,74 @@ int main(int argc, char** argv) {
   const unsigned threads = 2;
   const auto tasks = demo_tasks(experiment, 2);
   auto model = yars::load_robot(experiment.robot);
-  double inline_rate = 0;
-  {
-    hinton::LocalSimPort port(model, threads);
-    evosun::InlineEvaluator inline_eval(port, experiment.evaluation);
-    const auto t0 = Clock::now();
-    inline_eval.evaluate(tasks);
-    inline_rate = static_cast<double>(tasks.size()) / seconds_since(t0);
-  }
-  double farm_rate = 0;
-  {
-    std::vector<std::unique_ptr<yars::wire::SimServer>> sims;
-    std::vector<std::thread> sim_threads, worker_threads;
-    std::atomic<bool> stop{false};
-    evosun::FarmOptions o;
-    evosun::FarmEvaluator farm(o, experiment.evaluation);
-    for (unsigned i = 0; i < threads; ++i) {
-      yars::wire::ServerOptions so;
-      so.bind = "tcp://127.0.0.1:*";
-      sims.push_back(std::make_unique<yars::wire::SimServer>(model, so));
-      sim_threads.emplace_back([s = sims.back().get()] { s->run(); });
-    }
-    for (unsigned i = 0; i < threads; ++i)
-      worker_threads.emplace_back([&, i] {
-        hinton::RemoteSimPort port(sims[i]->endpoint());
-        hinton::wire::WorkerOptions wo;
-        wo.server = farm.endpoint();
-        wo.worker_id = "bench/" + std::to_string(i);
-        wo.capacity = 64;
-        hinton::wire::FarmWorker worker(wo, port);
-        worker.run([&] { return stop.load(); });
-      });
-    farm.serve_idle(std::chrono::milliseconds(300));
-    const auto t0 = Clock::now();
-    farm.evaluate(tasks);
-    farm_rate = static_cast<double>(tasks.size()) / seconds_since(t0);
-    stop.store(true);
-    for (auto& t : worker_threads) t.join();
-    for (auto& s : sims) s->stop();
-    for (auto& t : sim_threads) t.join();
-  }
+  double in_rate = 0, f_rate = 0;
+  const double farm_ratio =
+      median_ratio([&] { return farm_rate(experiment, model, tasks, threads); },
+                   [&] { return inline_rate(experiment, model, tasks, threads); }, &f_rate, &in_rate);
   std::printf(
       "demo evaluations: in process %.1f eval/s, farm %.1f eval/s, ratio %.3f (goal >= 0.9), %u cores, %zu tasks\n",
-      inline_rate, farm_rate, farm_rate / inline_rate, threads, tasks.size());
+      in_rate, f_rate, farm_ratio, threads, tasks.size());
+
+  // 3. Worker scaling.
+  double one = 0, two = 0;
+  const double scaling = median_ratio([&] { return farm_rate(experiment, model, tasks, 2); },
+                                      [&] { return farm_rate(experiment, model, tasks, 1); }, &two, &one);
+  std::printf("worker scaling: 1 worker %.1f eval/s, 2 workers %.1f eval/s, ratio %.3f (goal >= 1.8), %zu tasks\n", one,
+              two, scaling, tasks.size());
+
+  // 4a. Population size: whole generations (ENS3 included) of 100-tick episodes, in process.
+  double per_eval_20 = 0;
+  for (unsigned size : {20u, 50u, 200u}) {
+    auto e = experiment;
+    e.evaluation.steps = 100;
+    for (auto& pop : e.evolution.populations)
+      if (pop.params.freeze == evosun::Freeze::None) {
+        pop.params.target_size = size;
+        pop.params.max_size = 4 * size;
+      }
+    hinton::LocalSimPort port(model, threads);
+    evosun::InlineEvaluator eval(port, e.evaluation);
+    evosun::Evolution evo(e.evolution, e.seed);
+    const auto combining = evosun::trial_combining(e);
+    evosun::run_generation(evo, eval, combining);  // grow to the size first
+    std::size_t evaluations = 0;
+    const auto t0 = Clock::now();
+    for (int g = 0; g < 2; ++g) {
+      evaluations += evo.tasks().size();
+      evosun::run_generation(evo, eval, combining);
+    }
+    const double per_eval = seconds_since(t0) / static_cast<double>(evaluations);
+    if (size == 20) per_eval_20 = per_eval;
+    std::printf("population %3u: %zu evaluations in 2 generations, %.2f ms each, x%.2f of population 20\n", size,
+                evaluations, 1e3 * per_eval, per_eval / per_eval_20);
+  }
+
+  // 4b. Network size: random networks on the Aibo for 200 ticks, in process on one thread; the
+  // physics alone is the rate of a network of outputs only.
+  const auto description = yars::describe(*model);
+  auto net_rate = [&](std::size_t size) {
+    std::vector<evosun::EvalTask> net_tasks;
+    for (std::uint64_t i = 0; i < 16; ++i) {
+      evosun::EvalTask t;
+      t.id = i + 1;
+      t.seed = i + 1;
+      evosun::Genome net = size == 0 ? evosun::Genome{} : random_net(description, size, i + 1);
+      if (size == 0)
+        for (const auto& c : description.motors)
+          net.neurons.push_back(
+              {static_cast<std::uint32_t>(net.neurons.size()), hinton::Role::Output, 0.0, c.name, ""});
+      t.network = net;
+      net_tasks.push_back(t);
+    }
+    auto e = experiment;
+    e.evaluation.steps = 200;
+    return inline_rate(e, model, net_tasks, 1) * 200.0;  // ticks/s
+  };
+  for (std::size_t size : {std::size_t{20}, std::size_t{100}, std::size_t{500}}) {
+    double rate = 0, physics = 0;
+    const double ratio = median_ratio([&] { return net_rate(size); }, [&] { return net_rate(0); }, &rate, &physics);
+    std::printf("network %3zu neurons: %.0f ticks/s, %.3f of the physics alone (%.0f ticks/s)\n", size, rate, ratio,
+                physics);
+  }
   return 0;
 }

@@ -33,6 +33,7 @@ struct FarmEvaluator::Impl {
   std::unique_ptr<isee::transport::ServerSocket> server;
   zmq::socket_t* router = nullptr;                          // server's socket
   std::map<std::string, Worker> workers;                    // by worker id
+  bool waited_for_workers = false;                          // for FarmOptions::min_workers
   std::unordered_map<std::string, std::string> by_routing;  // routing id -> worker id
   // Connections of workers declared dead or replaced by a reconnect (routing id -> worker id):
   // results still arriving on them are judged by the ledger. Bounded: oldest forgotten first.
@@ -328,6 +329,17 @@ std::vector<TaskOutcome> FarmEvaluator::evaluate(std::span<const EvalTask> tasks
   Impl& s = *impl_;
   s.load(tasks);
   auto last_house = Clock::now();
+  if (!s.waited_for_workers) {  // once per process: the farm is starting
+    s.waited_for_workers = true;
+    const auto until = Clock::now() + s.options.min_workers_wait;
+    while (s.workers.size() < s.options.min_workers && Clock::now() < until) {
+      if (stop && stop()) throw EvaluationCancelled();
+      s.receive(std::chrono::milliseconds(10));
+    }
+    if (s.workers.size() < s.options.min_workers)
+      spdlog::warn("{} of {} workers joined within {} ms; going on with them", s.workers.size(), s.options.min_workers,
+                   s.options.min_workers_wait.count());
+  }
   while (!s.ledger.complete()) {
     if (stop && stop()) {
       s.ledger.clear_leases();

@@ -24,6 +24,11 @@ struct FarmOptions {
   unsigned max_attempts = 5;                  // a task failing this often stops the run
   std::int64_t max_message_bytes = 64 << 20;  // larger messages make ZeroMQ drop the worker
   isee::curve::ServerSecurity security;       // CURVE + allowlist when enabled, else plaintext
+  // The first generation is dealt out once this many workers have joined, or after
+  // min_workers_wait with those there are: a farm started together shares generation 0 instead of
+  // its first worker taking all of it. Results do not depend on it.
+  unsigned min_workers = 1;
+  std::chrono::milliseconds min_workers_wait{30000};
 };
 
 struct WorkerInfo {

@@ -82,6 +82,7 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
     for (const auto& a : {"--bind", "tcp://127.0.0.1:*", "--control", control.c_str(), "--log-level"})
       evosun_args.emplace_back(a);
     evosun_args.push_back(log_level);
+    evosun_args.insert(evosun_args.end(), {"--min-workers", std::to_string(workers)});  // they start together
     for (auto& f : key_flags(keys, "evosun")) evosun_args.push_back(std::move(f));
     const auto server = sup.start({"evosun", evosun_args, true, false}, std::chrono::seconds(60)).endpoint;
     for (unsigned i = 0; i < workers; ++i) {
