@@ -52,12 +52,12 @@ void trivial_worker(const std::string& endpoint, const std::string& id, std::ato
   s.send(zmq::buffer(hello.SerializeAsString()), zmq::send_flags::none);
   fpb::WorkerMessage result;
   result.mutable_result()->set_status(fpb::OK);
+  fpb::ServerMessage msg;  // reused, as a worker does: parsing into it keeps its allocations
   while (!stop.load()) {
     zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
     if (zmq::poll(&item, 1, std::chrono::milliseconds(20)) == 0) continue;
     zmq::message_t m;
     while (s.recv(m, zmq::recv_flags::dontwait)) {
-      fpb::ServerMessage msg;
       if (!msg.ParseFromArray(m.data(), static_cast<int>(m.size())) || !msg.has_task()) continue;
       result.mutable_result()->set_task_id(msg.task().task_id());
       result.mutable_result()->set_attempt(msg.task().attempt());
@@ -172,24 +172,29 @@ int main(int argc, char** argv) {
   const std::size_t n_dispatch = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 20000;
   const auto experiment = evosun::load_experiment(isee::resolve_data_file("experiments/demo.yaml"));
 
-  // 1. Dispatch rate.
-  {
+  // 1. Dispatch rate, the median of three runs.
+  std::vector<double> dispatch;
+  std::size_t dispatched = 0;
+  for (int round = 0; round < 3; ++round) {
     evosun::FarmOptions o;
+    o.min_workers = 2;
     evosun::FarmEvaluator farm(o, experiment.evaluation);
     std::atomic<bool> stop{false};
     std::thread w1(trivial_worker, farm.endpoint(), "t1", std::ref(stop));
     std::thread w2(trivial_worker, farm.endpoint(), "t2", std::ref(stop));
-    farm.serve_idle(std::chrono::milliseconds(200));
+    farm.evaluate(std::vector<evosun::EvalTask>{});  // waits for both to join
     const auto tasks = demo_tasks(experiment, n_dispatch / 35 + 1);
     const auto t0 = Clock::now();
     farm.evaluate(tasks);
-    const double dt = seconds_since(t0);
+    dispatch.push_back(static_cast<double>(tasks.size()) / seconds_since(t0));
+    dispatched = tasks.size();
     stop.store(true);
     w1.join();
     w2.join();
-    std::printf("dispatch: %zu tasks in %.3f s = %.0f tasks/s (goal >= 20000), 2 trivial workers\n", tasks.size(), dt,
-                static_cast<double>(tasks.size()) / dt);
   }
+  std::sort(dispatch.begin(), dispatch.end());
+  std::printf("dispatch: %zu tasks, %.0f tasks/s (median of 3; goal >= 50000), 2 trivial workers\n", dispatched,
+              dispatch[1]);
 
   // 2. Farm versus in process on the same number of cores.
   const unsigned threads = 2;

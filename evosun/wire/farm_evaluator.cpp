@@ -218,8 +218,9 @@ struct FarmEvaluator::Impl {
     std::vector<std::uint64_t> ids;
     ids.reserve(generation.size());
     wire_tasks.assign(generation.size(), std::string{});
+    fpb::ServerMessage m;  // reused: Clear keeps the allocations of the last task's network
     for (std::size_t i = 0; i < generation.size(); ++i) {
-      fpb::ServerMessage m;
+      m.Clear();
       hinton::wire::encode(to_hinton_task(generation[i], spec), *m.mutable_task());
       m.mutable_task()->set_generation(generation[i].generation);
       wire_tasks[i] = m.SerializeAsString();
