@@ -1,7 +1,8 @@
 #pragma once
 // The transport-free heart of `yars serve`: sessions (one per connection), their episodes, and the
-// execution of a set of requests. Requests of one call are processed together: commands of
-// different episodes run concurrently on the thread pool, commands of one episode in order.
+// execution of a set of requests. Requests are processed in groups of different connections, in
+// arrival order: commands of different episodes run concurrently on the thread pool, commands of
+// one episode in order, and each group is answered as soon as it is done (handle_each).
 // Sockets live in sim_server.cpp; tests drive this class directly as well. The stages of a call,
 // one file each: admit (sim_admit.cpp: Hello, limits, commands grouped by episode), execute
 // (sim_execute.cpp: Reset, Step and Close of one episode on a pool thread), then closed episodes
