@@ -2,11 +2,13 @@
 // and a worker that dies mid-generation changes nothing but the ledger's counters.
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <zmq.hpp>
 
 #include "evosun/core/evolution.hpp"
 #include "hinton/wire/eval_codec.hpp"
 #include "tests/farm/farm_fixture.hpp"
+#include "tests/wait_until.hpp"
 
 using namespace farmtest;
 
@@ -40,6 +42,39 @@ TEST_CASE("a farm of 1 or 3 workers gives the inline result bit for bit", "[farm
     CHECK(farm.workers().size() == static_cast<std::size_t>(n_workers));
     // Every worker took part (the ledger deals tasks out in turn).
     for (const auto& w : farm.workers()) CHECK(w.results > 0);
+  }
+}
+
+TEST_CASE("the first generation waits for min_workers, so a farm started together shares it", "[farm]") {
+  auto options = fast_options();
+  options.min_workers = 2;
+  evosun::FarmEvaluator farm(options, point_spec());
+  // The first worker has joined and could take the whole generation (capacity 100) ...
+  WorkerThread first(farm.endpoint(), "first", 100);
+  REQUIRE(testwait::wait_until([&] {
+    farm.serve_idle(std::chrono::milliseconds(20));
+    return farm.workers().size() == 1;
+  }));
+  // ... but the second is expected: the generation is dealt out once it is there.
+  WorkerThread second(farm.endpoint(), "second", 100);
+  evosun::Evolution evo(point_config(), 77);
+  const auto tasks = evo.tasks();
+  const auto outcomes = farm.evaluate(tasks);
+  std::map<std::string, int> by_worker;
+  for (const auto& o : outcomes) ++by_worker[o.worker];
+  CHECK(by_worker.size() == 2);
+  CHECK(by_worker["first"] > 0);
+  CHECK(by_worker["second"] > 0);
+
+  SECTION("fewer workers than expected: after the wait the run goes on with those there are") {
+    auto three = fast_options();
+    three.min_workers = 3;
+    three.min_workers_wait = std::chrono::milliseconds(200);
+    evosun::FarmEvaluator small(three, point_spec());
+    WorkerThread only(small.endpoint(), "only", 100);
+    const auto done = small.evaluate(tasks);
+    REQUIRE(done.size() == tasks.size());
+    for (const auto& o : done) CHECK(o.worker == "only");
   }
 }
 

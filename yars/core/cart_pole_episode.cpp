@@ -35,15 +35,7 @@ void sense(CartPoleRun& r) {
   o.observables.insert(o.observables.end(), {s.x, s.v});
   for (int i = 0; i < p.poles; ++i) o.observables.insert(o.observables.end(), {s.angle[i], s.omega[i]});
   o.observables.insert(o.observables.end(), {r.force, o.t, failed ? 1.0 : 0.0, failed ? 0.0 : 1.0});
-  if (!finite)
-    o.status = EpisodeStatus::Diverged;
-  else if (failed)
-    o.status = EpisodeStatus::Fell;
-  else if (r.spec.max_steps != 0 && o.step >= r.spec.max_steps)
-    o.status = EpisodeStatus::StepLimit;
-  else
-    o.status = EpisodeStatus::Running;
-  o.done = o.status != EpisodeStatus::Running;
+  set_status(o, !finite, failed && finite, r.spec.max_steps);
 }
 
 }  // namespace

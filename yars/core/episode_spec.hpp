@@ -82,4 +82,18 @@ struct Observation {
   EpisodeStatus status = EpisodeStatus::Running;
 };
 
+// How a tick ends an episode, in this order: the physics diverged, the robot fell, the step limit
+// (max_steps, 0 = none) was reached; else it runs on.
+inline void set_status(Observation& o, bool diverged, bool fell, std::uint32_t max_steps) {
+  if (diverged)
+    o.status = EpisodeStatus::Diverged;
+  else if (fell)
+    o.status = EpisodeStatus::Fell;
+  else if (max_steps != 0 && o.step >= max_steps)
+    o.status = EpisodeStatus::StepLimit;
+  else
+    o.status = EpisodeStatus::Running;
+  o.done = o.status != EpisodeStatus::Running;
+}
+
 }  // namespace yars

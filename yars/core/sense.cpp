@@ -118,15 +118,7 @@ void sense(EpisodeState& s) {
   const bool fell = !diverged && (p[2] < s.fall_min_height_m || tilt > s.fall_max_tilt_rad);
   o.observables.push_back(fell ? 1.0 : 0.0);
 
-  if (diverged)
-    o.status = EpisodeStatus::Diverged;
-  else if (fell)
-    o.status = EpisodeStatus::Fell;
-  else if (s.spec.max_steps != 0 && o.step >= s.spec.max_steps)
-    o.status = EpisodeStatus::StepLimit;
-  else
-    o.status = EpisodeStatus::Running;
-  o.done = o.status != EpisodeStatus::Running;
+  set_status(o, diverged, fell, s.spec.max_steps);
 }
 
 }  // namespace yars
