@@ -149,9 +149,22 @@ def state(driver):
     return json.loads(text)
 
 
-def screenshot(driver, path):
-    """Saves a PNG of the viewport to `path` and returns the path."""
-    if not driver.save_screenshot(path):
+def screenshot(driver, path, timeout=180):
+    """Saves a PNG of the viewport to `path` and returns the path.
+
+    chromedriver gives the renderer a fixed 10 s to paint a capture; software WebGL on a loaded
+    machine can take longer (scripts/stress-test found it), so a timed-out capture is asked again
+    until `timeout` seconds have passed. A capture changes nothing on the page."""
+    from selenium.common.exceptions import TimeoutException
+    deadline = time.monotonic() + timeout
+    while True:
+        try:
+            saved = driver.save_screenshot(path)
+            break
+        except TimeoutException:
+            if time.monotonic() > deadline:
+                raise BrowserTestError("no screenshot within %gs: the renderer did not answer" % timeout)
+    if not saved:
         raise BrowserTestError("could not save a screenshot to " + path)
     return path
 

@@ -123,3 +123,39 @@ TEST_CASE("cli: bad input exits 1 with a message, a bad command line exits 2", "
   const Run barriers = yars_cli("episode --steps 50 --env barriers --substeps 4 --noise 0 --motors zero");
   CHECK(barriers.code == 0);
 }
+
+TEST_CASE("cli: the cart-pole described (JSON null for an unbounded range) and run as CSV", "[yars][cli]") {
+  const Run json = yars_cli("describe --robot double-pole --json");
+  REQUIRE(json.code == 0);
+  CHECK_THAT(json.out, Contains("\"name\": \"cart.v\", \"min\": null, \"max\": null"));
+  CHECK_THAT(json.out, Contains("\"name\": \"cart.cmd\""));
+  CHECK(json.out.find("inf") == std::string::npos);  // JSON has no infinity
+  const Run table = yars_cli("describe --robot double-pole");
+  CHECK_THAT(table.out, Contains("cart.cmd          (not a joint)") && Contains("balanced"));
+
+  const Run csv = yars_cli("episode --robot double-pole --motors zero --steps 300 --csv -");
+  REQUIRE(csv.code == 0);
+  std::istringstream lines(csv.out);
+  std::string header, row, last;
+  std::getline(lines, header);
+  CHECK(header.rfind("step,t,x,vx,pole1.q,pole1.qd,pole2.q,pole2.qd,force,fell,balanced,cart.x,", 0) == 0);
+  int rows = 0;
+  while (std::getline(lines, row)) {
+    last = row;
+    ++rows;
+  }
+  // Left alone the poles fall before the step limit: the last row is the fall.
+  CHECK(rows > 2);
+  CHECK(rows < 301);
+  CHECK_THAT(csv.err, Contains("double-pole:") && Contains("status fell"));
+  // The same episode in this process: the last row's pole angle, bit for bit.
+  Episode e(load_robot("double-pole"), EpisodeSpec{.max_steps = 300});
+  while (!e.observation().done) e.step(std::vector<double>{0.0});
+  char q[64];
+  std::snprintf(q, sizeof q, ",%.17g,", e.observation().observables[2]);
+  CHECK_THAT(last, Contains(q));
+
+  const Run sine = yars_cli("episode --robot double-pole --motors sine");
+  CHECK(sine.code == 1);
+  CHECK_THAT(sine.err, Contains("the cart-pole takes --motors zero"));
+}
