@@ -99,7 +99,11 @@ void add_report_command(Program& program) {
                 {"trials", best.trials},
                 {"size", size_json(best.controller)}};
       CourseOptions course;
-      b["speed"] = speed_json(run_course({best.controller}, course).at(0));
+      try {
+        b["speed"] = speed_json(run_course({best.controller}, course).at(0));
+      } catch (const InputError& e) {  // a robot without a trunk to walk (the cart-pole)
+        b["speed"] = {{"error", e.what()}};
+      }
       CourseOptions gait_course;
       gait_course.runs = 3;
       try {
@@ -107,7 +111,7 @@ void add_report_command(Program& program) {
       } catch (const InputError& e) {  // e.g. a robot without the Aibo's legs
         b["gait"] = {{"error", e.what()}};
       }
-      if (a->robust_runs > 0) {
+      if (a->robust_runs > 0 && !b["speed"].contains("error")) {
         // isee robust's map: motor strength (batteries) against ground friction.
         CourseOptions base;
         base.runs = a->robust_runs;

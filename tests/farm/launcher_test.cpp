@@ -153,7 +153,7 @@ TEST_CASE("no farm process outlives a launcher killed with SIGKILL", "[farm][slo
       spawn({kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--generations", "50", "--log-level", "warn"});
   // Each look runs pgrep in a shell: look every 100 ms.
   const auto pause = [] { std::this_thread::sleep_for(std::chrono::milliseconds(100)); };
-  testwait::wait_until([] { return count_processes("orphan-run/w1") >= 1; }, std::chrono::seconds(60), pause);
+  REQUIRE(testwait::wait_until([] { return count_processes("orphan-run/w1") >= 1; }, std::chrono::seconds(60), pause));
   REQUIRE(count_processes("orphan-run") >= 3);
   ::kill(pid, SIGKILL);
   wait_exit(pid);

@@ -212,11 +212,15 @@ TEST_CASE("the control endpoint answers garbage, wrong versions and unknown comm
     req.connect(ctl.endpoint());
     req.send(zmq::buffer(bytes), zmq::send_flags::none);
     zmq::message_t m;
-    testwait::wait_until([&] { return req.recv(m, zmq::recv_flags::dontwait).has_value(); }, std::chrono::seconds(60),
-                         [&] {
-                           ctl.poll();
-                           std::this_thread::sleep_for(std::chrono::milliseconds(10));
-                         });
+    // Serve the control endpoint, then wait up to 10 ms for the reply itself on the socket.
+    const bool answered = testwait::wait_until([&] { return req.recv(m, zmq::recv_flags::dontwait).has_value(); },
+                                               std::chrono::seconds(60),
+                                               [&] {
+                                                 ctl.poll();
+                                                 zmq::pollitem_t item{req.handle(), 0, ZMQ_POLLIN, 0};
+                                                 zmq::poll(&item, 1, std::chrono::milliseconds(10));
+                                               });
+    REQUIRE(answered);
     fpb::ControlReply r;
     REQUIRE(m.size() > 0);
     REQUIRE(r.ParseFromArray(m.data(), static_cast<int>(m.size())));

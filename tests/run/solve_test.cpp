@@ -60,6 +60,15 @@ TEST_CASE("isee solve: the double pole solved over two seeds, evaluations counte
     INFO(eval.out);
     REQUIRE(eval.code == 0);
     CHECK_THAT(eval.out, Contains("\"fitness\": 100000,") && Contains("\"robot\": \"double-pole\""));
+    // The run's report: the course and the gait checks do not apply to a cart-pole and say why;
+    // the replay is there.
+    const auto page = (tmp / "report.html").string();
+    const auto report = run_isee(tmp, "report " + quoted(seed_dir) + " --out " + quoted(page));
+    INFO(report.err);
+    REQUIRE(report.code == 0);
+    const auto html = runtest::read_file(page);
+    CHECK_THAT(html, Contains("the simulator has no observable") && Contains("isee-replay-data"));
+    CHECK_THAT(html, Contains("\"robot\":\"double-pole\""));
   }
   const auto s = j["summary"]["evaluations"];
   CHECK(s["n"] == 2);

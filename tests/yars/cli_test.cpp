@@ -138,7 +138,7 @@ TEST_CASE("cli: the cart-pole described (JSON null for an unbounded range) and r
   std::istringstream lines(csv.out);
   std::string header, row, last;
   std::getline(lines, header);
-  CHECK(header.rfind("step,t,x,vx,pole1.q,pole1.qd,pole2.q,pole2.qd,force,fell,balanced,cart.x,", 0) == 0);
+  CHECK(header.rfind("step,x,vx,pole1.q,pole1.qd,pole2.q,pole2.qd,force,t,fell,balanced,cart.x,", 0) == 0);
   int rows = 0;
   while (std::getline(lines, row)) {
     last = row;

@@ -1,8 +1,8 @@
 #pragma once
 // CSV of a scripted episode: one row per observation, columns
 // step,t,x,y,z,roll,pitch,yaw,<sensors...>,<motor commands...> (a cart-pole, without a pose:
-// step,t,<observables...>,<sensors...>,<motor commands...>); numbers as %.17g so that runs can be
-// compared byte for byte.
+// step,<every observable, t among them>,<sensors...>,<motor commands...>); numbers as %.17g so that
+// runs can be compared byte for byte.
 #include <cstdio>
 #include <span>
 

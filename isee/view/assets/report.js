@@ -139,11 +139,15 @@
       ' used inputs + ' + s.hidden + ' hidden + ' + s.outputs + ' outputs), ' + s.hidden_and_outputs + ' hidden + outputs, ' +
       s.synapses + ' synapses.' }));
     var sp = best.speed;
-    sec.appendChild(el('h3', { text: 'isee speed: ' + fmt(sp.mean_cm_s, 4) + ' cm/s (min ' + fmt(sp.min_cm_s, 4) + ', max ' +
-      fmt(sp.max_cm_s, 4) + '), ' + sp.reached + ' of ' + sp.runs.length + ' runs covered 1 m' }));
-    sec.appendChild(table(['seed', 'speed cm/s', 'covered 1 m', 'drift deg/m', 'status'], sp.runs.map(function (r) {
-      return [String(r.seed), fmt(r.speed_cm_s, 4), r.reached ? 'yes' : 'no', fmt(r.drift_deg_per_m, 3), r.status];
-    }), [true, true, false, true, false]));
+    if (sp.error) {
+      sec.appendChild(el('h3', { text: 'isee speed: not applicable (' + sp.error + ')' }));
+    } else {
+      sec.appendChild(el('h3', { text: 'isee speed: ' + fmt(sp.mean_cm_s, 4) + ' cm/s (min ' + fmt(sp.min_cm_s, 4) + ', max ' +
+        fmt(sp.max_cm_s, 4) + '), ' + sp.reached + ' of ' + sp.runs.length + ' runs covered 1 m' }));
+      sec.appendChild(table(['seed', 'speed cm/s', 'covered 1 m', 'drift deg/m', 'status'], sp.runs.map(function (r) {
+        return [String(r.seed), fmt(r.speed_cm_s, 4), r.reached ? 'yes' : 'no', fmt(r.drift_deg_per_m, 3), r.status];
+      }), [true, true, false, true, false]));
+    }
     var g = best.gait;
     if (g.error) {
       sec.appendChild(el('h3', { text: 'isee gait: not applicable (' + g.error + ')' }));
