@@ -1,7 +1,8 @@
 # Thesis 3.3.3: imposed leg networks without contact sensors (Fig. 3.9) on the CPG with the
 # thesis's initial weights (2.55 Hz): the experiment that produced the thesis's walking gait. As in
 # the thesis, the CPG's own weights stay while its biases and the synapses from the legs'
-# interneurons adapt (freeze: ports; thesis 4.2.3, Fig. 4.5).
+# interneurons adapt (freeze: ports; thesis 4.2.3, Fig. 4.5), bounded so the legs can shift the
+# rhythm but not stop it.
 # Three populations co-evolve (fore leg, hind leg, coordination module; the contralateral legs
 # share one network, thesis 3.2); each leg module hears the CPG only through its interneuron
 # @leg_<leg> (port_wiring: interneuron, thesis 3.2 and Fig. 3.3; 3.3.3-no-contact-open.yaml is the
@@ -51,9 +52,13 @@ populations:
   - name: cpg
     start: networks/cpg-so2-ports-adapting.json
     # The CPG adapts (thesis 4.2.3): its oscillator weights stay, its biases and the return
-    # synapses from the legs' interneurons evolve, in small steps.
+    # synapses from the legs' interneurons (start 0.005) evolve, in small steps and within bounds
+    # (|bias| + |port weight| <= 0.02) under which no input from the legs can stop the rhythm, even
+    # from rest (tests/run/port_wiring_test.cpp). Unbounded, the legs learned to switch it off and
+    # the robot stood still (docs/results.md).
     params: {freeze: ports, target_size: 4, min_size: 2, max_size: 8, keep_best: 1, fitness_memory: 0.8,
-             cost_neuron: 0, cost_synapse: 0, p_bias: 0.3, sigma_bias: 0.01, p_weight: 0.5, sigma_weight: 0.05}
+             cost_neuron: 0, cost_synapse: 0, p_bias: 0.3, sigma_bias: 0.003, limit_bias: 0.01,
+             p_weight: 0.5, sigma_weight: 0.003, limit_port_weight: 0.01}
 blueprint:
   - {population: fore_leg, instance: rf, substitutions: {leg: rf}}
   - {population: fore_leg, instance: lf, substitutions: {leg: lf}}

@@ -1,15 +1,19 @@
 # Thesis 3.3.4: connection module and fixed legs. The leg modules are taken from a well-performing
 # controller and may not change (freeze: full); the coordination module starts empty
 # (coupling-empty.json: only its ports) and is evolved from scratch. The thesis found a more complex
-# CPG evolving, similar in shape, amplitude and phase to Fig. 3.5. The legs here are the evolved
-# ones of examples/gaits/ (isee best --genomes), on the same evaluation as 3.3.3.
+# CPG evolving, similar in shape, amplitude and phase to Fig. 3.5. The legs are those of
+# examples/gaits/frozen-cpg.json (3.3.3 with the thesis's interneuron-only coupling, a gait at
+# about 31 cm/s), so they hear the module only through their interneurons (thesis 3.2). The
+# evaluation is 3.3.3's, plus eq. 3.2's penalty applied to the module's own outputs (the ports
+# @cpg_*): without it, evolution found a 14 Hz oscillator that the legs turn into vibration
+# (docs/results.md).
 #   build/bin/isee run experiments/3.3.4-coupling-fixed-legs.yaml --run-dir runs/3.3.4
 robot: aibo
 seed: 1
 workers: 2
 budget:
   generations: 1000
-pairing: best
+pairing: best         # only the module evolves: every team is a module and the fixed legs
 evaluation:
   steps: 750            # 6 s at 125 Hz
   trials: 2
@@ -20,16 +24,17 @@ evaluation:
     - {kind: sum_of_squares, channel: y, weight: -10}
     - {kind: direction_changes, channel: "*.cmd", weight: -0.02, deadband: 0.02}
     - {kind: sum, channel: "*.paw_slip", weight: -1}
+    - {kind: direction_changes, channel: "@cpg_*", weight: -0.5, deadband: 0.05}  # against a vibrating module: ~60 at 2.5 Hz, ~340 at 14 Hz
   sensor_noise: 0.01
   contact_sensors: false
   randomization: {body_mass: 0.1, motor_strength: 0.2}
   fall: {min_height_m: 0.12, max_tilt_rad: 0.5}
 populations:
   - name: fore_leg
-    start: ../examples/gaits/evolved-fore_leg.json
+    start: ../examples/gaits/frozen-cpg-fore_leg.json
     params: {freeze: full, target_size: 1, min_size: 1, max_size: 2, keep_best: 1}
   - name: hind_leg
-    start: ../examples/gaits/evolved-hind_leg.json
+    start: ../examples/gaits/frozen-cpg-hind_leg.json
     params: {freeze: full, target_size: 1, min_size: 1, max_size: 2, keep_best: 1}
   - name: coupling
     start: networks/coupling-empty.json

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "common/rng.hpp"
 #include "evosun/core/cmaes_search.hpp"
@@ -14,8 +15,10 @@ SearchSpec spec_of(const Genome& start, const Ens3Params& p, std::uint64_t seed)
   SearchSpec s;
   s.start = genome_parameters(start);
   const std::size_t weights = start.synapses.size();
+  std::unordered_map<std::uint32_t, const hinton::Neuron*> by_id;
+  for (const auto& n : start.neurons) by_id.emplace(n.id, &n);
   for (std::size_t i = 0; i < s.start.size(); ++i) {
-    const double limit = i < weights ? p.limit_weight : p.limit_bias;
+    const double limit = i < weights ? weight_limit(*by_id.at(start.synapses[i].source), p) : p.limit_bias;
     const double v = std::clamp(s.start[i], -limit, limit);
     s.start[i] = v;
     s.lower.push_back(std::max(-limit, v - p.cmaes_range));

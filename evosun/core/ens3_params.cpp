@@ -109,6 +109,7 @@ std::vector<std::string> validation_errors(const Ens3Params& p) {
   check_probability(errors, "p_weight", p.p_weight);
   check_non_negative(errors, "sigma_weight", p.sigma_weight);
   check_positive(errors, "limit_weight", p.limit_weight);
+  check_positive(errors, "limit_port_weight", p.limit_port_weight);
   check_non_negative(errors, "cost_neuron", p.cost_neuron);
   check_non_negative(errors, "cost_synapse", p.cost_synapse);
   if (freeze_name(p.freeze) == "?")

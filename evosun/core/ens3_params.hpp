@@ -73,6 +73,10 @@ struct Ens3Params {
   double p_weight = 0.9;
   double sigma_weight = 0.2;
   double limit_weight = 20.0;
+  // A tighter bound for the weights of synapses from an input port (what a module hears from
+  // another module): |weight| <= min(limit_weight, limit_port_weight). Lets a CPG with
+  // freeze: ports adapt to the legs without the legs being able to stop its rhythm.
+  double limit_port_weight = 20.0;
   // Costs: system fitness P = fitness - cost_neuron * hidden - cost_synapse * synapses.
   double cost_neuron = 2.5;
   double cost_synapse = 4.5;
@@ -117,6 +121,7 @@ void for_each_param(P& params, F&& f) {
   f("p_weight", params.p_weight);
   f("sigma_weight", params.sigma_weight);
   f("limit_weight", params.limit_weight);
+  f("limit_port_weight", params.limit_port_weight);
   f("cost_neuron", params.cost_neuron);
   f("cost_synapse", params.cost_synapse);
   f("freeze", params.freeze);

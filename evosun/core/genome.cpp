@@ -70,6 +70,12 @@ std::vector<std::string> genome_errors(const Genome& genome) {
   return errors;
 }
 
+double weight_limit(const hinton::Neuron& source, const Ens3Params& params) {
+  if (source.role == hinton::Role::Input && is_port(source))
+    return std::min(params.limit_weight, params.limit_port_weight);
+  return params.limit_weight;
+}
+
 bool may_connect(const hinton::Neuron& source, const hinton::Neuron& target, PortWiring wiring) {
   if (wiring == PortWiring::Open || source.role != hinton::Role::Input || !is_port(source)) return true;
   return target.role == hinton::Role::Hidden && is_port(target);
@@ -88,14 +94,18 @@ std::vector<std::string> start_genome_errors(const Genome& genome, const Ens3Par
     if (std::abs(n.bias) > params.limit_bias)
       errors.push_back("neuron id " + std::to_string(n.id) +
                        ": |bias| exceeds limit_bias = " + std::to_string(params.limit_bias));
-  for (const auto& s : genome.synapses)
-    if (std::abs(s.weight) > params.limit_weight)
-      errors.push_back("synapse " + std::to_string(s.source) + " -> " + std::to_string(s.target) +
-                       ": |weight| exceeds limit_weight = " + std::to_string(params.limit_weight));
+  std::unordered_map<std::uint32_t, const hinton::Neuron*> by_id;
+  for (const auto& n : genome.neurons) by_id.emplace(n.id, &n);
+  for (const auto& s : genome.synapses) {
+    const auto source = by_id.find(s.source);
+    const bool from_port = source != by_id.end() && weight_limit(*source->second, params) < params.limit_weight;
+    const double limit = from_port ? params.limit_port_weight : params.limit_weight;
+    if (std::abs(s.weight) > limit)
+      errors.push_back("synapse " + std::to_string(s.source) + " -> " + std::to_string(s.target) + ": |weight| exceeds " +
+                       (from_port ? "limit_port_weight = " : "limit_weight = ") + std::to_string(limit));
+  }
   // The rule holds from the start, so every descendant keeps it (variation only adds what it allows).
   if (params.port_wiring != PortWiring::Open) {
-    std::unordered_map<std::uint32_t, const hinton::Neuron*> by_id;
-    for (const auto& n : genome.neurons) by_id.emplace(n.id, &n);
     for (const auto& s : genome.synapses) {
       const auto source = by_id.find(s.source), target = by_id.find(s.target);
       if (source == by_id.end() || target == by_id.end()) continue;  // genome_errors names it

@@ -22,6 +22,10 @@ bool is_port(const hinton::Neuron& neuron);
 // Whether `wiring` lets variation add a synapse source -> target (PortWiring in ens3_params.hpp).
 bool may_connect(const hinton::Neuron& source, const hinton::Neuron& target, PortWiring wiring);
 
+// The bound on |weight| of a synapse from `source`: limit_weight, and for an input port (another
+// module's neuron) also limit_port_weight.
+double weight_limit(const hinton::Neuron& source, const Ens3Params& params);
+
 // Id for a new neuron: max id + 1 (0 for an empty genome), hence unique within the genome.
 std::uint32_t next_neuron_id(const Genome& genome);
 
@@ -38,7 +42,7 @@ void remove_isolated_hidden(Genome& genome);
 std::vector<std::string> genome_errors(const Genome& genome);
 
 // genome_errors plus the population limits a start network must obey: max_hidden, max_synapses,
-// |bias| <= limit_bias, |weight| <= limit_weight.
+// |bias| <= limit_bias, |weight| <= weight_limit of its source.
 std::vector<std::string> start_genome_errors(const Genome& genome, const Ens3Params& params);
 
 }  // namespace evosun

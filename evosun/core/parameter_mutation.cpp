@@ -18,13 +18,15 @@ double reflect_toward_zero(double value, double delta, double limit) {
 
 void mutate_weights(Genome& genome, const Ens3Params& params, isee::Rng& rng) {
   std::unordered_set<std::uint32_t> input_ports;  // Freeze::Ports: only their synapses change
-  if (params.freeze == Freeze::Ports)
-    for (const auto& n : genome.neurons)
-      if (n.role == hinton::Role::Input && is_port(n)) input_ports.insert(n.id);
+  for (const auto& n : genome.neurons)
+    if (n.role == hinton::Role::Input && is_port(n)) input_ports.insert(n.id);
+  const double port_limit = std::min(params.limit_weight, params.limit_port_weight);
   for (auto& s : genome.synapses) {
-    if (params.freeze == Freeze::Ports && !input_ports.contains(s.source)) continue;
+    const bool from_port = input_ports.contains(s.source);
+    if (params.freeze == Freeze::Ports && !from_port) continue;
     if (!rng.chance(params.p_weight)) continue;
-    s.weight = reflect_toward_zero(s.weight, rng.normal(0.0, params.sigma_weight), params.limit_weight);
+    s.weight = reflect_toward_zero(s.weight, rng.normal(0.0, params.sigma_weight),
+                                   from_port ? port_limit : params.limit_weight);
   }
 }
 

@@ -13,8 +13,10 @@ using hinton::Role;
 
 namespace {
 
-double new_weight(const Ens3Params& params, isee::Rng& rng) {
-  return std::clamp(rng.normal(0.0, params.sigma_weight), -params.limit_weight, params.limit_weight);
+// A new synapse's weight, within the bound of its source (weight_limit).
+double new_weight(const hinton::Neuron& source, const Ens3Params& params, isee::Rng& rng) {
+  const double limit = weight_limit(source, params);
+  return std::clamp(rng.normal(0.0, params.sigma_weight), -limit, limit);
 }
 
 }  // namespace
@@ -33,7 +35,8 @@ void insert_synapses(Genome& genome, const Ens3Params& params, isee::Rng& rng) {
       if (genome.neurons[target].role == Role::Input || present[source * n + target]) continue;
       if (!may_connect(genome.neurons[source], genome.neurons[target], params.port_wiring)) continue;
       if (!rng.chance(params.p_insert_synapse)) continue;
-      genome.synapses.push_back({genome.neurons[source].id, genome.neurons[target].id, new_weight(params, rng)});
+      genome.synapses.push_back(
+          {genome.neurons[source].id, genome.neurons[target].id, new_weight(genome.neurons[source], params, rng)});
     }
   }
 }
@@ -52,14 +55,15 @@ bool add_connected_neuron(Genome& genome, const Ens3Params& params, isee::Rng& r
     // The new neuron is no port, so a port may not feed it under PortWiring::Interneuron.
     if (!may_connect(genome.neurons[i], genome.neurons[n_before], params.port_wiring)) continue;
     if (!rng.chance(params.connectivity)) continue;
-    genome.synapses.push_back({genome.neurons[i].id, id, new_weight(params, rng)});
+    genome.synapses.push_back({genome.neurons[i].id, id, new_weight(genome.neurons[i], params, rng)});
     has_input = true;
   }
-  if (room() && rng.chance(params.connectivity)) genome.synapses.push_back({id, id, new_weight(params, rng)});
+  if (room() && rng.chance(params.connectivity))
+    genome.synapses.push_back({id, id, new_weight(genome.neurons[n_before], params, rng)});
   for (std::size_t i = 0; i < n_before && room(); ++i) {
     if (genome.neurons[i].role == Role::Input) continue;
     if (!rng.chance(params.connectivity)) continue;
-    genome.synapses.push_back({id, genome.neurons[i].id, new_weight(params, rng)});
+    genome.synapses.push_back({id, genome.neurons[i].id, new_weight(genome.neurons[n_before], params, rng)});
     has_output = true;
   }
   if (has_input && has_output) return true;

@@ -19,7 +19,7 @@ constexpr std::array<std::pair<TermKind, std::string_view>, 6> kNames{{
 std::vector<std::size_t> matches(std::string_view pattern, const std::vector<std::string>& names) {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < names.size(); ++i)
-    if (glob_match(pattern, names[i])) out.push_back(i);
+    if (!names[i].empty() && glob_match(pattern, names[i])) out.push_back(i);
   return out;
 }
 
@@ -73,9 +73,11 @@ std::vector<BoundTerm> bind_terms(std::span<const FitnessTerm> terms, const Chan
     BoundTerm b{term, ChannelSource::Observable, matches(term.channel, channels.observables)};
     if (b.channels.empty()) b = {term, ChannelSource::Motor, matches(term.channel, channels.motors)};
     if (b.channels.empty()) b = {term, ChannelSource::Sensor, matches(term.channel, channels.sensors)};
+    if (b.channels.empty()) b = {term, ChannelSource::Neuron, matches(term.channel, channels.neurons)};
     if (b.channels.empty())
       throw std::invalid_argument("fitness term #" + std::to_string(i) + " '" + term_label(term) + "': channel '" +
-                                  term.channel + "' matches no observable, motor or sensor of the simulator");
+                                  term.channel +
+                                  "' matches no observable, motor or sensor of the simulator and no neuron of the controller");
     out.push_back(std::move(b));
   }
   return out;
@@ -89,12 +91,13 @@ TrialFitness::TrialFitness(const std::vector<BoundTerm>& terms) : terms_(&terms)
 }
 
 void TrialFitness::add_tick(std::span<const double> observables, std::span<const double> motors,
-                            std::span<const double> sensors) {
+                            std::span<const double> sensors, std::span<const double> neurons) {
   for (std::size_t i = 0; i < acc_.size(); ++i) {
     const BoundTerm& b = (*terms_)[i];
     const std::span<const double> src = b.source == ChannelSource::Observable ? observables
                                         : b.source == ChannelSource::Motor    ? motors
-                                                                              : sensors;
+                                        : b.source == ChannelSource::Sensor   ? sensors
+                                                                              : neurons;
     Acc& a = acc_[i];
     double tick_value = 0.0;
     for (std::size_t c = 0; c < b.channels.size(); ++c) {

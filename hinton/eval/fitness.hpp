@@ -5,6 +5,8 @@
 //            {SignedSquareSum, "x", 1}
 //   eq. 3.2  F = sum_t x(t)^2 - alpha * c, c = direction changes of the leg motor commands:
 //            {SignedSquareSum, "x", 1}, {DirectionChanges, "*.cmd", -alpha}
+// A term may also read a named neuron of the controller (e.g. "@cpg_*", the coordination module's
+// ports), so a fitness can judge what a module sends, not only what the robot does.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -28,7 +30,7 @@ std::optional<TermKind> term_kind_from_name(std::string_view name);
 
 struct FitnessTerm {
   TermKind kind = TermKind::Sum;
-  std::string channel;    // observable, motor or sensor name; '*' matches any run of characters
+  std::string channel;    // observable, motor, sensor or neuron name; '*' matches any run of characters
   double weight = 1.0;    // the term contributes weight * value
   std::string name;       // label; empty = "<kind>(<channel>)"
   double deadband = 0.0;  // DirectionChanges: a move counts once it exceeds this (hysteresis)
@@ -37,17 +39,20 @@ struct FitnessTerm {
 
 std::string term_label(const FitnessTerm& term);
 
-// The channel lists a term can read, in the simulator's order.
+// The channel lists a term can read: the simulator's, in its order, and the controller's neuron
+// names by dense position (an unnamed neuron has an empty name and matches nothing).
 struct ChannelSet {
   std::vector<std::string> observables;
   std::vector<std::string> motors;
   std::vector<std::string> sensors;
+  std::vector<std::string> neurons;
 };
 
-enum class ChannelSource : std::uint8_t { Observable, Motor, Sensor };
+enum class ChannelSource : std::uint8_t { Observable, Motor, Sensor, Neuron };
 
 // A term resolved against the channels: every matching channel of the first list (observables,
-// then motors, then sensors) that has a match. A term over several channels adds their values.
+// then motors, then sensors, then neurons) that has a match. A term over several channels adds
+// their values.
 struct BoundTerm {
   FitnessTerm term;
   ChannelSource source = ChannelSource::Observable;
@@ -64,9 +69,10 @@ class TrialFitness {
  public:
   explicit TrialFitness(const std::vector<BoundTerm>& terms);
 
-  // One counted tick: the observation's observables and sensors, and the motor commands that
-  // led to it.
-  void add_tick(std::span<const double> observables, std::span<const double> motors, std::span<const double> sensors);
+  // One counted tick: the observation's observables and sensors, the motor commands that led to
+  // it, and the neuron outputs (by dense position) that computed those commands.
+  void add_tick(std::span<const double> observables, std::span<const double> motors, std::span<const double> sensors,
+                std::span<const double> neurons = {});
 
   // Weighted value of each term, and their sum (the trial's fitness).
   std::vector<double> term_values() const;

@@ -9,7 +9,7 @@ EpisodeBatch::EpisodeBatch(std::span<const EvalTask> t, SimPort& p, const Evalua
     : tasks(t), port(p), options(o), layout(p.layout()), prepared(t.size()), accounts(t.size()) {}
 
 void prepare_tasks(EpisodeBatch& b) {
-  const ChannelSet channels{b.layout.observables, b.layout.motors, b.layout.sensors};
+  ChannelSet channels{b.layout.observables, b.layout.motors, b.layout.sensors, {}};
   for (std::size_t i = 0; i < b.tasks.size(); ++i) {
     auto& p = b.prepared[i];
     const auto& task = b.tasks[i];
@@ -21,6 +21,8 @@ void prepare_tasks(EpisodeBatch& b) {
       }
       p.net = compile(task.network);
       p.binding = bind_channels(*p.net, b.layout.sensors, b.layout.motors);
+      channels.neurons.clear();
+      for (std::size_t pos = 0; pos < p.net->n_neuron(); ++pos) channels.neurons.push_back(p.net->name_at(pos));
       const auto terms = task.spec.terms.empty() ? default_terms() : task.spec.terms;
       p.terms = bind_terms(terms, channels);
       for (auto pos : p.net->positions_by_id()) p.ids_by_id.push_back(p.net->id_at(pos));

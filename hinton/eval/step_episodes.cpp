@@ -122,7 +122,9 @@ void end_tick(EpisodeBatch& b, Group& group, std::uint64_t ticket) {
       finish(b, r, false);
       continue;
     }
-    if (r.obs.step > spec.warmup_steps) r.fitness.add_tick(r.obs.observables, r.motors, r.obs.sensors);
+    if (r.obs.step > spec.warmup_steps)
+      r.fitness.add_tick(r.obs.observables, r.motors, r.obs.sensors,
+                         std::span<const double>(r.state.outputs().data(), r.state.outputs().size()));
     trace_tick(b, r, r.motors);
     if (r.obs.done || r.obs.step >= spec.steps) {
       finish(b, r, true);

@@ -239,3 +239,38 @@ TEST_CASE("the wall time is measured only with a clock", "[eval][loop]") {
   CHECK(evaluate(tasks, sim, opt)[0].wall_time_s == 0.25);
   CHECK(evaluate(tasks, sim)[0].wall_time_s == 0.0);
 }
+
+TEST_CASE("a fitness term reads a named neuron of the controller, as computed for the tick's commands",
+          "[eval][loop][fitness]") {
+  // @osc: h_k = tanh(0.5 - 2 h_{k-1}), a period-2 flip-flop, computed once per tick.
+  NetSpec net = constant_speed_net(0.5);
+  net.neurons.push_back({7, Role::Hidden, 0.5, "@osc", ""});
+  net.synapses.push_back({7, 7, -2.0});
+  std::vector<EvalTask> tasks{task(1, net, 10)};
+  tasks[0].spec.terms = {{TermKind::Sum, "@osc", 1.0, "", 0.0}, {TermKind::DirectionChanges, "@o*", -1.0, "", 0.0}};
+  FakeSim sim;
+  const auto r = evaluate(tasks, sim);
+  REQUIRE(r[0].status == EvalStatus::Ok);
+  // Observation k (1..10) is scored with the outputs after k network steps, which made its commands.
+  double h = 0.0, sum = 0.0, prev = 0.0;
+  int changes = 0, prev_sign = 0;
+  for (int k = 1; k <= 10; ++k) {
+    h = std::tanh(0.5 - 2.0 * h);
+    sum += h;
+    if (k > 1) {
+      const int sign = h > prev ? 1 : -1;
+      if (prev_sign != 0 && sign != prev_sign) ++changes;
+      prev_sign = sign;
+    }
+    prev = h;
+  }
+  REQUIRE(r[0].terms.size() == 2);
+  CHECK(r[0].terms[0].value == Approx(sum).epsilon(1e-12));
+  CHECK(changes == 8);
+  CHECK(r[0].terms[1].value == -8.0);
+  // A pattern that matches nothing names the controller too.
+  tasks[0].spec.terms = {{TermKind::Sum, "@nothing", 1.0, "", 0.0}};
+  const auto bad = evaluate(tasks, sim);
+  CHECK(bad[0].status == EvalStatus::Error);
+  CHECK_THAT(bad[0].error, Catch::Contains("@nothing") && Catch::Contains("no neuron of the controller"));
+}

@@ -91,3 +91,18 @@ TEST_CASE("a term whose channel matches nothing, or with a non-finite weight, is
                  TermKind::DirectionChanges})
     CHECK(term_kind_from_name(term_kind_name(k)) == k);
 }
+
+TEST_CASE("neurons are the last channels a term binds to, by dense position, unnamed ones never", "[eval][fitness]") {
+  const ChannelSet ch{{"x"}, {"rf1.cmd"}, {"rf1.angle"}, {"", "@cpg_rf", "", "@cpg_lh"}};
+  const std::vector<FitnessTerm> terms{{TermKind::Sum, "@cpg_*", 1, "", 0}, {TermKind::Sum, "x", 1, "", 0}};
+  const auto b = bind_terms(terms, ch);
+  CHECK(b[0].source == ChannelSource::Neuron);
+  CHECK(b[0].channels == std::vector<std::size_t>{1, 3});
+  CHECK(b[1].source == ChannelSource::Observable);
+  TrialFitness f(b);
+  f.add_tick(std::vector<double>{2}, std::vector<double>{0}, std::vector<double>{0}, std::vector<double>{9, 0.5, 9, 0.25});
+  CHECK(f.term_values() == std::vector<double>{0.75, 2});
+  // An unnamed neuron is no channel, not even for '*'.
+  CHECK_THROWS_WITH(bind_terms(std::vector<FitnessTerm>{{TermKind::Sum, "*", 1, "", 0}}, ChannelSet{{}, {}, {}, {""}}),
+                    Catch::Contains("no neuron of the controller"));
+}

@@ -81,7 +81,7 @@ TEST_CASE("freeze names round-trip and for_each_param visits every field once", 
   Ens3Params p = default_ens3_params();
   std::vector<std::string> names;
   for_each_param(p, [&](std::string_view name, auto&) { names.emplace_back(name); });
-  CHECK(names.size() == 26);
+  CHECK(names.size() == 27);
   std::sort(names.begin(), names.end());
   CHECK(std::adjacent_find(names.begin(), names.end()) == names.end());
   // Writing through the visitor changes the struct (adapters set fields by name).

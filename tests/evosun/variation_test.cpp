@@ -465,3 +465,59 @@ TEST_CASE("freeze ports: topology and the module's own weights stay, biases and 
   CHECK(g.neurons[0].bias != cpg.neurons[0].bias);
   CHECK(g.neurons[1].bias != cpg.neurons[1].bias);
 }
+
+TEST_CASE("limit_port_weight bounds what a module hears from another, under every operator, and not its own weights",
+          "[evosun][variation][ports]") {
+  Genome cpg;
+  cpg.neurons = {{0, Role::Hidden, 0.01, "@cpg_rf", ""},
+                 {1, Role::Hidden, 0.0, "@cpg_lh", ""},
+                 {2, Role::Input, 0.0, "@leg_rf", ""},
+                 {3, Role::Input, 0.0, "@leg_lh", ""}};
+  cpg.synapses = {{0, 0, 1.04}, {1, 0, 0.14}, {0, 1, -0.14}, {1, 1, 1.04}, {2, 0, 0.05}, {3, 1, 0.05}};
+  Ens3Params p = default_ens3_params();
+  p.limit_port_weight = 0.1;
+  p.sigma_weight = 0.5;  // steps five times the bound: only the bound keeps the weights inside
+  p.p_weight = 1.0;
+  p.cost_neuron = p.cost_synapse = 0.0;
+  REQUIRE(start_genome_errors(cpg, p).empty());
+  for (Freeze freeze : {Freeze::Ports, Freeze::None}) {
+    p.freeze = freeze;
+    p.p_insert_neuron = p.p_insert_synapse = freeze == Freeze::None ? 0.3 : 0.0;
+    p.p_delete_synapse = freeze == Freeze::None ? 0.05 : 0.0;
+    Genome g = cpg;
+    double largest_port = 0.0, largest_own = 0.0;
+    for (int round = 0; round < 300; ++round) {
+      isee::Rng rng(isee::derive_seed(11, {std::uint64_t(round)}));
+      vary(g, p, rng);
+      REQUIRE(start_genome_errors(g, p).empty());
+      for (const auto& s : g.synapses) {
+        const double w = std::abs(s.weight);
+        if (s.source >= 2 && s.source <= 3) {
+          REQUIRE(w <= 0.1);
+          largest_port = std::max(largest_port, w);
+        } else {
+          largest_own = std::max(largest_own, w);
+        }
+      }
+    }
+    CHECK(largest_port > 0.05);  // the port weights moved up to their bound
+    CHECK(largest_own > 1.0);    // the module's own weights are not held by it
+  }
+}
+
+TEST_CASE("limit_port_weight: a start network beyond it is refused, naming the synapse and the limit",
+          "[evosun][variation][ports][errors]") {
+  Genome g = leg_module();
+  Ens3Params p = default_ens3_params();
+  p.limit_port_weight = 1.5;
+  g.synapses.push_back({1, 4, 1.6});  // the port @cpg_rf, beyond the port bound (its 1 -> 2 of 1.0 is within)
+  const auto errors = start_genome_errors(g, p);
+  REQUIRE(errors.size() == 1);
+  CHECK_THAT(errors[0], Catch::Contains("synapse 1 -> 4") && Catch::Contains("limit_port_weight = 1.5"));
+  CHECK(weight_limit(g.neurons[1], p) == 1.5);
+  CHECK(weight_limit(g.neurons[0], p) == p.limit_weight);  // a sensor is no port
+  p.limit_weight = 0.2;
+  CHECK(weight_limit(g.neurons[1], p) == 0.2);  // the tighter bound applies
+  p.limit_port_weight = 0.0;
+  CHECK_THAT(validation_errors(p)[0], Catch::Contains("limit_port_weight"));
+}

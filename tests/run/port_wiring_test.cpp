@@ -8,6 +8,7 @@
 #include "common/rng.hpp"
 #include "evosun/config/experiment.hpp"
 #include "evosun/core/evolution.hpp"
+#include "hinton/core/step.hpp"
 
 namespace {
 
@@ -50,7 +51,68 @@ std::size_t violations_after(const char* experiment, int generations) {
   return bad;
 }
 
+// The smallest peak-to-peak swing of the CPG's @cpg_* neurons over steps 3000-4000 (8 s at
+// 125 Hz, after the transient) when every input port is held at `input`.
+double cpg_swing(const evosun::Genome& cpg, double input) {
+  const auto net = hinton::compile(cpg);
+  hinton::NetState state(net);
+  std::vector<double> inputs(net.n_input(), input);
+  std::map<std::size_t, std::pair<double, double>> range;  // position -> (min, max)
+  for (int k = 0; k < 4000; ++k) {
+    hinton::step(net, state, inputs);
+    if (k < 3000) continue;
+    for (std::size_t pos = net.n_input(); pos < net.n_neuron(); ++pos) {
+      if (net.name_at(pos).rfind("@cpg_", 0) != 0) continue;
+      auto [it, fresh] = range.try_emplace(pos, state.outputs()[pos], state.outputs()[pos]);
+      it->second.first = std::min(it->second.first, state.outputs()[pos]);
+      it->second.second = std::max(it->second.second, state.outputs()[pos]);
+    }
+  }
+  REQUIRE(range.size() == 4);
+  double smallest = 1e9;
+  for (const auto& [pos, r] : range) smallest = std::min(smallest, r.second - r.first);
+  return smallest;
+}
+
+// The CPG with every bias at +-bias and every synapse from an input port at weight `port`.
+evosun::Genome pushed_to(evosun::Genome cpg, double bias, double port) {
+  std::map<std::uint32_t, bool> is_input;
+  for (auto& n : cpg.neurons) {
+    is_input[n.id] = n.role == hinton::Role::Input;
+    if (n.role != hinton::Role::Input) n.bias = bias;
+  }
+  for (auto& syn : cpg.synapses)
+    if (is_input.at(syn.source)) syn.weight = port;
+  return cpg;
+}
+
 }  // namespace
+
+TEST_CASE("the adapting CPG of the thesis experiments keeps its rhythm whatever its bounds let the legs do",
+          "[run][ports][cpg]") {
+  // Thesis 4.2.3: the legs may shift the CPG, but a CPG they can switch off lets evolution stop the
+  // robot (docs/results.md). Worst case: biases and port weights at their bounds, the interneurons
+  // held at +-1 (a robot standing still), every sign.
+  for (const char* experiment : {"3.3.1-empty-legs.yaml", "3.3.2-imposed-legs-barriers.yaml", "3.3.3-no-contact.yaml"}) {
+    INFO(experiment);
+    const auto e = evosun::load_experiment(std::string(ISEE_SOURCE_DIR) + "/experiments/" + experiment);
+    const auto& cpg = e.evolution.populations.back();
+    REQUIRE(cpg.name == "cpg");
+    REQUIRE(cpg.params.freeze == evosun::Freeze::Ports);
+    const double b = cpg.params.limit_bias, w = std::min(cpg.params.limit_weight, cpg.params.limit_port_weight);
+    CHECK(b + w <= 0.02);
+    CHECK(cpg_swing(cpg.start.front(), 0.0) > 0.9);  // the free rhythm: tanh-held amplitude near 0.5
+    // Offsets of one sign on every neuron are the worst case: they pull the oscillator toward a
+    // stable resting point. (Where bias and input cancel, rest at zero is an unstable balance that
+    // only exact arithmetic keeps; the start biases and sensor noise break it.)
+    for (double sign : {-1.0, 1.0})
+      for (double input : {0.0, sign}) CHECK(cpg_swing(pushed_to(cpg.start.front(), sign * b, w), input) > 0.3);
+    // Not vacuous: the unbounded start of an earlier version (0.05) stops the rhythm, and so
+    // would a looser bias bound.
+    CHECK(cpg_swing(pushed_to(cpg.start.front(), 0.0, 0.05), 1.0) < 0.05);
+    CHECK(cpg_swing(pushed_to(cpg.start.front(), 0.025, w), 0.0) < 0.05);
+  }
+}
 
 TEST_CASE("port_wiring interneuron: every synapse between modules has a leg interneuron at one end", "[run][ports]") {
   CHECK(violations_after("3.3.3-no-contact.yaml", 12) == 0);
