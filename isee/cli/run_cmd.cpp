@@ -28,11 +28,16 @@
 namespace isee::cli {
 namespace {
 
+// Where a local farm's evosun listens for workers: loopback, a free port. --bind opens it to
+// workers on other machines, which then join the launcher's own.
+constexpr const char* kLocalBind = "tcp://127.0.0.1:*";
+
 struct RunArgs {
   evosun::NewRunArgs run;
   bool inline_eval = false;
   unsigned capacity = 64;
   std::string keys;  // CURVE key directory, empty = plaintext
+  std::string bind = kLocalBind;
 };
 
 // The key pairs of a local secure farm in `dir`: made when missing, used when present.
@@ -67,8 +72,11 @@ std::vector<std::string> key_flags(const std::string& dir, const std::string& da
 // Starts evosun with `evosun_args`, then per worker a yars and a hinton worker; supervises them
 // until evosun exits. Returns evosun's exit code.
 int run_farm(std::vector<std::string> evosun_args, const std::string& robot, unsigned workers, unsigned capacity,
-             const std::string& run_id, const std::string& log_level, const std::string& keys) {
+             const std::string& run_id, const std::string& log_level, const std::string& keys, const std::string& bind) {
   if (!keys.empty()) ensure_farm_keys(keys);
+  if (keys.empty() && bind.rfind("tcp://127.", 0) != 0 && bind.rfind("tcp://localhost:", 0) != 0 &&
+      bind.rfind("ipc://", 0) != 0)
+    spdlog::warn("evosun listens on {} without CURVE: anyone who reaches it can join the farm (see --keys)", bind);
   char tmpl[] = "/tmp/isee-XXXXXX";
   if (::mkdtemp(tmpl) == nullptr) throw std::runtime_error("cannot create a socket directory in /tmp");
   const std::filesystem::path sockets(tmpl);
@@ -79,7 +87,7 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
     evosun_args.insert(evosun_args.begin(), sibling_executable("evosun").string());
     // A control endpoint we know, so the user can watch the run (isee status, isee dashboard).
     const std::string control = "ipc://" + (sockets / "control").string();
-    for (const auto& a : {"--bind", "tcp://127.0.0.1:*", "--control", control.c_str(), "--log-level"})
+    for (const auto& a : {"--bind", bind.c_str(), "--control", control.c_str(), "--log-level"})
       evosun_args.emplace_back(a);
     evosun_args.push_back(log_level);
     evosun_args.insert(evosun_args.end(), {"--min-workers", std::to_string(workers)});  // they start together
@@ -179,8 +187,9 @@ void add_run_commands(Program& program) {
     if (a->run.seed) args.insert(args.end(), {"--seed", std::to_string(*a->run.seed)});
     if (a->run.generations) args.insert(args.end(), {"--generations", std::to_string(*a->run.generations)});
     const std::string run_id = std::filesystem::path(a->run.run_dir).filename().string();
-    return hint_after(run_farm(args, experiment.robot, workers, a->capacity, run_id, program.log_level(), a->keys),
-                      a->run.run_dir);
+    return hint_after(
+        run_farm(args, experiment.robot, workers, a->capacity, run_id, program.log_level(), a->keys, a->bind),
+        a->run.run_dir);
   });
   cmd->add_option("config", a->run.config, "Experiment file (YAML), e.g. experiments/demo.yaml")->required();
   cmd->add_option("--run-dir", a->run.run_dir, "Directory for the run (holds run.db)")->required();
@@ -194,15 +203,21 @@ void add_run_commands(Program& program) {
   cmd->add_flag("--inline", a->inline_eval, "Evaluate in this process (threads) instead of a farm of processes");
   cmd->add_option("--keys", a->keys, "Secure the farm with CURVE: key directory (key pairs made there when missing)")
       ->excludes("--inline");
+  cmd->add_option("--bind", a->bind,
+                  "Endpoint evosun listens on for workers, e.g. tcp://0.0.0.0:5555 so that workers on other "
+                  "machines join the local ones")
+      ->capture_default_str()
+      ->excludes("--inline");
 
   auto dir = std::make_shared<std::string>();
   auto gens = std::make_shared<std::optional<std::uint64_t>>();
   auto inline_resume = std::make_shared<bool>(false);
   auto keys = std::make_shared<std::string>();
   auto resume_workers = std::make_shared<std::optional<unsigned>>();
+  auto resume_bind = std::make_shared<std::string>(kLocalBind);
   auto* res = program.add_command(
       "resume", "Continue a stopped or killed run with its recorded settings",
-      [dir, gens, inline_resume, keys, resume_workers, a, &program] {
+      [dir, gens, inline_resume, keys, resume_workers, resume_bind, a, &program] {
         // A run is a function of its config and seed, not of how it is evaluated: it may resume
         // in process after a farm start and the other way round, with any number of workers.
         if (*inline_resume) {
@@ -220,7 +235,8 @@ void add_run_commands(Program& program) {
         std::vector<std::string> args{"--resume", *dir};
         if (*gens) args.insert(args.end(), {"--generations", std::to_string(**gens)});
         const std::string run_id = std::filesystem::path(*dir).filename().string();
-        return hint_after(run_farm(args, robot, workers, a->capacity, run_id, program.log_level(), *keys), *dir);
+        return hint_after(run_farm(args, robot, workers, a->capacity, run_id, program.log_level(), *keys, *resume_bind),
+                          *dir);
       });
   res->add_option("dir", *dir, "Run directory")->required();
   res->add_option("--generations", *gens, "New generation budget (recorded in the run)")->check(CLI::PositiveNumber);
@@ -228,6 +244,9 @@ void add_run_commands(Program& program) {
   res->add_option("--workers", *resume_workers, "Workers (threads with --inline); default: as the run started")
       ->check(CLI::Range(1u, 1024u));
   res->add_option("--keys", *keys, "Secure the farm with CURVE: key directory (as for isee run)")->excludes("--inline");
+  res->add_option("--bind", *resume_bind, "Endpoint evosun listens on for workers (as for isee run)")
+      ->capture_default_str()
+      ->excludes("--inline");
 }
 
 }  // namespace isee::cli

@@ -7,3 +7,9 @@ add_test(NAME "chaos: a farm run survives SIGKILLs of workers, simulators and ev
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/chaos --short --bin-dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties("chaos: a farm run survives SIGKILLs of workers, simulators and evosun with identical statistics"
                      PROPERTIES LABELS slow TIMEOUT 900)
+# The same across two hosts (network namespaces): far workers too, and cuts of the link to them.
+# Needs root, ip and unshare; without them it exits 77, which ctest reports as skipped.
+add_test(NAME "chaos: a farm across two hosts survives kills and network cuts with identical statistics"
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/chaos --short --cut-network --bin-dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties("chaos: a farm across two hosts survives kills and network cuts with identical statistics"
+                     PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 900)

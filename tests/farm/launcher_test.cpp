@@ -3,7 +3,10 @@
 // process behind. Slow (real physics, several processes): label "slow".
 #include <catch2/catch.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -196,5 +199,64 @@ TEST_CASE("killing evosun and resuming gives the statistics of an undisturbed ru
   for (const auto& [generation, what] : evosun::RunStore::open(run_dir).config_changes())
     resumes += what.rfind("resume", 0) == 0;
   CHECK(resumes == 1);
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// A TCP port nobody listens on now (the kernel's pick for port 0).
+int free_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
+  socklen_t len = sizeof addr;
+  REQUIRE(::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0);
+  ::close(fd);
+  return ntohs(addr.sin_port);
+}
+
+bool has_event(const fs::path& run_dir, const std::string& kind, const std::string& text_prefix) {
+  if (!fs::exists(run_dir / "run.db")) return false;
+  try {
+    for (const auto& e : evosun::RunStore::open(run_dir).events(10000))
+      if (e.kind == kind && e.text.rfind(text_prefix, 0) == 0) return true;
+  } catch (const std::exception&) {
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("isee run --bind: a worker of another machine joins the launcher's farm, results unchanged",
+          "[farm][slow]") {
+  const auto dir = scratch("bind");
+  const auto exp = write_experiment(dir, 6);
+  REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline",
+                           "--log-level", "warn"})) == 0);
+  const auto run_dir = dir / "bindrun";
+  const std::string endpoint = "tcp://127.0.0.1:" + std::to_string(free_port());
+  const pid_t pid = spawn({kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--workers", "1", "--bind",
+                           endpoint, "--log-level", "warn"});
+  // The launcher's own worker is paused until the other one has joined, so the run cannot end
+  // without it (the paused worker's leases are reissued once it is declared silent).
+  const auto pause = [] { std::this_thread::sleep_for(std::chrono::milliseconds(100)); };
+  REQUIRE(testwait::wait_until([] { return sh("pkill -STOP -f '[h]inton worker.*bindrun/w0'"); },
+                               std::chrono::seconds(60), pause));
+  const pid_t remote = spawn({std::string(ISEE_BIN_DIR) + "/hinton", "worker", "--server", endpoint, "--id",
+                              "remote", "--threads", "1", "--log-level", "warn"});
+  CHECK(testwait::wait_until([&] { return has_event(run_dir, "worker_join", "remote"); }, std::chrono::seconds(120),
+                             pause));
+  CHECK(sh("pkill -CONT -f '[h]inton worker.*bindrun/w0'"));
+  REQUIRE(wait_exit(pid) == 0);
+  ::kill(remote, SIGTERM);
+  wait_exit(remote);
+  CHECK(stats_of(run_dir) == stats_of(dir / "inline"));
+  std::size_t by_remote = 0;
+  auto store = evosun::RunStore::open(run_dir);
+  for (const auto& g : store.generations())
+    for (const auto& t : store.tasks(g.index)) by_remote += t.worker == "remote";
+  CHECK(by_remote > 0);
   fs::remove_all(dir);
 }

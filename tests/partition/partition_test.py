@@ -27,12 +27,15 @@ import tempfile
 import time
 from datetime import datetime
 
-SKIP = 77
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import isee_netns  # noqa: E402  (the two hosts, shared with scripts/chaos --cut-network)
+from isee_netns import ADDR_A, SKIP  # noqa: E402
+
 # Tighter than the default (1000 ms x 3) to keep the test short, loose enough for a loaded 2-core
 # machine (a worker does not heartbeat while its simulator builds a batch of episodes).
 HEARTBEAT_MS = 500
 LIVENESS = 3
-ADDR_A, ADDR_B, PORT = "10.231.0.1", "10.231.0.2", 5600
+PORT = 5600
 
 
 def skip(why):
@@ -41,15 +44,9 @@ def skip(why):
 
 
 def preflight():
-    if os.geteuid() != 0:
-        skip("it needs root (CAP_NET_ADMIN) to create network namespaces and veth pairs")
-    for tool in ("ip", "unshare", "nsenter"):
-        if shutil.which(tool) is None:
-            skip(f"'{tool}' is not installed (iproute2 / util-linux)")
-    probe = subprocess.run(["unshare", "--net", "--", "ip", "link", "add", "p0", "type", "veth", "peer", "name", "p1"],
-                           capture_output=True, text=True)
-    if probe.returncode != 0:
-        skip(f"cannot create a namespace with a veth pair: {probe.stderr.strip()}")
+    why = isee_netns.unavailable()
+    if why:
+        skip(why)
 
 
 def write_experiment(path, src, generations):
@@ -116,10 +113,6 @@ def inner(args):
         procs.append(p)
         return p
 
-    def ip(*a, netns_pid=None):
-        cmd = (["nsenter", "-t", str(netns_pid), "-n"] if netns_pid else []) + ["ip", *a]
-        subprocess.run(cmd, check=True)
-
     try:
         exp = os.path.join(work, "exp.yaml")
         write_experiment(exp, src, args.generations)
@@ -130,20 +123,7 @@ def inner(args):
                        check=True)
 
         # Host B and the link A <-> B.
-        host_b = spawn(["unshare", "--net", "--", "sleep", "600"], os.devnull)
-        for _ in range(100):
-            if os.readlink(f"/proc/{host_b.pid}/ns/net") != os.readlink("/proc/self/ns/net"):
-                break
-            time.sleep(0.02)
-        ip("link", "set", "lo", "up")
-        ip("link", "add", "vA", "type", "veth", "peer", "name", "vB", "netns", str(host_b.pid))
-        ip("addr", "add", f"{ADDR_A}/24", "dev", "vA")
-        ip("link", "set", "vA", "up")
-        ip("link", "set", "lo", "up", netns_pid=host_b.pid)
-        ip("addr", "add", f"{ADDR_B}/24", "dev", "vB", netns_pid=host_b.pid)
-        ip("link", "set", "vB", "up", netns_pid=host_b.pid)
-        subprocess.run(["nsenter", "-t", str(host_b.pid), "-n", "ping", "-c", "1", "-W", "2", ADDR_A],
-                       check=False, capture_output=True)
+        host_b = isee_netns.make_host_b(lambda cmd: spawn(cmd, os.devnull))
 
         run_dir = os.path.join(work, "run")
         server_log = os.path.join(work, "evosun.log")
@@ -154,8 +134,8 @@ def inner(args):
         # far holds most of a generation (capacity 16 against 4), so its batch outlasts the cut.
         spawn([hinton, "worker", "--server", endpoint, "--id", "near", "--capacity", "4", "--threads", "1"],
               os.path.join(work, "near.log"))
-        spawn(["nsenter", "-t", str(host_b.pid), "-n", hinton, "worker", "--server", endpoint, "--id", "far",
-               "--capacity", "16", "--threads", "1"], os.path.join(work, "far.log"))
+        spawn(isee_netns.in_host_b(host_b, [hinton, "worker", "--server", endpoint, "--id", "far", "--capacity", "16",
+                                            "--threads", "1"]), os.path.join(work, "far.log"))
 
         # Cut mid-generation: once the first generation is saved, shortly into the second.
         deadline = time.time() + 120
@@ -164,7 +144,7 @@ def inner(args):
                 raise Failure("evosun saved no generation (see " + server_log + ")")
             time.sleep(0.05)
         time.sleep(0.1)  # far is evaluating its share (tasks of 3000 ticks take it seconds)
-        ip("link", "set", "vA", "down")
+        isee_netns.set_link(False)
         cut = time.time()
         print(f"link cut at generation {saved_generations(run_dir) + 1}", flush=True)
         # Heal as soon as the server has declared far dead, while far is still evaluating: its
@@ -172,7 +152,7 @@ def inner(args):
         while time.time() < cut + 10 and "worker_left: far" not in open(server_log).read():
             time.sleep(0.02)
         time.sleep(args.heal_after_dead_s)
-        ip("link", "set", "vA", "up")
+        isee_netns.set_link(True)
         healed = time.time()
         print(f"link healed after {healed - cut:.2f} s", flush=True)
 
@@ -244,10 +224,9 @@ def main():
     preflight()
     # Host A is a private namespace too: the machine's own network is never touched, and every
     # namespace disappears with the processes in it.
-    cmd = ["unshare", "--net", "--fork", "--kill-child", "--", sys.executable, os.path.abspath(__file__), "--inner",
-           "--bin-dir", args.bin_dir, "--source-dir", args.source_dir, "--generations", str(args.generations),
-           "--heal-after-dead-s", str(args.heal_after_dead_s)]
-    return subprocess.run(cmd).returncode
+    return isee_netns.reexec_in_private_net(__file__, [
+        "--bin-dir", args.bin_dir, "--source-dir", args.source_dir, "--generations", str(args.generations),
+        "--heal-after-dead-s", str(args.heal_after_dead_s)])
 
 
 if __name__ == "__main__":
