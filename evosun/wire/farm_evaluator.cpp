@@ -109,7 +109,9 @@ struct FarmEvaluator::Impl {
     if (h.worker_id().empty()) return send_error(routing, fpb::BAD_REQUEST, "hello.worker_id is empty");
     // A worker ignores fields newer than its minor version: one that would drop a setting of this
     // run's tasks must not evaluate them.
-    if (const auto newer = isee::field_newer_than(spec.sim, h.minor()))
+    auto newer = isee::field_newer_than(spec.sim, h.minor());
+    if (!newer) newer = hinton::wire::term_newer_than(spec, h.minor());
+    if (newer)
       return send_error(
           routing, fpb::VERSION_MISMATCH,
           "this run's tasks use " + *newer + "; the worker speaks isee.farm 1." + std::to_string(h.minor()));

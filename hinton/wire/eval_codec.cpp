@@ -141,4 +141,11 @@ fpb::Hello make_farm_hello(const std::string& worker_id, unsigned capacity, cons
   return h;
 }
 
+std::optional<std::string> term_newer_than(const EvalSpec& spec, unsigned minor) {
+  for (const auto& term : spec.terms)
+    if (minor < 5 && term.channel.rfind('@', 0) == 0)
+      return "fitness term '" + term_label(term) + "' reading neuron '" + term.channel + "' (1.5)";
+  return std::nullopt;
+}
+
 }  // namespace hinton::wire

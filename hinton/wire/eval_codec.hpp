@@ -1,4 +1,6 @@
 #pragma once
+#include <optional>
+#include <string>
 // hinton evaluation types <-> isee.farm.v1 messages (proto/farm.proto). Decoding validates what a
 // peer sent (ranges, finiteness, enum values) and throws std::invalid_argument naming the field.
 #include "hinton/eval/evaluate.hpp"
@@ -10,8 +12,13 @@ namespace fpb = isee::farm::v1;
 
 inline constexpr const char* kFarmProtocol = "isee.farm";
 inline constexpr unsigned kFarmMajor = 1;
-// 1.1: EvalSpec.fall_*; 1.2: gravity_scale; 1.3: EvalSpec.settings; 1.4: settings.scale
-inline constexpr unsigned kFarmMinor = 4;
+// 1.1: EvalSpec.fall_*; 1.2: gravity_scale; 1.3: EvalSpec.settings; 1.4: settings.scale;
+// 1.5: fitness terms may read the controller's neurons (a channel naming a port, "@...")
+inline constexpr unsigned kFarmMinor = 5;
+
+// The first fitness term of `spec` that a worker of protocol minor `minor` would not evaluate
+// (as "term 'LABEL' reads neuron '@...' (1.5)"), or nullopt.
+std::optional<std::string> term_newer_than(const EvalSpec& spec, unsigned minor);
 
 void encode(const EvalSpec& spec, fpb::EvalSpec& out);
 EvalSpec decode(const fpb::EvalSpec& spec);

@@ -281,6 +281,27 @@ TEST_CASE("a run whose tasks use an isee.farm 1.2 field refuses a 1.1 worker, wh
   CHECK(parse(ok[0].second).has_welcome());
 }
 
+TEST_CASE("a run whose fitness reads a neuron (isee.farm 1.5) refuses a 1.4 worker, which could not bind it",
+          "[farm][robustness]") {
+  auto spec = point_spec();
+  spec.terms = {{hinton::TermKind::DirectionChanges, "@cpg_*", -0.5, "", 0.05}};
+  evosun::FarmEvaluator farm(fast_options(), spec);
+  auto old = hello("w");
+  old.mutable_hello()->set_minor(4);
+  const auto replies = farm.handle_offline("r", {old.SerializeAsString()});
+  REQUIRE(replies.size() == 1);
+  const auto m = parse(replies[0].second);
+  REQUIRE(m.has_error());
+  CHECK(m.error().code() == fpb::VERSION_MISMATCH);
+  CHECK_THAT(m.error().text(), Catch::Contains("@cpg_*") && Catch::Contains("(1.5)") && Catch::Contains("isee.farm 1.4"));
+  const auto ok = farm.handle_offline("r", {hello("w").SerializeAsString()});
+  REQUIRE_FALSE(ok.empty());
+  CHECK(parse(ok[0].second).has_welcome());
+  // Without such a term a 1.4 worker is welcome.
+  evosun::FarmEvaluator plain(fast_options(), point_spec());
+  CHECK(parse(plain.handle_offline("r", {old.SerializeAsString()})[0].second).has_welcome());
+}
+
 TEST_CASE("a worker keeps heartbeating through a long evaluation, and a refusal stops it for good",
           "[farm][robustness][worker]") {
   // The test is the server: a ROUTER that welcomes the worker and leases it one long task.
