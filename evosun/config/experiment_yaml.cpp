@@ -21,14 +21,16 @@ void read_fitness(const Reader& r, const YAML::Node& list, const std::string& pa
   for (std::size_t i = 0; i < list.size(); ++i) {
     const auto n = list[i];
     const std::string p = path + "[" + std::to_string(i) + "]";
-    r.expect_map(n, p, {"kind", "channel", "weight", "name", "deadband"});
+    r.expect_map(n, p, {"kind", "channel", "weight", "name", "deadband", "distance"});
     hinton::FitnessTerm t;
     const auto kind = r.optional<std::string>(n, p, "kind");
     if (!kind) r.fail(n, p, "needs a 'kind'");
     const auto k = hinton::term_kind_from_name(*kind);
     if (!k)
       r.fail(n["kind"], p + ".kind",
-             "'" + *kind + "' is not one of sum, sum_of_squares, signed_square_sum, final, mean, direction_changes");
+             "'" + *kind +
+                 "' is not one of sum, sum_of_squares, signed_square_sum, final, mean, direction_changes, "
+                 "course_speed");
     t.kind = *k;
     const auto channel = r.optional<std::string>(n, p, "channel");
     if (!channel || channel->empty()) r.fail(n, p, "needs a 'channel'");
@@ -36,6 +38,9 @@ void read_fitness(const Reader& r, const YAML::Node& list, const std::string& pa
     r.read(n, p, "weight", t.weight);
     r.read(n, p, "name", t.name);
     r.read(n, p, "deadband", t.deadband, 0.0, 1e6);
+    r.read(n, p, "distance", t.distance, 0.0, 1e6);
+    if (t.kind == hinton::TermKind::CourseSpeed && !(t.distance > 0))
+      r.fail(n, p, "course_speed needs a 'distance' > 0 (metres)");
     out.push_back(std::move(t));
   }
 }

@@ -30,6 +30,8 @@ std::vector<std::string> validation_errors(const EvalSpec& s) {
   for (std::size_t i = 0; i < s.terms.size(); ++i) {
     if (!std::isfinite(s.terms[i].weight)) e.push_back("terms[" + std::to_string(i) + "].weight is not finite");
     if (s.terms[i].channel.empty()) e.push_back("terms[" + std::to_string(i) + "].channel is empty");
+    if (!std::isfinite(s.terms[i].distance) || s.terms[i].distance < 0)
+      e.push_back("terms[" + std::to_string(i) + "].distance must be finite and >= 0");
   }
   for (const auto& p : isee::settings_problems(s.sim)) e.push_back(p.message);
   return e;

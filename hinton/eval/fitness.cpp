@@ -7,13 +7,14 @@
 namespace hinton {
 namespace {
 
-constexpr std::array<std::pair<TermKind, std::string_view>, 6> kNames{{
+constexpr std::array<std::pair<TermKind, std::string_view>, 7> kNames{{
     {TermKind::Sum, "sum"},
     {TermKind::SumOfSquares, "sum_of_squares"},
     {TermKind::SignedSquareSum, "signed_square_sum"},
     {TermKind::Final, "final"},
     {TermKind::Mean, "mean"},
     {TermKind::DirectionChanges, "direction_changes"},
+    {TermKind::CourseSpeed, "course_speed"},
 }};
 
 std::vector<std::size_t> matches(std::string_view pattern, const std::vector<std::string>& names) {
@@ -78,6 +79,15 @@ std::vector<BoundTerm> bind_terms(std::span<const FitnessTerm> terms, const Chan
       throw std::invalid_argument("fitness term #" + std::to_string(i) + " '" + term_label(term) + "': channel '" +
                                   term.channel +
                                   "' matches no observable, motor or sensor of the simulator and no neuron of the controller");
+    if (term.kind == TermKind::CourseSpeed) {
+      const std::string what = "fitness term #" + std::to_string(i) + " '" + term_label(term) + "': ";
+      if (b.channels.size() != 1)
+        throw std::invalid_argument(what + "course_speed reads one channel, '" + term.channel + "' matches " +
+                                    std::to_string(b.channels.size()));
+      if (!(term.distance > 0)) throw std::invalid_argument(what + "course_speed needs a distance > 0");
+      if (!(channels.tick_s > 0)) throw std::invalid_argument(what + "course_speed needs the control period");
+    }
+    b.tick_s = channels.tick_s;
     out.push_back(std::move(b));
   }
   return out;
@@ -108,6 +118,20 @@ void TrialFitness::add_tick(std::span<const double> observables, std::span<const
         case TermKind::Mean: tick_value += v; break;
         case TermKind::SumOfSquares: tick_value += v * v; break;
         case TermKind::SignedSquareSum: tick_value += v * std::abs(v); break;
+        case TermKind::CourseSpeed: {
+          // As isee::analysis::measure_course, on the ticks after the flying start.
+          if (ticks_ == 0) {
+            a.start = v;
+          } else if (!a.course_time) {
+            const double progress = v - a.start;
+            if (progress >= b.term.distance) {
+              const double frac = progress > a.progress ? (b.term.distance - a.progress) / (progress - a.progress) : 1.0;
+              a.course_time = (static_cast<double>(ticks_ - 1) + frac) * b.tick_s;
+            }
+            a.progress = progress;
+          }
+          break;
+        }
         case TermKind::DirectionChanges: {
           // Hysteresis: the reference moves only when the value left the deadband around it, so
           // slow movements count and sensor-noise jitter does not.
@@ -143,6 +167,11 @@ std::vector<double> TrialFitness::term_values() const {
       case TermKind::Final: v = ticks_ > 0 ? a.last : 0.0; break;
       case TermKind::Mean: v = ticks_ > 0 ? a.sum / static_cast<double>(ticks_) : 0.0; break;
       case TermKind::DirectionChanges: v = static_cast<double>(a.changes); break;
+      case TermKind::CourseSpeed: {
+        const double walked = static_cast<double>(ticks_ > 0 ? ticks_ - 1 : 0) * (*terms_)[i].tick_s;
+        v = a.course_time ? 100.0 * t.distance / *a.course_time : walked > 0 ? 100.0 * a.progress / walked : 0.0;
+        break;
+      }
     }
     out[i] = t.weight * v;
   }

@@ -23,6 +23,10 @@ enum class TermKind : std::uint8_t {
   Final,             // v at the last tick
   Mean,              // mean of v over the ticks
   DirectionChanges,  // number of sign changes of the first difference of v
+  // The test course's speed (isee speed) in cm/s: from the first counted tick (the flying start,
+  // warmup_steps), the time until v has grown by `distance`, interpolated between ticks; if it
+  // never has, the growth over the time walked. One channel, e.g. "x".
+  CourseSpeed,
 };
 
 std::string_view term_kind_name(TermKind kind);  // "sum", "sum_of_squares", ...
@@ -34,6 +38,7 @@ struct FitnessTerm {
   double weight = 1.0;    // the term contributes weight * value
   std::string name;       // label; empty = "<kind>(<channel>)"
   double deadband = 0.0;  // DirectionChanges: a move counts once it exceeds this (hysteresis)
+  double distance = 0.0;  // CourseSpeed: the course's length in the channel's unit (m), > 0
   bool operator==(const FitnessTerm&) const = default;
 };
 
@@ -46,6 +51,7 @@ struct ChannelSet {
   std::vector<std::string> motors;
   std::vector<std::string> sensors;
   std::vector<std::string> neurons;
+  double tick_s = 0.0;  // the simulator's control period (CourseSpeed's clock)
 };
 
 enum class ChannelSource : std::uint8_t { Observable, Motor, Sensor, Neuron };
@@ -57,6 +63,7 @@ struct BoundTerm {
   FitnessTerm term;
   ChannelSource source = ChannelSource::Observable;
   std::vector<std::size_t> channels;
+  double tick_s = 0.0;  // ChannelSet::tick_s
 };
 
 // Throws std::invalid_argument naming the term when its channel matches nothing.
@@ -83,6 +90,8 @@ class TrialFitness {
   struct Acc {
     double sum = 0.0;
     double last = 0.0;
+    double start = 0.0, progress = 0.0;  // CourseSpeed: the value at the first tick, growth since
+    std::optional<double> course_time;   // CourseSpeed: when `distance` was covered (s)
     std::vector<double> prev;    // DirectionChanges: previous value per channel
     std::vector<int> prev_sign;  // sign of the previous non-deadband difference (0 = none yet)
     std::uint64_t changes = 0;

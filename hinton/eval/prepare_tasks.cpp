@@ -9,7 +9,7 @@ EpisodeBatch::EpisodeBatch(std::span<const EvalTask> t, SimPort& p, const Evalua
     : tasks(t), port(p), options(o), layout(p.layout()), prepared(t.size()), accounts(t.size()) {}
 
 void prepare_tasks(EpisodeBatch& b) {
-  ChannelSet channels{b.layout.observables, b.layout.motors, b.layout.sensors, {}};
+  ChannelSet channels{b.layout.observables, b.layout.motors, b.layout.sensors, {}, b.layout.control_period_s};
   for (std::size_t i = 0; i < b.tasks.size(); ++i) {
     auto& p = b.prepared[i];
     const auto& task = b.tasks[i];

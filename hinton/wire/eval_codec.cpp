@@ -17,6 +17,7 @@ fpb::FitnessTerm::Kind to_wire(TermKind k) {
     case TermKind::Final: return fpb::FitnessTerm::FINAL;
     case TermKind::Mean: return fpb::FitnessTerm::MEAN;
     case TermKind::DirectionChanges: return fpb::FitnessTerm::DIRECTION_CHANGES;
+    case TermKind::CourseSpeed: return fpb::FitnessTerm::COURSE_SPEED;
   }
   return fpb::FitnessTerm::KIND_UNSPECIFIED;
 }
@@ -29,6 +30,7 @@ TermKind from_wire(fpb::FitnessTerm::Kind k, int index) {
     case fpb::FitnessTerm::FINAL: return TermKind::Final;
     case fpb::FitnessTerm::MEAN: return TermKind::Mean;
     case fpb::FitnessTerm::DIRECTION_CHANGES: return TermKind::DirectionChanges;
+    case fpb::FitnessTerm::COURSE_SPEED: return TermKind::CourseSpeed;
     default: throw std::invalid_argument("spec.terms[" + std::to_string(index) + "].kind is unknown");
   }
 }
@@ -53,6 +55,7 @@ void encode(const EvalSpec& s, fpb::EvalSpec& out) {
     w->set_weight(t.weight);
     w->set_name(t.name);
     w->set_deadband(t.deadband);
+    w->set_distance(t.distance);
   }
   isee::encode_settings(s.sim, out);
   out.set_net_updates_per_tick(s.net_updates_per_tick);
@@ -70,7 +73,8 @@ EvalSpec decode(const fpb::EvalSpec& w) {
   for (int i = 0; i < w.terms_size(); ++i) {
     const auto& t = w.terms(i);
     s.terms.push_back(FitnessTerm{from_wire(t.kind(), i), t.channel(), finite(t.weight(), "spec.terms.weight"),
-                                  t.name(), finite(t.deadband(), "spec.terms.deadband")});
+                                  t.name(), finite(t.deadband(), "spec.terms.deadband"),
+                                  finite(t.distance(), "spec.terms.distance")});
   }
   if (const auto problems = isee::decode_settings(w, s.sim); !problems.empty())
     throw std::invalid_argument("spec." + problems.front().message);
@@ -142,9 +146,11 @@ fpb::Hello make_farm_hello(const std::string& worker_id, unsigned capacity, cons
 }
 
 std::optional<std::string> term_newer_than(const EvalSpec& spec, unsigned minor) {
-  for (const auto& term : spec.terms)
+  for (const auto& term : spec.terms) {
     if (minor < 5 && term.channel.rfind('@', 0) == 0)
       return "fitness term '" + term_label(term) + "' reading neuron '" + term.channel + "' (1.5)";
+    if (minor < 5 && term.kind == TermKind::CourseSpeed) return "fitness term '" + term_label(term) + "' (1.5)";
+  }
   return std::nullopt;
 }
 

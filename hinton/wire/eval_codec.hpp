@@ -13,7 +13,8 @@ namespace fpb = isee::farm::v1;
 inline constexpr const char* kFarmProtocol = "isee.farm";
 inline constexpr unsigned kFarmMajor = 1;
 // 1.1: EvalSpec.fall_*; 1.2: gravity_scale; 1.3: EvalSpec.settings; 1.4: settings.scale;
-// 1.5: fitness terms may read the controller's neurons (a channel naming a port, "@...")
+// 1.5: fitness terms may read the controller's neurons (a channel naming a port, "@..."), and
+//      COURSE_SPEED with its distance
 inline constexpr unsigned kFarmMinor = 5;
 
 // The first fitness term of `spec` that a worker of protocol minor `minor` would not evaluate

@@ -22,7 +22,7 @@
 #include "hinton/sim/local_sim_port.hpp"
 #include "isee/cli/commands.hpp"
 #include "isee/cli/run_inline.hpp"
-#include "isee/launch/supervisor.hpp"
+#include "isee/launch/local_workers.hpp"
 #include "yars/load/robot_loader.hpp"
 
 namespace isee::cli {
@@ -59,16 +59,6 @@ void ensure_farm_keys(const std::filesystem::path& dir) {
   std::filesystem::permissions(dir, std::filesystem::perms::owner_all, std::filesystem::perm_options::replace);
 }
 
-// The flags of one daemon of a local secure farm keyed in `dir` (nothing without keys).
-std::vector<std::string> key_flags(const std::string& dir, const std::string& daemon) {
-  if (dir.empty()) return {};
-  const auto f = [&](const std::string& file) { return (std::filesystem::path(dir) / file).string(); };
-  if (daemon == "evosun")
-    return {"--curve-secret", f("evosun.key"), "--curve-allow", f("hinton.pub"), "--control-allow", f("operator.pub")};
-  if (daemon == "yars") return {"--curve-secret", f("yars.key"), "--curve-allow", f("hinton.pub")};
-  return {"--curve-secret", f("hinton.key"), "--server-key", f("evosun.pub"), "--sim-key", f("yars.pub")};
-}
-
 // Starts evosun with `evosun_args`, then per worker a yars and a hinton worker; supervises them
 // until evosun exits. Returns evosun's exit code.
 int run_farm(std::vector<std::string> evosun_args, const std::string& robot, unsigned workers, unsigned capacity,
@@ -91,29 +81,9 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
       evosun_args.emplace_back(a);
     evosun_args.push_back(log_level);
     evosun_args.insert(evosun_args.end(), {"--min-workers", std::to_string(workers)});  // they start together
-    for (auto& f : key_flags(keys, "evosun")) evosun_args.push_back(std::move(f));
+    for (auto& f : launch::key_flags(keys, "evosun")) evosun_args.push_back(std::move(f));
     const auto server = sup.start({"evosun", evosun_args, true, false}, std::chrono::seconds(60)).endpoint;
-    for (unsigned i = 0; i < workers; ++i) {
-      const std::string sim = "ipc://" + (sockets / ("yars-" + std::to_string(i))).string();
-      std::vector<std::string> yars{
-          sibling_executable("yars").string(), "serve", "--bind", sim, "--robot", robot, "--log-level", "warn"};
-      for (auto& f : key_flags(keys, "yars")) yars.push_back(std::move(f));
-      sup.start({"yars-" + std::to_string(i), yars, true, true});
-      std::vector<std::string> hinton{sibling_executable("hinton").string(),
-                                      "worker",
-                                      "--server",
-                                      server,
-                                      "--sim",
-                                      sim,
-                                      "--id",
-                                      run_id + "/w" + std::to_string(i),
-                                      "--capacity",
-                                      std::to_string(capacity),
-                                      "--log-level",
-                                      log_level == "info" ? "warn" : log_level};
-      for (auto& f : key_flags(keys, "hinton")) hinton.push_back(std::move(f));
-      sup.start({"hinton-" + std::to_string(i), hinton, false, true});
-    }
+    launch::start_local_workers(sup, {server, robot, workers, capacity, run_id, log_level, keys, sockets});
     const std::string operator_keys =
         keys.empty() ? "" : " --server-key " + keys + "/evosun.pub --curve-secret " + keys + "/operator.key";
     spdlog::info("farm up: evosun at {}, {} worker(s) with their simulators{}", server, workers,

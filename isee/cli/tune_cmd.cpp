@@ -18,11 +18,16 @@
 #include "common/paths.hpp"
 #include "common/stop_signal.hpp"
 #include "evosun/core/cmaes_search.hpp"
+#include "evosun/run/inline_evaluator.hpp"
+#include "evosun/wire/farm_evaluator.hpp"
+#include "hinton/sim/local_sim_port.hpp"
 #include "hinton/io/net_json.hpp"
 #include "isee/cli/commands.hpp"
 #include "isee/cli/course.hpp"
 #include "isee/cli/replay_file.hpp"
 #include "isee/cli/tune_objective.hpp"
+#include "isee/launch/local_workers.hpp"
+#include "yars/load/robot_loader.hpp"
 
 namespace isee::cli {
 namespace {
@@ -40,6 +45,9 @@ struct TuneArgs {
   double mass = 0.1, strength = 0.2, friction = 0.2;
   std::string robot;
   bool no_gait_check = false;
+  // How candidates are evaluated (not stored: a search is the same wherever it runs).
+  unsigned workers = 0;  // > 0: a farm of this many worker processes on this machine
+  std::string bind;      // the farm server's endpoint (workers of other machines may join)
 };
 
 json args_json(const TuneArgs& a) {
@@ -119,6 +127,53 @@ CourseOptions randomised(const TuneArgs& a, unsigned runs) {
   return c;
 }
 
+// What evaluates a tuning's candidates: yars in this process, or a farm - its server here, its
+// workers local processes (--workers) or anyone who connects (--bind).
+class CandidateEvaluator {
+ public:
+  CandidateEvaluator(const TuneArgs& a, const TuneSetup& setup, const std::string& run_id) {
+    const auto robot = hinton::gait_robot(gait_settings_of(setup.net), setup.course.robot);
+    const auto model = yars::load_robot(robot);
+    const auto spec = course_spec(setup, model->control_period_s);
+    if (a.workers == 0 && a.bind.empty()) {
+      port_ = std::make_unique<hinton::LocalSimPort>(model, 2);
+      evaluator_ = std::make_unique<evosun::InlineEvaluator>(*port_, spec);
+      return;
+    }
+    evosun::FarmOptions o;
+    if (!a.bind.empty()) o.bind = a.bind;
+    o.run_id = run_id;
+    o.robot = robot;
+    o.min_workers = std::max(1u, a.workers);
+    auto farm = std::make_unique<evosun::FarmEvaluator>(o, spec);
+    spdlog::info("candidates are evaluated on the farm at {}{}", farm->endpoint(),
+                 a.workers > 0 ? " by " + std::to_string(a.workers) + " local worker(s)" : "");
+    if (a.workers > 0) {
+      char tmpl[] = "/tmp/isee-tune-XXXXXX";
+      if (::mkdtemp(tmpl) == nullptr) throw std::runtime_error("cannot create a socket directory in /tmp");
+      sockets_ = tmpl;
+      supervisor_ = std::make_unique<launch::Supervisor>();
+      launch::start_local_workers(*supervisor_, {farm->endpoint(), robot, a.workers, 64, run_id, "warn", "", sockets_});
+    }
+    evaluator_ = std::move(farm);
+  }
+  ~CandidateEvaluator() {
+    supervisor_.reset();  // stops the workers before their sockets go
+    std::error_code ec;
+    if (!sockets_.empty()) fs::remove_all(sockets_, ec);
+  }
+  evosun::RunEvaluator& get() {
+    if (supervisor_) (void)supervisor_->poll();  // a dead worker comes back between generations
+    return *evaluator_;
+  }
+
+ private:
+  std::unique_ptr<hinton::LocalSimPort> port_;
+  std::unique_ptr<evosun::RunEvaluator> evaluator_;
+  std::unique_ptr<launch::Supervisor> supervisor_;
+  fs::path sockets_;
+};
+
 struct Measured {
   double randomised = 0, nominal = 0;
   unsigned fell = 0;
@@ -148,9 +203,10 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
   setup.course = randomised(a, a.runs);
   setup.gait_check = a.no_gait_check ? GaitCheck::None : GaitCheck::Runs;
   setup.seed = a.seed;
-  auto objective = [&setup](const std::vector<std::vector<double>>& xs, unsigned generation) {
+  CandidateEvaluator evaluator(a, setup, dir.filename().string());
+  auto objective = [&setup, &evaluator](const std::vector<std::vector<double>>& xs, unsigned generation) {
     std::vector<double> scores;
-    for (const auto& s : score_candidates(setup, xs, generation)) scores.push_back(s.score);
+    for (const auto& s : score_candidates(setup, evaluator.get(), xs, generation)) scores.push_back(s.score);
     return scores;
   };
   const fs::path state_file = dir / "state.json";
@@ -221,7 +277,7 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
   auto validation = setup;
   validation.course.runs = a.final_runs;
   if (!a.no_gait_check) validation.gait_check = GaitCheck::Full;
-  const auto validated = score_candidates(validation, candidates, kValidationGeneration);
+  const auto validated = score_candidates(validation, evaluator.get(), candidates, kValidationGeneration);
   std::size_t chosen = 0;
   for (std::size_t i = 1; i < validated.size(); ++i)
     if (validated[i].score > validated[chosen].score) chosen = i;
@@ -306,6 +362,8 @@ void add_tune_command(Program& program) {
             if (!a->out.empty()) stored.out = a->out;
             write_atomically(dir / "tune.json", args_json(stored).dump(2));
           }
+          stored.workers = a->workers;
+          stored.bind = a->bind;
           return run_tune(stored, dir, true);
         }
         if (a->net.empty() || a->params.empty() || a->run_dir.empty() || a->out.empty())
@@ -361,6 +419,13 @@ void add_tune_command(Program& program) {
       cmd->add_flag("--no-gait-check", a->no_gait_check, "Do not charge candidates that fail isee gait's checks"));
   settings.push_back(cmd->add_option("--run-dir", a->run_dir, "Directory of the search (settings, state, result)"));
   cmd->add_option("--out", a->out, "Write the tuned network here");
+  cmd->add_option("--workers", a->workers,
+                  "Evaluate candidates on a farm of this many worker processes on this machine (default: in "
+                  "process); the search is the same")
+      ->check(CLI::Range(1u, 1024u));
+  cmd->add_option("--bind", a->bind,
+                  "The farm's endpoint, e.g. tcp://0.0.0.0:5600: workers of other machines join "
+                  "(hinton worker --server ...)");
   auto* resume = cmd->add_option("--resume", a->resume,
                                  "Continue the search in this directory (--budget extends it, --out writes elsewhere)");
   for (auto* o : settings) resume->excludes(o);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/app.hpp"
 #include "common/parse_number.hpp"
 #include "common/rng.hpp"
 #include "isee/cli/gait_run.hpp"
@@ -55,20 +56,48 @@ std::uint64_t generation_course_seed(std::uint64_t tune_seed, unsigned generatio
   return 1 + derive_seed(tune_seed, {0x636f75727365, generation}) % 4'000'000'000ULL;  // "course"
 }
 
-std::vector<CandidateScore> score_candidates(const TuneSetup& setup, const std::vector<std::vector<double>>& xs,
-                                             unsigned generation) {
+hinton::EvalSpec course_spec(const TuneSetup& setup, double dt) {
+  const auto& o = setup.course;
+  // One task's episode is course_task's (as isee speed runs it) with the seed of the task.
+  auto spec = course_task(setup.net, gait_settings_of(setup.net), o, 0, 0,
+                          static_cast<std::uint32_t>(std::ceil((o.flying_start_s + o.max_s) / dt)))
+                  .spec;
+  // Counted from the first observation at or after the flying start, as measure_course does.
+  std::uint32_t first = static_cast<std::uint32_t>(o.flying_start_s / dt);
+  while (static_cast<double>(first) * dt < o.flying_start_s) ++first;
+  while (first > 0 && static_cast<double>(first - 1) * dt >= o.flying_start_s) --first;
+  spec.warmup_steps = first > 0 ? first - 1 : 0;
+  spec.terms = {{hinton::TermKind::CourseSpeed, "x", 1.0, "course", 0.0, o.distance_m}};
+  return spec;
+}
+
+std::vector<CandidateScore> score_candidates(const TuneSetup& setup, evosun::RunEvaluator& evaluator,
+                                             const std::vector<std::vector<double>>& xs, unsigned generation) {
   std::vector<hinton::NetSpec> nets;
   for (const auto& x : xs) nets.push_back(with_values(setup.net, setup.params, x));
-  auto course = setup.course;
-  course.seed = generation_course_seed(setup.seed, generation);
-  const auto summaries = run_course(nets, course);
+  const std::uint64_t course_seed = generation_course_seed(setup.seed, generation);
+  const unsigned runs = setup.course.runs;
+  std::vector<evosun::EvalTask> tasks;
+  for (std::size_t i = 0; i < nets.size(); ++i)
+    for (unsigned k = 0; k < runs; ++k) {
+      evosun::EvalTask t;
+      t.id = (std::uint64_t{generation} << 24) + i * runs + k;  // unique over the search
+      t.generation = generation;
+      t.network = nets[i];
+      t.seed = course_seed + k;  // run k of every candidate meets the same conditions
+      tasks.push_back(std::move(t));
+    }
+  const auto outcomes = evaluator.evaluate(tasks);
   std::vector<CandidateScore> out;
   for (std::size_t i = 0; i < nets.size(); ++i) {
-    const auto& summary = summaries[i];
     CandidateScore s;
-    s.mean_cm_s = summary.mean_cm_s;
-    s.fell = summary.fell;
-    s.score = summary.mean_cm_s - kFallPenaltyCmS * summary.fell / std::max<std::size_t>(1, summary.runs.size());
+    for (unsigned k = 0; k < runs; ++k) {
+      const auto& r = outcomes.at(i * runs + k).result;
+      if (r.status == hinton::EvalStatus::Error) throw InputError(r.error);
+      s.mean_cm_s += r.terms.at(0).value / runs;
+      s.fell += r.status == hinton::EvalStatus::Fell;
+    }
+    s.score = s.mean_cm_s - kFallPenaltyCmS * s.fell / std::max(1u, runs);
     if (setup.gait_check != GaitCheck::None) {
       // An exploit of the simulator (a shin crawler, a skater; with Full also a dt-dependent
       // vibration) never wins.
@@ -76,7 +105,7 @@ std::vector<CandidateScore> score_candidates(const TuneSetup& setup, const std::
       CourseOptions check;
       check.robot = setup.course.robot;
       check.runs = full ? 3 : 1;
-      check.seed = full ? 1 : course.seed;  // Full: as isee gait runs it
+      check.seed = full ? 1 : course_seed;  // Full: as isee gait runs it
       s.gait_ok = check_controller_gait(nets[i], check, full ? 8.0 : 6.0, full).pass;
       if (!s.gait_ok) s.score -= kGaitCheckPenaltyCmS;
     }

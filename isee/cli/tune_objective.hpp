@@ -1,12 +1,15 @@
 #pragma once
 // What isee tune optimises: a controller's named parameters (as isee sweep names them) scored by
 // the test course under randomisation, a fall and a failed gait check counting as penalties, so
-// a tuned gait is robust by construction. Candidates run through the same course code as isee
-// speed (hinton's evaluator, in process).
+// a tuned gait is robust by construction. A candidate's course runs are tasks of a farm
+// evaluator (evosun::RunEvaluator: in process, or the workers of a farm), scored by the
+// course_speed term, which measures what isee speed measures; the same tasks give the same
+// scores wherever they run.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "evosun/run/run_evaluator.hpp"
 #include "hinton/core/net_spec.hpp"
 #include "isee/analysis/net_params.hpp"
 #include "isee/cli/course.hpp"
@@ -57,8 +60,14 @@ struct CandidateScore {
 // conditions (common random numbers), and each generation other ones.
 std::uint64_t generation_course_seed(std::uint64_t tune_seed, unsigned generation);
 
-// A generation's candidates, their course runs all in one simulator batch.
-std::vector<CandidateScore> score_candidates(const TuneSetup& setup, const std::vector<std::vector<double>>& xs,
-                                             unsigned generation);
+// The evaluation of one course run of a candidate (seeded per task): as isee speed's episode
+// (the file's settings, the course's conditions), scored by course_speed over the course's
+// distance from the flying start. The evaluator of a tuning is made with it.
+hinton::EvalSpec course_spec(const TuneSetup& setup, double control_period_s);
+
+// A generation's candidates, all their course runs given to `evaluator` (made with course_spec)
+// at once; the gait check, one short nominal run each, in process.
+std::vector<CandidateScore> score_candidates(const TuneSetup& setup, evosun::RunEvaluator& evaluator,
+                                             const std::vector<std::vector<double>>& xs, unsigned generation);
 
 }  // namespace isee::cli

@@ -132,3 +132,27 @@ TEST_CASE("isee tune: bad parameters, bounds and directories are named", "[cli][
   CHECK(o.code != 0);
   CHECK_THAT(o.err, Contains("holds a tuning already") && Contains("--resume"));
 }
+
+TEST_CASE("isee tune --workers: on a farm of worker processes the search is the one in process, bit for bit",
+          "[cli][tune][farm]") {
+  Scratch s;
+  const auto net = trot_with_knees(s, 0.2);
+  const std::string base = "tune --net " + net + " --param " + kKnees + "=0.15:0.25 --seed 5 --runs 2" +
+                           " --final-runs 1 --mass 0.1 --strength 0 --friction 0 --no-gait-check";
+  const auto local = run("isee", base + " --budget 16 --run-dir " + (s / "local") + " --out " + (s / "l.json"));
+  REQUIRE(local.code == 0);
+  const auto farm = run("isee", base + " --budget 11 --workers 2 --run-dir " + (s / "farm") + " --out " +
+                                    (s / "f.json"));
+  INFO(farm.err);
+  REQUIRE(farm.code == 0);
+  CHECK_THAT(farm.err, Contains("on the farm at") && Contains("2 local worker(s)"));
+  // Resumed with another number of workers, to the same budget.
+  const auto resumed = run("isee", "tune --resume " + (s / "farm") + " --budget 16 --workers 1");
+  INFO(resumed.err);
+  REQUIRE(resumed.code == 0);
+  CHECK(outcome_of(s / "local") == outcome_of(s / "farm"));
+  const auto rl = json::parse(clitest::slurp(s / "local/result.json")),
+             rf = json::parse(clitest::slurp(s / "farm/result.json"));
+  CHECK(rl["params"] == rf["params"]);
+  CHECK(rl["finalists"] == rf["finalists"]);
+}

@@ -106,3 +106,27 @@ TEST_CASE("neurons are the last channels a term binds to, by dense position, unn
   CHECK_THROWS_WITH(bind_terms(std::vector<FitnessTerm>{{TermKind::Sum, "*", 1, "", 0}}, ChannelSet{{}, {}, {}, {""}}),
                     Catch::Contains("no neuron of the controller"));
 }
+
+TEST_CASE("course_speed: the time to cover the distance from the first counted tick, interpolated", "[eval][fitness]") {
+  const ChannelSet ch{{"x"}, {}, {}, {}, 0.5};
+  const std::vector<FitnessTerm> terms{{TermKind::CourseSpeed, "x", 1, "", 0, 1.0}};
+  const auto b = bind_terms(terms, ch);
+  // x from the flying start: 3, 3.25, 3.5, 3.75, 4.5, ... : 1 m of progress is passed between the
+  // 4th (0.75) and 5th (1.5) tick, a third of the way: at (3 + 1/3) * 0.5 s.
+  TrialFitness f(b);
+  for (double x : {3.0, 3.25, 3.5, 3.75, 4.5, 9.0, -5.0}) f.add_tick(std::vector<double>{x}, {}, {});
+  CHECK(f.term_values()[0] == Approx(100.0 / ((3.0 + 1.0 / 3.0) * 0.5)).epsilon(1e-12));
+  // Not covered: the progress over the time walked (3 ticks after the start: 1.5 s).
+  TrialFitness g(b);
+  for (double x : {1.0, 1.2, 1.1, 1.6}) g.add_tick(std::vector<double>{x}, {}, {});
+  CHECK(g.term_values()[0] == Approx(100.0 * 0.6 / 1.5).epsilon(1e-12));
+  TrialFitness none(b);
+  CHECK(none.term_values()[0] == 0.0);
+  // One channel, a distance, a clock: else an error naming the term.
+  const std::vector<FitnessTerm> glob{{TermKind::CourseSpeed, "*", 1, "", 0, 1.0}};
+  CHECK_THROWS_WITH(bind_terms(glob, ChannelSet{{"x", "y"}, {}, {}, {}, 0.5}), Catch::Contains("one channel"));
+  const std::vector<FitnessTerm> no_distance{{TermKind::CourseSpeed, "x", 1, "", 0, 0.0}};
+  CHECK_THROWS_WITH(bind_terms(no_distance, ch), Catch::Contains("distance > 0"));
+  CHECK_THROWS_WITH(bind_terms(terms, ChannelSet{{"x"}, {}, {}, {}, 0.0}), Catch::Contains("control period"));
+  CHECK(term_kind_from_name("course_speed") == TermKind::CourseSpeed);
+}

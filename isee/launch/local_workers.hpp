@@ -1,0 +1,31 @@
+#pragma once
+// The worker side of a farm on this machine, shared by isee run (with evosun) and isee tune (with
+// its own farm server): per worker a yars simulator and a hinton worker connected to a server,
+// supervised (restarted when they die).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "isee/launch/supervisor.hpp"
+
+namespace isee::launch {
+
+struct LocalWorkers {
+  std::string server;  // the farm server's endpoint
+  std::string robot;
+  unsigned workers = 1;
+  unsigned capacity = 64;     // tasks per worker at once
+  std::string id_prefix;      // worker ids are <prefix>/w<i>
+  std::string log_level = "warn";
+  std::string keys;           // CURVE key directory of the farm, empty = plaintext
+  std::filesystem::path sockets;  // where the simulators' ipc sockets go
+};
+
+// The CURVE flags of one daemon ("evosun", "yars", "hinton") of a farm keyed in `dir`; none
+// without keys.
+std::vector<std::string> key_flags(const std::string& dir, const std::string& daemon);
+
+// Starts the workers and their simulators under `sup`.
+void start_local_workers(Supervisor& sup, const LocalWorkers& w);
+
+}  // namespace isee::launch
