@@ -101,8 +101,9 @@ std::vector<std::string> start_genome_errors(const Genome& genome, const Ens3Par
     const bool from_port = source != by_id.end() && weight_limit(*source->second, params) < params.limit_weight;
     const double limit = from_port ? params.limit_port_weight : params.limit_weight;
     if (std::abs(s.weight) > limit)
-      errors.push_back("synapse " + std::to_string(s.source) + " -> " + std::to_string(s.target) + ": |weight| exceeds " +
-                       (from_port ? "limit_port_weight = " : "limit_weight = ") + std::to_string(limit));
+      errors.push_back("synapse " + std::to_string(s.source) + " -> " + std::to_string(s.target) +
+                       ": |weight| exceeds " + (from_port ? "limit_port_weight = " : "limit_weight = ") +
+                       std::to_string(limit));
   }
   // The rule holds from the start, so every descendant keeps it (variation only adds what it allows).
   if (params.port_wiring != PortWiring::Open) {

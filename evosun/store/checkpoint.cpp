@@ -17,7 +17,7 @@ namespace pb = isee::run::v1;
 // Parameters added after the first checkpoints were written: a checkpoint without one resumes
 // with its default. Any other missing parameter means a damaged checkpoint.
 constexpr std::array<std::string_view, 4> kParamsAddedLater = {"fitness_memory", "cmaes_sigma", "cmaes_range",
-                                                                "limit_port_weight"};
+                                                               "limit_port_weight"};
 
 bool added_later(std::string_view key) {
   return std::find(kParamsAddedLater.begin(), kParamsAddedLater.end(), key) != kParamsAddedLater.end();

@@ -76,9 +76,9 @@ std::vector<BoundTerm> bind_terms(std::span<const FitnessTerm> terms, const Chan
     if (b.channels.empty()) b = {term, ChannelSource::Sensor, matches(term.channel, channels.sensors)};
     if (b.channels.empty()) b = {term, ChannelSource::Neuron, matches(term.channel, channels.neurons)};
     if (b.channels.empty())
-      throw std::invalid_argument("fitness term #" + std::to_string(i) + " '" + term_label(term) + "': channel '" +
-                                  term.channel +
-                                  "' matches no observable, motor or sensor of the simulator and no neuron of the controller");
+      throw std::invalid_argument(
+          "fitness term #" + std::to_string(i) + " '" + term_label(term) + "': channel '" + term.channel +
+          "' matches no observable, motor or sensor of the simulator and no neuron of the controller");
     if (term.kind == TermKind::CourseSpeed) {
       const std::string what = "fitness term #" + std::to_string(i) + " '" + term_label(term) + "': ";
       if (b.channels.size() != 1)
@@ -125,7 +125,8 @@ void TrialFitness::add_tick(std::span<const double> observables, std::span<const
           } else if (!a.course_time) {
             const double progress = v - a.start;
             if (progress >= b.term.distance) {
-              const double frac = progress > a.progress ? (b.term.distance - a.progress) / (progress - a.progress) : 1.0;
+              const double frac =
+                  progress > a.progress ? (b.term.distance - a.progress) / (progress - a.progress) : 1.0;
               a.course_time = (static_cast<double>(ticks_ - 1) + frac) * b.tick_s;
             }
             a.progress = progress;

@@ -92,8 +92,8 @@ class TrialFitness {
     double last = 0.0;
     double start = 0.0, progress = 0.0;  // CourseSpeed: the value at the first tick, growth since
     std::optional<double> course_time;   // CourseSpeed: when `distance` was covered (s)
-    std::vector<double> prev;    // DirectionChanges: previous value per channel
-    std::vector<int> prev_sign;  // sign of the previous non-deadband difference (0 = none yet)
+    std::vector<double> prev;            // DirectionChanges: previous value per channel
+    std::vector<int> prev_sign;          // sign of the previous non-deadband difference (0 = none yet)
     std::uint64_t changes = 0;
   };
   const std::vector<BoundTerm>* terms_;

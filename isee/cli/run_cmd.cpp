@@ -62,7 +62,8 @@ void ensure_farm_keys(const std::filesystem::path& dir) {
 // Starts evosun with `evosun_args`, then per worker a yars and a hinton worker; supervises them
 // until evosun exits. Returns evosun's exit code.
 int run_farm(std::vector<std::string> evosun_args, const std::string& robot, unsigned workers, unsigned capacity,
-             const std::string& run_id, const std::string& log_level, const std::string& keys, const std::string& bind) {
+             const std::string& run_id, const std::string& log_level, const std::string& keys,
+             const std::string& bind) {
   if (!keys.empty()) ensure_farm_keys(keys);
   if (keys.empty() && bind.rfind("tcp://127.", 0) != 0 && bind.rfind("tcp://localhost:", 0) != 0 &&
       bind.rfind("ipc://", 0) != 0)

@@ -141,8 +141,8 @@ TEST_CASE("isee tune --workers: on a farm of worker processes the search is the 
                            " --final-runs 1 --mass 0.1 --strength 0 --friction 0 --no-gait-check";
   const auto local = run("isee", base + " --budget 16 --run-dir " + (s / "local") + " --out " + (s / "l.json"));
   REQUIRE(local.code == 0);
-  const auto farm = run("isee", base + " --budget 11 --workers 2 --run-dir " + (s / "farm") + " --out " +
-                                    (s / "f.json"));
+  const auto farm =
+      run("isee", base + " --budget 11 --workers 2 --run-dir " + (s / "farm") + " --out " + (s / "f.json"));
   INFO(farm.err);
   REQUIRE(farm.code == 0);
   CHECK_THAT(farm.err, Contains("on the farm at") && Contains("2 local worker(s)"));

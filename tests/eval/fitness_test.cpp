@@ -100,7 +100,8 @@ TEST_CASE("neurons are the last channels a term binds to, by dense position, unn
   CHECK(b[0].channels == std::vector<std::size_t>{1, 3});
   CHECK(b[1].source == ChannelSource::Observable);
   TrialFitness f(b);
-  f.add_tick(std::vector<double>{2}, std::vector<double>{0}, std::vector<double>{0}, std::vector<double>{9, 0.5, 9, 0.25});
+  f.add_tick(std::vector<double>{2}, std::vector<double>{0}, std::vector<double>{0},
+             std::vector<double>{9, 0.5, 9, 0.25});
   CHECK(f.term_values() == std::vector<double>{0.75, 2});
   // An unnamed neuron is no channel, not even for '*'.
   CHECK_THROWS_WITH(bind_terms(std::vector<FitnessTerm>{{TermKind::Sum, "*", 1, "", 0}}, ChannelSet{{}, {}, {}, {""}}),

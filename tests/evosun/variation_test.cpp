@@ -432,16 +432,25 @@ TEST_CASE("port_wiring interneuron: a start network that breaks the rule is refu
   CHECK(may_connect(g.neurons[1], g.neurons[2], PortWiring::Interneuron));
 }
 
-TEST_CASE("freeze ports: topology and the module's own weights stay, biases and input-port weights change",
-          "[evosun][variation][ports]") {
-  // A CPG module: two oscillator neurons (hidden ports) with their own synapses, and two input
-  // ports (the legs' interneurons) feeding them.
+namespace {
+
+// A CPG module: two oscillator neurons (hidden ports) with their own synapses, and two input
+// ports (the legs' interneurons) feeding them.
+Genome cpg_module() {
   Genome cpg;
   cpg.neurons = {{0, Role::Hidden, 0.01, "@cpg_rf", ""},
                  {1, Role::Hidden, 0.0, "@cpg_lh", ""},
                  {2, Role::Input, 0.0, "@leg_rf", ""},
                  {3, Role::Input, 0.0, "@leg_lh", ""}};
   cpg.synapses = {{0, 0, 1.04}, {1, 0, 0.14}, {0, 1, -0.14}, {1, 1, 1.04}, {2, 0, 0.05}, {3, 1, 0.05}};
+  return cpg;
+}
+
+}  // namespace
+
+TEST_CASE("freeze ports: topology and the module's own weights stay, biases and input-port weights change",
+          "[evosun][variation][ports]") {
+  const Genome cpg = cpg_module();
   Ens3Params p = default_ens3_params();
   p.freeze = Freeze::Ports;
   p.p_weight = 1.0;
@@ -468,12 +477,7 @@ TEST_CASE("freeze ports: topology and the module's own weights stay, biases and 
 
 TEST_CASE("limit_port_weight bounds what a module hears from another, under every operator, and not its own weights",
           "[evosun][variation][ports]") {
-  Genome cpg;
-  cpg.neurons = {{0, Role::Hidden, 0.01, "@cpg_rf", ""},
-                 {1, Role::Hidden, 0.0, "@cpg_lh", ""},
-                 {2, Role::Input, 0.0, "@leg_rf", ""},
-                 {3, Role::Input, 0.0, "@leg_lh", ""}};
-  cpg.synapses = {{0, 0, 1.04}, {1, 0, 0.14}, {0, 1, -0.14}, {1, 1, 1.04}, {2, 0, 0.05}, {3, 1, 0.05}};
+  const Genome cpg = cpg_module();
   Ens3Params p = default_ens3_params();
   p.limit_port_weight = 0.1;
   p.sigma_weight = 0.5;  // steps five times the bound: only the bound keeps the weights inside

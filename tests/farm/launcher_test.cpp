@@ -222,15 +222,13 @@ bool has_event(const fs::path& run_dir, const std::string& kind, const std::stri
   try {
     for (const auto& e : evosun::RunStore::open(run_dir).events(10000))
       if (e.kind == kind && e.text.rfind(text_prefix, 0) == 0) return true;
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   return false;
 }
 
 }  // namespace
 
-TEST_CASE("isee run --bind: a worker of another machine joins the launcher's farm, results unchanged",
-          "[farm][slow]") {
+TEST_CASE("isee run --bind: a worker of another machine joins the launcher's farm, results unchanged", "[farm][slow]") {
   const auto dir = scratch("bind");
   const auto exp = write_experiment(dir, 6);
   REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline",
@@ -244,8 +242,8 @@ TEST_CASE("isee run --bind: a worker of another machine joins the launcher's far
   const auto pause = [] { std::this_thread::sleep_for(std::chrono::milliseconds(100)); };
   REQUIRE(testwait::wait_until([] { return sh("pkill -STOP -f '[h]inton worker.*bindrun/w0'"); },
                                std::chrono::seconds(60), pause));
-  const pid_t remote = spawn({std::string(ISEE_BIN_DIR) + "/hinton", "worker", "--server", endpoint, "--id",
-                              "remote", "--threads", "1", "--log-level", "warn"});
+  const pid_t remote = spawn({std::string(ISEE_BIN_DIR) + "/hinton", "worker", "--server", endpoint, "--id", "remote",
+                              "--threads", "1", "--log-level", "warn"});
   CHECK(testwait::wait_until([&] { return has_event(run_dir, "worker_join", "remote"); }, std::chrono::seconds(120),
                              pause));
   CHECK(sh("pkill -CONT -f '[h]inton worker.*bindrun/w0'"));

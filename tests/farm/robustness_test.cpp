@@ -293,7 +293,8 @@ TEST_CASE("a run whose fitness reads a neuron (isee.farm 1.5) refuses a 1.4 work
   const auto m = parse(replies[0].second);
   REQUIRE(m.has_error());
   CHECK(m.error().code() == fpb::VERSION_MISMATCH);
-  CHECK_THAT(m.error().text(), Catch::Contains("@cpg_*") && Catch::Contains("(1.5)") && Catch::Contains("isee.farm 1.4"));
+  CHECK_THAT(m.error().text(),
+             Catch::Contains("@cpg_*") && Catch::Contains("(1.5)") && Catch::Contains("isee.farm 1.4"));
   const auto ok = farm.handle_offline("r", {hello("w").SerializeAsString()});
   REQUIRE_FALSE(ok.empty());
   CHECK(parse(ok[0].second).has_welcome());

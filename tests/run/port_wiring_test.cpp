@@ -93,7 +93,8 @@ TEST_CASE("the adapting CPG of the thesis experiments keeps its rhythm whatever 
   // Thesis 4.2.3: the legs may shift the CPG, but a CPG they can switch off lets evolution stop the
   // robot (docs/results.md). Worst case: biases and port weights at their bounds, the interneurons
   // held at +-1 (a robot standing still), every sign.
-  for (const char* experiment : {"3.3.1-empty-legs.yaml", "3.3.2-imposed-legs-barriers.yaml", "3.3.3-no-contact.yaml"}) {
+  for (const char* experiment :
+       {"3.3.1-empty-legs.yaml", "3.3.2-imposed-legs-barriers.yaml", "3.3.3-no-contact.yaml"}) {
     INFO(experiment);
     const auto e = evosun::load_experiment(std::string(ISEE_SOURCE_DIR) + "/experiments/" + experiment);
     const auto& cpg = e.evolution.populations.back();
