@@ -2,11 +2,11 @@
 // against the same episodes driven over isee.sim (ZeroMQ tcp and ipc), with 1 episode per message
 // and with a batch of many. Prints ratios to the in-process rate of as many episodes on one thread
 // (the physics limit of the simulator's one thread); the goals (issue 16): >= 0.9 for 32 per
-// message, >= 0.6 for 1 per message over TCP. The headline lines use the levers hinton uses (two
-// messages in flight, each answered as soon as it is stepped); the lines below them switch one
-// lever off or on:
+// message, >= 0.6 for 1 per message over TCP. The headline lines use the levers hinton uses
+// (hinton::kDefaultInFlight messages in flight, each answered as soon as it is stepped); the lines
+// below them switch one lever off or on:
 //   lockstep          one message in flight: the client waits for each reply
-//   4 in flight       four messages in flight (a client with many single-episode messages)
+//   2 in flight       two messages in flight (what hinton kept before it kept four)
 //   server 2 threads  yars serve --threads 2 steps a message's episodes in parallel (its ratio is
 //                     to one thread in process, so above 1 on two cores)
 // Usage: bench_sim_transport [ticks] [batch]
@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "hinton/eval/evaluate.hpp"
 #include "yars/core/episode.hpp"
 #include "yars/core/sine_gait.hpp"
 #include "yars/load/robot_loader.hpp"
@@ -131,12 +132,13 @@ int main(int argc, char** argv) {
   for (std::size_t per : {std::size_t{1}, batch}) {
     const std::uint64_t t = per == 1 ? ticks * 4 : ticks;
     const std::string p = std::to_string(per) + " per message";
-    line("tcp, " + p, paired(2 * per, t, [&] { return over_wire(model, tcp, per, 2, t); }));
-    line("ipc, " + p, paired(2 * per, t, [&] { return over_wire(model, ipc, per, 2, t); }));
+    const std::size_t k = hinton::kDefaultInFlight;
+    line("tcp, " + p, paired(k * per, t, [&] { return over_wire(model, tcp, per, k, t); }));
+    line("ipc, " + p, paired(k * per, t, [&] { return over_wire(model, ipc, per, k, t); }));
     line("  lever off: tcp, " + p + ", lockstep", paired(per, t, [&] { return over_wire(model, tcp, per, 1, t); }));
-    line("  4 in flight: tcp, " + p, paired(4 * per, t, [&] { return over_wire(model, tcp, per, 4, t); }));
+    line("  2 in flight: tcp, " + p, paired(2 * per, t, [&] { return over_wire(model, tcp, per, 2, t); }));
     line("  lever on: tcp, " + p + ", server 2 threads",
-         paired(2 * per, t, [&] { return over_wire(model, tcp, per, 2, t, 2); }));
+         paired(k * per, t, [&] { return over_wire(model, tcp, per, k, t, 2); }));
   }
   std::printf("real-time factor per core in process: %.0f x\n", in_process(model, 1, ticks) * 0.008);
   return 0;

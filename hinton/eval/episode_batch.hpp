@@ -5,7 +5,7 @@
 //   retire_ended    episodes that ended at reset leave before stepping
 //   step_episodes   one tick of every running episode in one simulator batch, fitness, next motors
 //                   (begin_tick + end_tick over a group of episodes)
-//   run_overlapped  the whole evaluation with two groups in flight, on a port that overlaps
+//   run_overlapped  the whole evaluation with several groups in flight, on a port that overlaps
 //   abort_running   a cancelled evaluation closes what still runs
 //   combine_trials  trial fitness and terms -> one EvalResult per task
 // Internal to hinton_eval: the header is not part of its interface.
@@ -84,7 +84,7 @@ void end_tick(EpisodeBatch& batch, Group& group, std::uint64_t ticket);
 void step_episodes(EpisodeBatch& batch);
 // Runs every pending and running episode to its end; true when cancelled (the episodes still
 // running are back in `active` for abort_running).
-bool run_overlapped(EpisodeBatch& batch);
+bool run_overlapped(EpisodeBatch& batch, std::size_t groups);
 void abort_running(EpisodeBatch& batch);
 std::vector<EvalResult> combine_trials(const EpisodeBatch& batch, double wall_time_s);
 

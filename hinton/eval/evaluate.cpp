@@ -43,10 +43,10 @@ std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks, SimPort& port,
   EpisodeBatch batch(tasks, port, options);
   prepare_tasks(batch);
   bool cancelled = false;
-  // Two batches in flight where the port has a wire to hide; a trace keeps lockstep, so that its
-  // rows come tick by tick.
-  const bool overlapped = port.overlaps() && !options.trace && options.overlap;
-  if (overlapped) cancelled = run_overlapped(batch);
+  // Several batches in flight where the port has a wire to hide; a trace keeps lockstep, so that
+  // its rows come tick by tick.
+  const bool overlapped = port.overlaps() && !options.trace && options.in_flight > 1;
+  if (overlapped) cancelled = run_overlapped(batch, options.in_flight);
   while (!overlapped && (!batch.pending.empty() || !batch.active.empty())) {
     if (options.cancelled && options.cancelled()) {
       cancelled = true;

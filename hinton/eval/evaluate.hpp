@@ -74,9 +74,15 @@ struct TraceTick {
   std::span<const double> neuron_outputs;  // same order as neuron_ids
 };
 
+// Batches hinton keeps in flight on a port that overlaps (a wire to hide): while the simulator
+// steps one, the others' replies travel and their networks compute. Four hide the ZeroMQ hand-offs
+// of single-episode messages where two cannot, and cost nothing with large ones
+// (docs/performance.md, bench_sim_transport).
+inline constexpr std::size_t kDefaultInFlight = 4;
+
 struct EvaluateOptions {
   std::size_t max_concurrent_episodes = 256;    // episodes in flight on the port
-  bool overlap = true;                          // two batches in flight on a port that overlaps
+  std::size_t in_flight = kDefaultInFlight;     // batches in flight on a port that overlaps; 1 = lockstep
   std::function<double()> clock;                // seconds; for wall_time_s (cores read no clock)
   std::function<void(const TraceTick&)> trace;  // called for every tick of every episode
   std::function<bool()> cancelled;              // polled every tick; true = stop, status Aborted

@@ -70,7 +70,7 @@ class SimPort {
   // A fresh episode id, unique for this port.
   virtual std::uint64_t new_episode_id() = 0;
 
-  // Two batches in flight: start_step sends a tick of some episodes and returns a ticket at once,
+  // Batches in flight: start_step sends a tick of some episodes and returns a ticket at once,
   // finish_step(ticket, out) waits for it. Between the two the caller may start another batch
   // (other episodes) and work on the last one's results, so the network and the controller
   // overlap the physics. The motor spans must stay valid until finish_step. A port that cannot

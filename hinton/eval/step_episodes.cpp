@@ -139,28 +139,37 @@ void end_tick(EpisodeBatch& b, Group& group, std::uint64_t ticket) {
 
 void step_episodes(EpisodeBatch& b) { end_tick(b, b.active, begin_tick(b, b.active)); }
 
-// Two groups, each a tick ahead or behind the other: while the simulator steps one, its reply
-// travels or the network computes the other's next motors. An episode's ticks are the same as
-// in lockstep, so are its results; only the order of the calls differs.
-bool run_overlapped(EpisodeBatch& b) {
-  std::array<Group, 2> groups;
-  std::array<std::optional<std::uint64_t>, 2> tickets;
+// `n` groups, each a tick ahead of the next: while the simulator steps one, the others' replies
+// travel or their networks compute the next motors. An episode's ticks are the same as in
+// lockstep, so are its results; only the order of the calls differs.
+bool run_overlapped(EpisodeBatch& b, std::size_t n) {
+  std::vector<Group> groups(n);
+  std::vector<std::optional<std::uint64_t>> tickets(n);
+  const auto held = [&] {
+    std::size_t count = 0;
+    for (const auto& g : groups) count += g.size();
+    return count;
+  };
   auto refill = [&](Group& g) {  // new episodes join this group (b.active is where they start)
-    b.elsewhere = groups[0].size() + groups[1].size();
+    b.elsewhere = held();
     start_episodes(b);
     retire_ended(b);
     for (auto& r : b.active) g.push_back(std::move(r));
     b.active.clear();
   };
   refill(groups[0]);
-  // Half of the first episodes go to the second group.
-  for (std::size_t i = groups[0].size() / 2; i > 0; --i) {
-    groups[1].push_back(std::move(groups[0].back()));
-    groups[0].pop_back();
-  }
+  // The first episodes are shared out: group g takes the g-th n-th of them.
+  Group first = std::move(groups[0]);
+  groups[0].clear();
+  for (std::size_t i = 0; i < first.size(); ++i) groups[i * n / first.size()].push_back(std::move(first[i]));
   bool cancelled = false;
-  while (!groups[0].empty() || !groups[1].empty() || !b.pending.empty()) {
-    for (std::size_t g = 0; g < 2; ++g) {
+  const auto waiting = [&] {
+    for (const auto& t : tickets)
+      if (t) return true;
+    return false;
+  };
+  while (held() > 0 || !b.pending.empty()) {
+    for (std::size_t g = 0; g < n; ++g) {
       if (tickets[g]) {
         end_tick(b, groups[g], *tickets[g]);
         tickets[g].reset();
@@ -170,7 +179,7 @@ bool run_overlapped(EpisodeBatch& b) {
       refill(groups[g]);
       if (!groups[g].empty()) tickets[g] = begin_tick(b, groups[g]);
     }
-    if (cancelled && !tickets[0] && !tickets[1]) break;
+    if (cancelled && !waiting()) break;
   }
   b.elsewhere = 0;
   for (auto& g : groups)

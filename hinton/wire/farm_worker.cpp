@@ -109,6 +109,7 @@ struct FarmWorker::Impl {
       signal.connect(wake);
       EvaluateOptions opt;
       opt.max_concurrent_episodes = options.max_concurrent_episodes;
+      opt.in_flight = options.in_flight;
       opt.clock = [] { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); };
       opt.cancelled = [&] { return stopping.load(std::memory_order_relaxed); };
       try {

@@ -87,6 +87,10 @@ void add_worker_command(isee::Program& program) {
   cmd->add_option("--capacity", args->options.capacity, "Tasks evaluated at once (their episodes share batches)")
       ->check(CLI::Range(1u, 4096u))
       ->capture_default_str();
+  cmd->add_option("--in-flight", args->options.in_flight,
+                  "Batches kept in flight on a remote simulator (--sim): more hide a slower wire; 1 = lockstep")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
+      ->capture_default_str();
   cmd->add_option("--id", args->options.worker_id, "Worker id, stable across restarts (default host/pid)");
   cmd->add_option(
       "--curve-secret", args->curve_secret,

@@ -150,7 +150,7 @@ TEST_CASE("results do not depend on how many episodes run at once", "[eval][loop
   }
 }
 
-TEST_CASE("two batches in flight give the results of lockstep, with any concurrency limit", "[eval][loop]") {
+TEST_CASE("batches in flight give the results of lockstep, with any depth and concurrency limit", "[eval][loop]") {
   std::vector<EvalTask> tasks;
   for (int i = 0; i < 9; ++i) {
     auto t = task(static_cast<std::uint64_t>(i), feedback_net(-0.1 * i, 0.05 * i), 3 + static_cast<std::uint32_t>(i));
@@ -161,15 +161,17 @@ TEST_CASE("two batches in flight give the results of lockstep, with any concurre
   FakeSim lockstep;
   const auto want = evaluate(tasks, lockstep);
   CHECK(lockstep.max_tickets == 1);
+  for (std::size_t depth : {2, 3, 4})
   for (std::size_t limit : {std::size_t{1}, std::size_t{2}, std::size_t{5}, std::size_t{256}}) {
-    INFO("at most " << limit << " episodes at once");
+    INFO(depth << " in flight, at most " << limit << " episodes at once");
     FakeSim sim;
     sim.overlapping = true;
     EvaluateOptions opt;
     opt.max_concurrent_episodes = limit;
+    opt.in_flight = depth;
     const auto r = evaluate(tasks, sim, opt);
-    CHECK(sim.max_tickets == (limit == 1 ? 1u : 2u));
-    CHECK(sim.max_in_flight <= (limit + 1) / 2);  // each batch holds half of the running episodes
+    CHECK(sim.max_tickets == std::min(depth, limit));
+    CHECK(sim.max_in_flight <= (limit + depth - 1) / depth);  // each batch holds its share of the running episodes
     CHECK(sim.open() == 0);
     CHECK(sim.tickets == 0);
     REQUIRE(r.size() == want.size());
@@ -189,7 +191,7 @@ TEST_CASE("two batches in flight give the results of lockstep, with any concurre
   CHECK(traced.max_tickets == 1);
 }
 
-TEST_CASE("cancellation with two batches in flight waits for both, then aborts and closes", "[eval][loop]") {
+TEST_CASE("cancellation with batches in flight waits for all of them, then aborts and closes", "[eval][loop]") {
   FakeSim sim;
   sim.overlapping = true;
   int polls = 0;
@@ -199,7 +201,7 @@ TEST_CASE("cancellation with two batches in flight waits for both, then aborts a
                               task(3, constant_speed_net(0.1), 100)};
   const auto r = evaluate(tasks, sim, opt);
   for (const auto& x : r) CHECK(x.status == EvalStatus::Aborted);
-  CHECK(sim.max_tickets == 2);
+  CHECK(sim.max_tickets == 3);  // three episodes: one batch each
   CHECK(sim.tickets == 0);
   CHECK(sim.open() == 0);
 }

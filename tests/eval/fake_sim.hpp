@@ -15,7 +15,7 @@ class FakeSim final : public hinton::SimPort {
   double fall_x = 1e9;
   std::size_t max_in_flight = 0;  // largest number of episodes stepped in one batch
   std::size_t resets = 0, steps = 0, closes = 0;
-  bool overlapping = false;                  // claim a wire to hide: evaluate keeps two batches in flight
+  bool overlapping = false;                  // claim a wire to hide: evaluate keeps batches in flight
   std::size_t tickets = 0, max_tickets = 0;  // batches started and not finished, and the most at once
 
   FakeSim() {

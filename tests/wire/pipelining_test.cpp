@@ -111,7 +111,7 @@ void check_same(const std::vector<hinton::EvalResult>& a, const std::vector<hint
 
 }  // namespace
 
-TEST_CASE("hinton with two batches in flight equals lockstep and the in-process simulator", "[wire][pipeline]") {
+TEST_CASE("hinton with batches in flight equals lockstep and the in-process simulator", "[wire][pipeline]") {
   const auto tasks = walking_tasks();
   hinton::LocalSimPort local(aibo());
   const auto want = hinton::evaluate(tasks, local);
@@ -123,9 +123,14 @@ TEST_CASE("hinton with two batches in flight equals lockstep and the in-process 
     hinton::RemoteSimPort port(server.endpoint());
     REQUIRE(port.overlaps());
     hinton::EvaluateOptions lockstep;
-    lockstep.overlap = false;
+    lockstep.in_flight = 1;
     check_same(hinton::evaluate(tasks, port, lockstep), want);
     check_same(hinton::evaluate(tasks, port), want);
+    for (std::size_t depth : {2, 3, 7}) {
+      hinton::EvaluateOptions deep;
+      deep.in_flight = depth;
+      check_same(hinton::evaluate(tasks, port, deep), want);
+    }
     hinton::EvaluateOptions narrow;
     narrow.max_concurrent_episodes = 3;  // episodes join the groups as others end
     check_same(hinton::evaluate(tasks, port, narrow), want);
