@@ -27,7 +27,7 @@ TEST_CASE("shipped gaits walk as docs/results.md reports and pass isee gait", "[
   };
   for (const Expect& e :
        {Expect{"evolved.json", 42.0}, Expect{"evolved-tuned.json", 44.0}, Expect{"evolved-small.json", 38.0},
-        Expect{"cpg-trot.json", 35.0}, Expect{"frozen-cpg.json", 29.0}}) {
+        Expect{"cpg-trot.json", 35.0}, Expect{"frozen-cpg.json", 29.0}, Expect{"3.3.3.json", 46.0}}) {
     INFO(e.file);
     const auto speed = clitest::run("isee", "speed --net " + kGaits + e.file + " --runs 3 --json");
     REQUIRE(speed.code == 0);
@@ -37,4 +37,13 @@ TEST_CASE("shipped gaits walk as docs/results.md reports and pass isee gait", "[
     CHECK(gait.code == 0);
     CHECK(gait.out.find("\"pass\": true") != std::string::npos);
   }
+}
+
+TEST_CASE("the shipped 3.3.3 gait walks at least 30 cm/s over 20 s episodes (issue 13)", "[cli][gaits]") {
+  // From 5 s to 20 s of each episode, on a course longer than it walks: the speed over 15 s.
+  const auto speed = clitest::run(
+      "isee", "speed --net " + kGaits + "3.3.3.json --runs 3 --flying-start-s 5 --max-s 15 --distance 100 --json");
+  REQUIRE(speed.code == 0);
+  CHECK(json_number(speed.out, "mean_cm_s") >= 30.0);
+  CHECK(json_number(speed.out, "min_cm_s") >= 30.0);
 }
