@@ -25,7 +25,7 @@ struct WorkerOptions {
   unsigned liveness = 3;
   std::chrono::milliseconds max_backoff{32000};
   std::size_t max_concurrent_episodes = 256;
-  std::size_t in_flight = kDefaultInFlight;  // batches in flight on a remote simulator (1 = lockstep)
+  std::size_t in_flight = kDefaultInFlight;                  // batches in flight on a remote simulator (1 = lockstep)
   std::int64_t max_message_bytes = std::int64_t{256} << 20;  // larger server messages drop the connection
   isee::curve::ClientSecurity security;                      // CURVE to the server when enabled
 };

@@ -162,26 +162,26 @@ TEST_CASE("batches in flight give the results of lockstep, with any depth and co
   const auto want = evaluate(tasks, lockstep);
   CHECK(lockstep.max_tickets == 1);
   for (std::size_t depth : {2, 3, 4})
-  for (std::size_t limit : {std::size_t{1}, std::size_t{2}, std::size_t{5}, std::size_t{256}}) {
-    INFO(depth << " in flight, at most " << limit << " episodes at once");
-    FakeSim sim;
-    sim.overlapping = true;
-    EvaluateOptions opt;
-    opt.max_concurrent_episodes = limit;
-    opt.in_flight = depth;
-    const auto r = evaluate(tasks, sim, opt);
-    CHECK(sim.max_tickets == std::min(depth, limit));
-    CHECK(sim.max_in_flight <= (limit + depth - 1) / depth);  // each batch holds its share of the running episodes
-    CHECK(sim.open() == 0);
-    CHECK(sim.tickets == 0);
-    REQUIRE(r.size() == want.size());
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      CHECK(r[i].fitness == want[i].fitness);
-      CHECK(r[i].trial_fitness == want[i].trial_fitness);
-      CHECK(r[i].ticks == want[i].ticks);
-      CHECK(r[i].status == want[i].status);
+    for (std::size_t limit : {std::size_t{1}, std::size_t{2}, std::size_t{5}, std::size_t{256}}) {
+      INFO(depth << " in flight, at most " << limit << " episodes at once");
+      FakeSim sim;
+      sim.overlapping = true;
+      EvaluateOptions opt;
+      opt.max_concurrent_episodes = limit;
+      opt.in_flight = depth;
+      const auto r = evaluate(tasks, sim, opt);
+      CHECK(sim.max_tickets == std::min(depth, limit));
+      CHECK(sim.max_in_flight <= (limit + depth - 1) / depth);  // each batch holds its share of the running episodes
+      CHECK(sim.open() == 0);
+      CHECK(sim.tickets == 0);
+      REQUIRE(r.size() == want.size());
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        CHECK(r[i].fitness == want[i].fitness);
+        CHECK(r[i].trial_fitness == want[i].trial_fitness);
+        CHECK(r[i].ticks == want[i].ticks);
+        CHECK(r[i].status == want[i].status);
+      }
     }
-  }
   // A trace keeps lockstep, so its rows come tick by tick.
   FakeSim traced;
   traced.overlapping = true;
