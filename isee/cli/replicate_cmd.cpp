@@ -153,9 +153,12 @@ void print_table(const ReplicateArgs& a, const std::vector<SeedReport>& reports)
   if (s.best_neurons.n == 0)
     std::printf("  its size (thesis count)      none of the seeds\n");
   else
-    std::printf("  its size (thesis count)      %s neurons, %s synapses\n",
-                spread_text(s.best_neurons, "%.0f", n, "").c_str(),
-                spread_text(s.best_synapses, "%.0f", n, "").c_str());
+    std::printf("  its size (thesis count)      %s neurons, %s synapses%s\n",
+                spread_text(s.best_neurons, "%.0f", s.best_neurons.n, "").c_str(),  // the count once, at the end
+                spread_text(s.best_synapses, "%.0f", s.best_synapses.n, "").c_str(),
+                s.best_neurons.n < n
+                    ? (", " + std::to_string(s.best_neurons.n) + " of " + std::to_string(n) + " seeds").c_str()
+                    : "");
 }
 
 }  // namespace

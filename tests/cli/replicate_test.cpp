@@ -84,6 +84,8 @@ TEST_CASE("isee replicate runs every seed and measures the best gait as isee spe
   const auto text = run("isee", args + " --no-run");
   REQUIRE(text.code == 0);
   CHECK_THAT(text.out, Catch::Contains("median (range) over 2 seeds") && Catch::Contains("43.7"));
+  // The size line counts the seeds with a gait once, at its end (here: all, so not at all).
+  CHECK_THAT(text.out, Catch::Contains("48 (48 to 48) neurons, 154 (154 to 154) synapses\n"));
 }
 
 TEST_CASE("isee replicate refuses a run directory of another experiment and bad flags", "[cli][replicate][errors]") {
