@@ -104,6 +104,10 @@ void wait_for_generation(const fs::path& run_dir) {
   if (!saved) FAIL("no generation was saved in " << run_dir);
 }
 
+// The step of a wait whose every look runs a process (pgrep, pkill, a database open): look every
+// 100 ms rather than wait_until's 10.
+void between_looks() { std::this_thread::sleep_for(std::chrono::milliseconds(100)); }
+
 // Runs a shell command; true if it exited 0 (pkill: something was killed).
 bool sh(const std::string& cmd) { return WEXITSTATUS(std::system(cmd.c_str())) == 0; }
 
@@ -154,13 +158,13 @@ TEST_CASE("no farm process outlives a launcher killed with SIGKILL", "[farm][slo
   const auto run_dir = dir / "orphan-run";
   const pid_t pid =
       spawn({kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--generations", "50", "--log-level", "warn"});
-  // Each look runs pgrep in a shell: look every 100 ms.
-  const auto pause = [] { std::this_thread::sleep_for(std::chrono::milliseconds(100)); };
-  REQUIRE(testwait::wait_until([] { return count_processes("orphan-run/w1") >= 1; }, std::chrono::seconds(60), pause));
+  REQUIRE(testwait::wait_until([] { return count_processes("orphan-run/w1") >= 1; }, std::chrono::seconds(60),
+                               between_looks));
   REQUIRE(count_processes("orphan-run") >= 3);
   ::kill(pid, SIGKILL);
   wait_exit(pid);
-  CHECK(testwait::wait_until([] { return count_processes("orphan-run") == 0; }, std::chrono::seconds(60), pause));
+  CHECK(
+      testwait::wait_until([] { return count_processes("orphan-run") == 0; }, std::chrono::seconds(60), between_looks));
   fs::remove_all(dir);
 }
 
@@ -239,13 +243,12 @@ TEST_CASE("isee run --bind: a worker of another machine joins the launcher's far
                            endpoint, "--log-level", "warn"});
   // The launcher's own worker is paused until the other one has joined, so the run cannot end
   // without it (the paused worker's leases are reissued once it is declared silent).
-  const auto pause = [] { std::this_thread::sleep_for(std::chrono::milliseconds(100)); };
   REQUIRE(testwait::wait_until([] { return sh("pkill -STOP -f '[h]inton worker.*bindrun/w0'"); },
-                               std::chrono::seconds(60), pause));
+                               std::chrono::seconds(60), between_looks));
   const pid_t remote = spawn({std::string(ISEE_BIN_DIR) + "/hinton", "worker", "--server", endpoint, "--id", "remote",
                               "--threads", "1", "--log-level", "warn"});
   CHECK(testwait::wait_until([&] { return has_event(run_dir, "worker_join", "remote"); }, std::chrono::seconds(120),
-                             pause));
+                             between_looks));
   CHECK(sh("pkill -CONT -f '[h]inton worker.*bindrun/w0'"));
   REQUIRE(wait_exit(pid) == 0);
   ::kill(remote, SIGTERM);

@@ -302,6 +302,16 @@ TEST_CASE("missing required parts are errors naming where they are missing", "[r
              Contains(at_line(6)) && Contains("'evaluation.fitness[0]'") && Contains("'kind'"));
   CHECK_THAT(error_of(kPopulations + "evaluation:\n  fitness:\n    - {kind: sum}\n"),
              Contains(at_line(6)) && Contains("'evaluation.fitness[0]'") && Contains("'channel'"));
+  CHECK_THAT(
+      error_of(kPopulations + "evaluation:\n  fitness:\n    - {kind: course_speed, channel: x}\n"),
+      Contains(at_line(6)) && Contains("'evaluation.fitness[0]'") && Contains("course_speed needs a 'distance'"));
+  CHECK_THAT(error_of(kPopulations + "evaluation:\n  fitness:\n    - {kind: course_speed, channel: x, distance: -1}\n"),
+             Contains("distance"));
+  const auto ok =
+      parse(kPopulations + "evaluation:\n  fitness:\n    - {kind: course_speed, channel: x, distance: 1.5}\n");
+  REQUIRE(ok.evaluation.terms.size() == 1);
+  CHECK(ok.evaluation.terms[0].kind == hinton::TermKind::CourseSpeed);
+  CHECK(ok.evaluation.terms[0].distance == 1.5);
 }
 
 TEST_CASE("warmup_steps must be below steps", "[run][config][errors]") {
