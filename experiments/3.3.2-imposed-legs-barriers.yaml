@@ -3,9 +3,11 @@
 # the paw contact switch inhibiting the lift), each hearing the CPG only through its interneuron
 # (port_wiring: interneuron, thesis 3.2); the CPG adapts as in 3.3.3. Against the vibration-like
 # "gait" the thesis met here, its two countermeasures (thesis 3.3.2): low barriers across the path
-# (Fig. 3.7) and eq. 3.2, which punishes direction changes of the leg movements. Evaluation,
-# pairing and selection memory are otherwise 3.3.3's (docs/results.md, "Deviations from the
-# thesis"): this experiment differs from 3.3.3 in the legs, the paw contact sensors and the barriers.
+# (Fig. 3.7) and eq. 3.2, which punishes direction changes of the leg movements. The fitness is the
+# thesis's eq. 3.2 alone: with 3.3.3's extra terms (a fall charge, paw slip, sideways) the start,
+# which falls on the barriers, lost to standing still, and the run never moved (docs/results.md).
+# A fall still ends the trial (the thresholds of 3.3.3), which costs the distance not walked.
+# Pairing and selection memory are 3.3.3's (docs/results.md, "Deviations from the thesis").
 #   build/bin/isee run experiments/3.3.2-imposed-legs-barriers.yaml --run-dir runs/3.3.2
 robot: aibo
 seed: 1
@@ -19,10 +21,7 @@ evaluation:
   seeding: shared
   fitness:
     - {kind: signed_square_sum, channel: x, weight: 1}                           # eq. 3.1
-    - {kind: final, channel: fell, weight: -100}                                 # a fall costs, so dying early never pays
-    - {kind: sum_of_squares, channel: y, weight: -10}                            # straight along +x
     - {kind: direction_changes, channel: "*.cmd", weight: -0.02, deadband: 0.02}  # eq. 3.2's c(t), against vibration
-    - {kind: sum, channel: "*.paw_slip", weight: -1}                             # push off, do not skate
   sensor_noise: 0.01
   environment: {terrain: barriers}      # 1 cm high, every 25 cm from 0.3 m (docs/robot.md)
   contact_sensors: true

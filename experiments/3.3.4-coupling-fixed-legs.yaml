@@ -5,8 +5,9 @@
 # examples/gaits/frozen-cpg.json (3.3.3 with the thesis's interneuron-only coupling, a gait at
 # about 31 cm/s), so they hear the module only through their interneurons (thesis 3.2). The
 # evaluation is 3.3.3's, plus eq. 3.2's penalty applied to the module's own outputs (the ports
-# @cpg_*): without it, evolution found a 14 Hz oscillator that the legs turn into vibration
-# (docs/results.md).
+# @cpg_*) above 4 Hz: without it, evolution found a 14 Hz oscillator that the legs turn into
+# vibration, and with a cost on every change of the ports it found a silent module (both in
+# docs/results.md). A rhythm up to 4 Hz is free (free_hz); each change beyond that costs 5.
 #   build/bin/isee run experiments/3.3.4-coupling-fixed-legs.yaml --run-dir runs/3.3.4
 robot: aibo
 seed: 1
@@ -24,7 +25,7 @@ evaluation:
     - {kind: sum_of_squares, channel: y, weight: -10}
     - {kind: direction_changes, channel: "*.cmd", weight: -0.02, deadband: 0.02}
     - {kind: sum, channel: "*.paw_slip", weight: -1}
-    - {kind: direction_changes, channel: "@cpg_*", weight: -0.5, deadband: 0.05}  # against a vibrating module: ~60 at 2.5 Hz, ~340 at 14 Hz
+    - {kind: direction_changes, channel: "@cpg_*", weight: -5, deadband: 0.05, free_hz: 4}  # 0 up to 4 Hz, about -2 400 at 14 Hz
   sensor_noise: 0.01
   contact_sensors: false
   randomization: {body_mass: 0.1, motor_strength: 0.2}

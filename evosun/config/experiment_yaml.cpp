@@ -21,7 +21,7 @@ void read_fitness(const Reader& r, const YAML::Node& list, const std::string& pa
   for (std::size_t i = 0; i < list.size(); ++i) {
     const auto n = list[i];
     const std::string p = path + "[" + std::to_string(i) + "]";
-    r.expect_map(n, p, {"kind", "channel", "weight", "name", "deadband", "distance"});
+    r.expect_map(n, p, {"kind", "channel", "weight", "name", "deadband", "distance", "free_hz"});
     hinton::FitnessTerm t;
     const auto kind = r.optional<std::string>(n, p, "kind");
     if (!kind) r.fail(n, p, "needs a 'kind'");
@@ -39,6 +39,9 @@ void read_fitness(const Reader& r, const YAML::Node& list, const std::string& pa
     r.read(n, p, "name", t.name);
     r.read(n, p, "deadband", t.deadband, 0.0, 1e6);
     r.read(n, p, "distance", t.distance, 0.0, 1e6);
+    r.read(n, p, "free_hz", t.free_hz, 0.0, 1e3);
+    if (t.free_hz > 0 && t.kind != hinton::TermKind::DirectionChanges)
+      r.fail(n["free_hz"], p + ".free_hz", "applies to direction_changes only");
     if (t.kind == hinton::TermKind::CourseSpeed && !(t.distance > 0))
       r.fail(n, p, "course_speed needs a 'distance' > 0 (metres)");
     out.push_back(std::move(t));

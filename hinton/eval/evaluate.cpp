@@ -32,6 +32,10 @@ std::vector<std::string> validation_errors(const EvalSpec& s) {
     if (s.terms[i].channel.empty()) e.push_back("terms[" + std::to_string(i) + "].channel is empty");
     if (!std::isfinite(s.terms[i].distance) || s.terms[i].distance < 0)
       e.push_back("terms[" + std::to_string(i) + "].distance must be finite and >= 0");
+    if (!std::isfinite(s.terms[i].free_hz) || s.terms[i].free_hz < 0)
+      e.push_back("terms[" + std::to_string(i) + "].free_hz must be finite and >= 0");
+    else if (s.terms[i].free_hz != 0 && s.terms[i].kind != TermKind::DirectionChanges)
+      e.push_back("terms[" + std::to_string(i) + "].free_hz applies to direction_changes only");
   }
   for (const auto& p : isee::settings_problems(s.sim)) e.push_back(p.message);
   return e;

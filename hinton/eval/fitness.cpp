@@ -1,5 +1,6 @@
 #include "hinton/eval/fitness.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -68,9 +69,10 @@ std::vector<BoundTerm> bind_terms(std::span<const FitnessTerm> terms, const Chan
   std::vector<BoundTerm> out;
   for (std::size_t i = 0; i < terms.size(); ++i) {
     const auto& term = terms[i];
-    if (!std::isfinite(term.weight) || !std::isfinite(term.deadband) || term.deadband < 0)
+    if (!std::isfinite(term.weight) || !std::isfinite(term.deadband) || term.deadband < 0 ||
+        !std::isfinite(term.free_hz) || term.free_hz < 0)
       throw std::invalid_argument("fitness term #" + std::to_string(i) + " '" + term_label(term) +
-                                  "': weight and deadband must be finite, deadband >= 0");
+                                  "': weight, deadband and free_hz must be finite, deadband and free_hz >= 0");
     BoundTerm b{term, ChannelSource::Observable, matches(term.channel, channels.observables)};
     if (b.channels.empty()) b = {term, ChannelSource::Motor, matches(term.channel, channels.motors)};
     if (b.channels.empty()) b = {term, ChannelSource::Sensor, matches(term.channel, channels.sensors)};
@@ -87,6 +89,9 @@ std::vector<BoundTerm> bind_terms(std::span<const FitnessTerm> terms, const Chan
       if (!(term.distance > 0)) throw std::invalid_argument(what + "course_speed needs a distance > 0");
       if (!(channels.tick_s > 0)) throw std::invalid_argument(what + "course_speed needs the control period");
     }
+    if (term.free_hz > 0 && !(channels.tick_s > 0))
+      throw std::invalid_argument("fitness term #" + std::to_string(i) + " '" + term_label(term) +
+                                  "': free_hz needs the control period");
     b.tick_s = channels.tick_s;
     out.push_back(std::move(b));
   }
@@ -97,6 +102,7 @@ TrialFitness::TrialFitness(const std::vector<BoundTerm>& terms) : terms_(&terms)
   for (std::size_t i = 0; i < terms.size(); ++i) {
     acc_[i].prev.assign(terms[i].channels.size(), 0.0);
     acc_[i].prev_sign.assign(terms[i].channels.size(), 0);
+    acc_[i].changes.assign(terms[i].channels.size(), 0);
   }
 }
 
@@ -141,7 +147,7 @@ void TrialFitness::add_tick(std::span<const double> observables, std::span<const
           } else if (const double d = v - a.prev[c];
                      std::abs(d) > b.term.deadband || (b.term.deadband == 0 && d != 0)) {
             const int sign = d > 0 ? 1 : -1;
-            if (a.prev_sign[c] != 0 && sign != a.prev_sign[c]) ++a.changes;
+            if (a.prev_sign[c] != 0 && sign != a.prev_sign[c]) ++a.changes[c];
             a.prev_sign[c] = sign;
             a.prev[c] = v;
           }
@@ -167,7 +173,12 @@ std::vector<double> TrialFitness::term_values() const {
       case TermKind::SignedSquareSum: v = a.sum; break;
       case TermKind::Final: v = ticks_ > 0 ? a.last : 0.0; break;
       case TermKind::Mean: v = ticks_ > 0 ? a.sum / static_cast<double>(ticks_) : 0.0; break;
-      case TermKind::DirectionChanges: v = static_cast<double>(a.changes); break;
+      case TermKind::DirectionChanges: {
+        // A rhythm of f Hz changes direction 2 f times a second; free_hz's share of that is free.
+        const double free = 2.0 * t.free_hz * static_cast<double>(ticks_) * (*terms_)[i].tick_s;
+        for (const std::uint64_t n : a.changes) v += std::max(0.0, static_cast<double>(n) - free);
+        break;
+      }
       case TermKind::CourseSpeed: {
         const double walked = static_cast<double>(ticks_ > 0 ? ticks_ - 1 : 0) * (*terms_)[i].tick_s;
         v = a.course_time ? 100.0 * t.distance / *a.course_time : walked > 0 ? 100.0 * a.progress / walked : 0.0;

@@ -39,6 +39,9 @@ struct FitnessTerm {
   std::string name;       // label; empty = "<kind>(<channel>)"
   double deadband = 0.0;  // DirectionChanges: a move counts once it exceeds this (hysteresis)
   double distance = 0.0;  // CourseSpeed: the course's length in the channel's unit (m), > 0
+  // DirectionChanges: a rhythm up to this frequency is free. Each channel may change direction
+  // 2 * free_hz times per second of counted time; only the changes beyond that count (0 = all).
+  double free_hz = 0.0;
   bool operator==(const FitnessTerm&) const = default;
 };
 
@@ -94,7 +97,7 @@ class TrialFitness {
     std::optional<double> course_time;   // CourseSpeed: when `distance` was covered (s)
     std::vector<double> prev;            // DirectionChanges: previous value per channel
     std::vector<int> prev_sign;          // sign of the previous non-deadband difference (0 = none yet)
-    std::uint64_t changes = 0;
+    std::vector<std::uint64_t> changes;  // DirectionChanges: per channel
   };
   const std::vector<BoundTerm>* terms_;
   std::vector<Acc> acc_;

@@ -56,6 +56,7 @@ void encode(const EvalSpec& s, fpb::EvalSpec& out) {
     w->set_name(t.name);
     w->set_deadband(t.deadband);
     w->set_distance(t.distance);
+    w->set_free_hz(t.free_hz);
   }
   isee::encode_settings(s.sim, out);
   out.set_net_updates_per_tick(s.net_updates_per_tick);
@@ -74,7 +75,8 @@ EvalSpec decode(const fpb::EvalSpec& w) {
     const auto& t = w.terms(i);
     s.terms.push_back(FitnessTerm{from_wire(t.kind(), i), t.channel(), finite(t.weight(), "spec.terms.weight"),
                                   t.name(), finite(t.deadband(), "spec.terms.deadband"),
-                                  finite(t.distance(), "spec.terms.distance")});
+                                  finite(t.distance(), "spec.terms.distance"),
+                                  finite(t.free_hz(), "spec.terms.free_hz")});
   }
   if (const auto problems = isee::decode_settings(w, s.sim); !problems.empty())
     throw std::invalid_argument("spec." + problems.front().message);
@@ -150,6 +152,7 @@ std::optional<std::string> term_newer_than(const EvalSpec& spec, unsigned minor)
     if (minor < 5 && term.channel.rfind('@', 0) == 0)
       return "fitness term '" + term_label(term) + "' reading neuron '" + term.channel + "' (1.5)";
     if (minor < 5 && term.kind == TermKind::CourseSpeed) return "fitness term '" + term_label(term) + "' (1.5)";
+    if (minor < 6 && term.free_hz != 0) return "fitness term '" + term_label(term) + "' with free_hz (1.6)";
   }
   return std::nullopt;
 }

@@ -177,6 +177,8 @@ void FarmWorker::run(const std::function<bool()>& stop) {
       batch.push_back(std::move(w.view.queue.front()));
       w.view.queue.pop_front();
     }
+    // Tests wait for this line (tests/partition: a cut while the worker evaluates).
+    spdlog::debug("evaluating {} task(s) of generation {}", batch.size(), batch.front().generation());
     std::vector<EvalTask> tasks;
     std::vector<std::size_t> index;  // tasks[k] is batch[index[k]]
     std::vector<EvalResult> results(batch.size());

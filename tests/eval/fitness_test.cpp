@@ -1,6 +1,7 @@
 // Fitness terms: every kind on hand-computed sequences, channel binding and globs.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <limits>
 
 #include "hinton/eval/fitness.hpp"
@@ -130,4 +131,48 @@ TEST_CASE("course_speed: the time to cover the distance from the first counted t
   CHECK_THROWS_WITH(bind_terms(no_distance, ch), Catch::Contains("distance > 0"));
   CHECK_THROWS_WITH(bind_terms(terms, ChannelSet{{"x"}, {}, {}, {}, 0.0}), Catch::Contains("control period"));
   CHECK(term_kind_from_name("course_speed") == TermKind::CourseSpeed);
+}
+
+namespace {
+
+// Direction changes of two channels, each a square-ish wave of `hz` sampled at 125 Hz for `s`
+// seconds (the second channel at twice the frequency), with `free_hz` of it free.
+double two_rhythms(double hz, double free_hz, double s = 6.0) {
+  const double tick_s = 1.0 / 125.0;
+  FitnessTerm term{TermKind::DirectionChanges, "*.cmd", -1, "", 0.05};
+  term.free_hz = free_hz;
+  const auto b = bind_terms(std::vector<FitnessTerm>{term}, ChannelSet{{"x"}, {"a.cmd", "b.cmd"}, {}, {}, tick_s});
+  TrialFitness f(b);
+  const auto ticks = static_cast<int>(s / tick_s + 0.5);
+  for (int k = 0; k < ticks; ++k) {
+    const double t = k * tick_s;
+    f.add_tick(std::vector<double>{0}, std::vector<double>{std::sin(2 * M_PI * hz * t), std::sin(4 * M_PI * hz * t)},
+               {});
+  }
+  return -f.total();
+}
+
+}  // namespace
+
+TEST_CASE("direction_changes with free_hz charges only the changes of a rhythm faster than free_hz",
+          "[eval][fitness]") {
+  // 6 s of a 2 Hz and a 4 Hz sine: one change per extremum, 2 * 2 * 6 + 2 * 4 * 6 = 72 in all.
+  CHECK(two_rhythms(2.0, 0.0) == 72.0);
+  // 4 Hz free: 48 changes per channel in 6 s; both rhythms are within it.
+  CHECK(two_rhythms(2.0, 4.0) == 0.0);
+  // 7 Hz and 14 Hz (84 + 168 changes), 3 Hz free (36 per channel): only the excess counts, per channel.
+  const double all = two_rhythms(7.0, 0.0);
+  CHECK(all == Approx(84 + 168).margin(2));
+  CHECK(two_rhythms(7.0, 3.0) == all - 2 * 36.0);
+  // The allowance grows with the time counted: a trial that ends early (a fall) gets less. 5 and
+  // 10 Hz over 3 s with 4 Hz free: (30 - 24) + (60 - 24).
+  CHECK(two_rhythms(5.0, 4.0, 3.0) == Approx(6 + 36).margin(2));
+  // Negative or non-finite: an error naming the term; it needs the clock.
+  FitnessTerm bad{TermKind::DirectionChanges, "x", -1, "", 0};
+  bad.free_hz = -1;
+  CHECK_THROWS_WITH(bind_terms(std::vector<FitnessTerm>{bad}, ChannelSet{{"x"}, {}, {}, {}, 0.008}),
+                    Catch::Contains("free_hz"));
+  bad.free_hz = 2;
+  CHECK_THROWS_WITH(bind_terms(std::vector<FitnessTerm>{bad}, ChannelSet{{"x"}, {}, {}, {}, 0.0}),
+                    Catch::Contains("free_hz needs the control period"));
 }

@@ -178,7 +178,7 @@ TEST_CASE("eval specs and results survive the wire codec", "[farm][protocol]") {
   s.trial_seeds = {1, 99};
   s.combine = hinton::Combine::Sum;
   s.terms = {{hinton::TermKind::SignedSquareSum, "x", 1.0, "", 0.0},
-             {hinton::TermKind::DirectionChanges, "*.cmd", -0.5, "dc", 0.02}};
+             {hinton::TermKind::DirectionChanges, "*.cmd", -0.5, "dc", 0.02, 0.0, 4.0}};
   s.sim.terrain = hinton::SimSettings::Terrain::Barriers;
   s.sim.barrier_count = 4;
   s.sim.rand_body_mass = 0.1;
@@ -193,6 +193,12 @@ TEST_CASE("eval specs and results survive the wire codec", "[farm][protocol]") {
   CHECK(hinton::wire::decode(w) == s);
   w.mutable_terms(0)->set_weight(std::nan(""));
   CHECK_THROWS_WITH(hinton::wire::decode(w), Catch::Contains("weight"));
+  w.mutable_terms(0)->set_weight(1.0);
+  w.mutable_terms(1)->set_free_hz(-1);
+  CHECK_THROWS_WITH(hinton::wire::decode(w), Catch::Contains("free_hz"));
+  w.mutable_terms(1)->set_free_hz(4);
+  w.mutable_terms(0)->set_free_hz(4);  // on a SIGNED_SQUARE_SUM it would mean nothing
+  CHECK_THROWS_WITH(hinton::wire::decode(w), Catch::Contains("free_hz applies to direction_changes only"));
 
   hinton::EvalResult r;
   r.task_id = 7;

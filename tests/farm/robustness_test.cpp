@@ -303,6 +303,27 @@ TEST_CASE("a run whose fitness reads a neuron (isee.farm 1.5) refuses a 1.4 work
   CHECK(parse(plain.handle_offline("r", {old.SerializeAsString()})[0].second).has_welcome());
 }
 
+TEST_CASE("a run whose fitness frees a rhythm (free_hz, isee.farm 1.6) refuses a 1.5 worker, which would charge it",
+          "[farm][robustness]") {
+  auto spec = point_spec();
+  hinton::FitnessTerm term{hinton::TermKind::DirectionChanges, "x", -0.5, "wiggle", 0.05};
+  term.free_hz = 4;
+  spec.terms = {term};
+  evosun::FarmEvaluator farm(fast_options(), spec);
+  auto old = hello("w");
+  old.mutable_hello()->set_minor(5);
+  const auto replies = farm.handle_offline("r", {old.SerializeAsString()});
+  REQUIRE(replies.size() == 1);
+  const auto m = parse(replies[0].second);
+  REQUIRE(m.has_error());
+  CHECK(m.error().code() == fpb::VERSION_MISMATCH);
+  CHECK_THAT(m.error().text(),
+             Catch::Contains("wiggle") && Catch::Contains("free_hz (1.6)") && Catch::Contains("isee.farm 1.5"));
+  const auto ok = farm.handle_offline("r", {hello("w").SerializeAsString()});
+  REQUIRE_FALSE(ok.empty());
+  CHECK(parse(ok[0].second).has_welcome());
+}
+
 TEST_CASE("a worker keeps heartbeating through a long evaluation, and a refusal stops it for good",
           "[farm][robustness][worker]") {
   // The test is the server: a ROUTER that welcomes the worker and leases it one long task.

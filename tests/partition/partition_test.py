@@ -36,6 +36,8 @@ from isee_netns import ADDR_A, SKIP  # noqa: E402
 HEARTBEAT_MS = 500
 LIVENESS = 3
 PORT = 5600
+# The smallest batch of far's during which the test cuts the link (of the 15 a generation gives it).
+MIN_FAR_BATCH = 12
 
 
 def skip(why):
@@ -67,17 +69,6 @@ blueprint:
   - {{population: legs, instance: lf, substitutions: {{leg: lf}}}}
   - {{population: cpg, instance: cpg}}
 """)
-
-
-def saved_generations(run_dir):
-    db = os.path.join(run_dir, "run.db")
-    if not os.path.exists(db):
-        return 0
-    try:
-        with sqlite3.connect(f"file:{db}?mode=ro", uri=True, timeout=1) as c:
-            return c.execute("SELECT count(*) FROM generations").fetchone()[0]
-    except sqlite3.Error:
-        return 0
 
 
 def stats(isee, run_dir):
@@ -134,19 +125,27 @@ def inner(args):
         # far holds most of a generation (capacity 16 against 4), so its batch outlasts the cut.
         spawn([hinton, "worker", "--server", endpoint, "--id", "near", "--capacity", "4", "--threads", "1"],
               os.path.join(work, "near.log"))
+        far_log = os.path.join(work, "far.log")
         spawn(isee_netns.in_host_b(host_b, [hinton, "worker", "--server", endpoint, "--id", "far", "--capacity", "16",
-                                            "--threads", "1"]), os.path.join(work, "far.log"))
+                                            "--threads", "1", "--log-level", "debug"]), far_log)
 
-        # Cut mid-generation: once the first generation is saved, shortly into the second.
-        deadline = time.time() + 120
-        while saved_generations(run_dir) < 1:
+        # Cut while far evaluates a large batch of a generation after the first: its results are
+        # then still to come when the link heals (a batch of 12 tasks of 3000 ticks takes one
+        # thread over 2 s, the verdict on far 1.5 s). Waiting for far's own log line, not for
+        # the clock: under load the tasks of a generation can reach far late or in pieces.
+        deadline = time.time() + 180
+        batch = None
+        while batch is None:
             if server.poll() is not None or time.time() > deadline:
-                raise Failure("evosun saved no generation (see " + server_log + ")")
-            time.sleep(0.05)
-        time.sleep(0.1)  # far is evaluating its share (tasks of 3000 ticks take it seconds)
+                raise Failure(f"far evaluated no batch of {MIN_FAR_BATCH} or more tasks after generation 0 "
+                              f"(see {far_log})")
+            for m in re.finditer(r"evaluating (\d+) task\(s\) of generation (\d+)", open(far_log).read()):
+                if int(m.group(1)) >= MIN_FAR_BATCH and int(m.group(2)) >= 1:
+                    batch = m
+            time.sleep(0.02)
         isee_netns.set_link(False)
         cut = time.time()
-        print(f"link cut at generation {saved_generations(run_dir) + 1}", flush=True)
+        print(f"link cut while far evaluates {batch.group(1)} tasks of generation {batch.group(2)}", flush=True)
         # Heal as soon as the server has declared far dead, while far is still evaluating: its
         # late results and heartbeats then reach the server on the surviving connection.
         while time.time() < cut + 10 and "worker_left: far" not in open(server_log).read():

@@ -312,6 +312,15 @@ TEST_CASE("missing required parts are errors naming where they are missing", "[r
   REQUIRE(ok.evaluation.terms.size() == 1);
   CHECK(ok.evaluation.terms[0].kind == hinton::TermKind::CourseSpeed);
   CHECK(ok.evaluation.terms[0].distance == 1.5);
+  // free_hz: on direction_changes only, not negative.
+  CHECK_THAT(error_of(kPopulations + "evaluation:\n  fitness:\n    - {kind: sum, channel: x, free_hz: 4}\n"),
+             Contains(at_line(6)) && Contains("'evaluation.fitness[0].free_hz'") && Contains("direction_changes only"));
+  CHECK_THAT(
+      error_of(kPopulations + "evaluation:\n  fitness:\n    - {kind: direction_changes, channel: x, free_hz: -1}\n"),
+      Contains("free_hz"));
+  const auto rhythm =
+      parse(kPopulations + "evaluation:\n  fitness:\n    - {kind: direction_changes, channel: x, free_hz: 4}\n");
+  CHECK(rhythm.evaluation.terms.at(0).free_hz == 4.0);
 }
 
 TEST_CASE("warmup_steps must be below steps", "[run][config][errors]") {
