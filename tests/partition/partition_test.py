@@ -2,8 +2,9 @@
 """Network partition between two hosts on one machine (Linux network namespaces and a veth pair).
 
 Host A (a private namespace made with `unshare --net`) runs evosun and the worker "near"; host B (a
-second namespace) runs the worker "far", each worker with its simulator in process. Mid-generation
-the link is cut (ip link set down) and healed after a while. Checked:
+second namespace) runs the worker "far", each worker with its simulator in process. While far
+evaluates a batch, it is paused (SIGSTOP) and the link cut (ip link set down); once the server has
+declared far dead the link heals and far resumes, so its results come late on any machine. Checked:
   - far is declared dead no earlier than its heartbeat liveness (heartbeat_ms x liveness) allows,
     and in time (a generous deadline: how soon is a matter of load);
   - its leased tasks are reissued (to near);
@@ -36,8 +37,9 @@ from isee_netns import ADDR_A, SKIP  # noqa: E402
 HEARTBEAT_MS = 500
 LIVENESS = 3
 PORT = 5600
-# The smallest batch of far's during which the test cuts the link (of the 15 a generation gives it).
-MIN_FAR_BATCH = 12
+# The smallest batch of far's that the test pauses (4 tasks of 3000 ticks: over half a second
+# to act in while it runs, on an idle machine).
+MIN_FAR_BATCH = 4
 
 
 def skip(why):
@@ -126,13 +128,16 @@ def inner(args):
         spawn([hinton, "worker", "--server", endpoint, "--id", "near", "--capacity", "4", "--threads", "1"],
               os.path.join(work, "near.log"))
         far_log = os.path.join(work, "far.log")
-        spawn(isee_netns.in_host_b(host_b, [hinton, "worker", "--server", endpoint, "--id", "far", "--capacity", "16",
-                                            "--threads", "1", "--log-level", "debug"]), far_log)
+        far = spawn(isee_netns.in_host_b(host_b, [hinton, "worker", "--server", endpoint, "--id", "far",
+                                                  "--capacity", "16", "--threads", "1", "--log-level", "debug"]),
+                    far_log)
 
-        # Cut while far evaluates a large batch of a generation after the first: its results are
-        # then still to come when the link heals (a batch of 12 tasks of 3000 ticks takes one
-        # thread over 2 s, the verdict on far 1.5 s). Waiting for far's own log line, not for
-        # the clock: under load the tasks of a generation can reach far late or in pieces.
+        # The race to force: far must still hold its results when the server declares it dead and
+        # the link heals, or there are no late results to judge. Both sides judge silence by the
+        # same clock (heartbeat x liveness), and how long far's batch takes is a matter of load,
+        # so the test controls it: once far logs a batch of a generation after the first, far is
+        # paused (SIGSTOP, mid-batch) and the link cut; far resumes only after the heal. It then
+        # finishes the batch and sends its results on the connection that survived.
         deadline = time.time() + 180
         batch = None
         while batch is None:
@@ -143,15 +148,16 @@ def inner(args):
                 if int(m.group(1)) >= MIN_FAR_BATCH and int(m.group(2)) >= 1:
                     batch = m
             time.sleep(0.02)
+        os.killpg(far.pid, signal.SIGSTOP)
         isee_netns.set_link(False)
         cut = time.time()
-        print(f"link cut while far evaluates {batch.group(1)} tasks of generation {batch.group(2)}", flush=True)
-        # Heal as soon as the server has declared far dead, while far is still evaluating: its
-        # late results and heartbeats then reach the server on the surviving connection.
+        print(f"far paused and the link cut while far evaluates {batch.group(1)} tasks of generation "
+              f"{batch.group(2)}", flush=True)
         while time.time() < cut + 10 and "worker_left: far" not in open(server_log).read():
             time.sleep(0.02)
         time.sleep(args.heal_after_dead_s)
         isee_netns.set_link(True)
+        os.killpg(far.pid, signal.SIGCONT)
         healed = time.time()
         print(f"link healed after {healed - cut:.2f} s", flush=True)
 
