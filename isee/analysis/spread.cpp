@@ -18,4 +18,13 @@ Spread spread(std::span<const double> values) {
   return s;
 }
 
+std::optional<double> median_counting_misses(std::span<const double> reached, std::size_t replicates) {
+  if (replicates == 0 || reached.size() > replicates) return std::nullopt;
+  std::vector<double> v(reached.begin(), reached.end());
+  std::sort(v.begin(), v.end());
+  const std::size_t mid = replicates / 2;  // the misses sort after v's end
+  if (mid >= v.size()) return std::nullopt;
+  return replicates % 2 ? v[mid] : 0.5 * (v[mid - 1] + v[mid]);
+}
+
 }  // namespace isee::analysis

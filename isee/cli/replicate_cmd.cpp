@@ -78,9 +78,11 @@ json spread_json(const analysis::Spread& s) {
   return {{"n", s.n}, {"median", s.median}, {"min", s.min}, {"max", s.max}};
 }
 
-// Median and range over the seeds that reached it (n says how many did).
+// Median and range over the seeds that reached it (n says how many did); for the first gait also
+// the median over every seed, one without a gait counting as the slowest.
 struct Summary {
   analysis::Spread first_wall_s, first_evaluations, best_nominal, best_randomised, best_neurons, best_synapses;
+  std::optional<double> first_wall_s_all, first_evaluations_all;
 };
 
 Summary summarize(const std::vector<SeedReport>& reports) {
@@ -97,8 +99,15 @@ Summary summarize(const std::vector<SeedReport>& reports) {
       bsy.push_back(static_cast<double>(r.best->size.synapses));
     }
   }
-  using analysis::spread;
-  return {spread(fw), spread(fe), spread(bn), spread(br), spread(bs), spread(bsy)};
+  using analysis::median_counting_misses, analysis::spread;
+  return {spread(fw),
+          spread(fe),
+          spread(bn),
+          spread(br),
+          spread(bs),
+          spread(bsy),
+          median_counting_misses(fw, reports.size()),
+          median_counting_misses(fe, reports.size())};
 }
 
 std::string spread_text(const analysis::Spread& s, const char* format, std::size_t seeds, const char* unit) {
@@ -148,6 +157,13 @@ void print_table(const ReplicateArgs& a, const std::vector<SeedReport>& reports)
   std::printf("median (range) over %zu seeds:\n", n);
   std::printf("  time to the first gait       %s\n", spread_text(s.first_wall_s, "%.0f", n, " s").c_str());
   std::printf("  evaluations to it            %s\n", spread_text(s.first_evaluations, "%.0f", n, "").c_str());
+  if (s.first_wall_s.n > 0 && s.first_wall_s.n < n) {
+    if (s.first_wall_s_all)
+      std::printf("  over all %zu seeds, one without a gait as the slowest: %.0f s, %.0f evaluations\n", n,
+                  *s.first_wall_s_all, *s.first_evaluations_all);
+    else
+      std::printf("  over all %zu seeds, one without a gait as the slowest: no gait by the median seed\n", n);
+  }
   std::printf("  best gait, nominal           %s\n", spread_text(s.best_nominal, "%.1f", n, " cm/s").c_str());
   std::printf("  best gait, randomised        %s\n", spread_text(s.best_randomised, "%.1f", n, " cm/s").c_str());
   if (s.best_neurons.n == 0)
@@ -185,8 +201,11 @@ void add_replicate_command(Program& program) {
           json out = {{"experiment", a->experiment}, {"seeds", json::array()}};
           for (const auto& r : reports) out["seeds"].push_back(report_json(r));
           const auto s = summarize(reports);
+          const auto all = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
           out["summary"] = {{"first_gait_wall_s", spread_json(s.first_wall_s)},
                             {"first_gait_evaluations", spread_json(s.first_evaluations)},
+                            {"first_gait_wall_s_all_seeds", all(s.first_wall_s_all)},
+                            {"first_gait_evaluations_all_seeds", all(s.first_evaluations_all)},
                             {"best_nominal_cm_s", spread_json(s.best_nominal)},
                             {"best_randomised_cm_s", spread_json(s.best_randomised)},
                             {"best_thesis_neurons", spread_json(s.best_neurons)},

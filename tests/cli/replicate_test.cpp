@@ -64,6 +64,9 @@ TEST_CASE("isee replicate runs every seed and measures the best gait as isee spe
   CHECK(j["summary"]["best_nominal_cm_s"]["n"] == 2);
   CHECK(j["summary"]["best_nominal_cm_s"]["median"].get<double>() == Approx(43.72).margin(0.005));
   CHECK(j["summary"]["first_gait_evaluations"]["n"] == 2);
+  // Every seed has a gait: the median over all seeds is the plain one.
+  CHECK(j["summary"]["first_gait_evaluations_all_seeds"] == j["summary"]["first_gait_evaluations"]["median"]);
+  CHECK(j["summary"]["first_gait_wall_s_all_seeds"] == j["summary"]["first_gait_wall_s"]["median"]);
   CHECK(fs::exists(s.dir / "runs/seed-1/run.db"));
   CHECK(fs::exists(s.dir / "runs/seed-2/run.db"));
 
@@ -86,6 +89,14 @@ TEST_CASE("isee replicate runs every seed and measures the best gait as isee spe
   CHECK_THAT(text.out, Catch::Contains("median (range) over 2 seeds") && Catch::Contains("43.7"));
   // The size line counts the seeds with a gait once, at its end (here: all, so not at all).
   CHECK_THAT(text.out, Catch::Contains("48 (48 to 48) neurons, 154 (154 to 154) synapses\n"));
+  CHECK_THAT(text.out, !Catch::Contains("over all 2 seeds"));
+  // No seed with a gait: no median over all seeds either (null), and the table says none.
+  const auto strict = run("isee", args + " --no-run --min-speed 1000 --json");
+  REQUIRE(strict.code == 0);
+  const auto none = nlohmann::json::parse(strict.out)["summary"];
+  CHECK(none["first_gait_wall_s"]["n"] == 0);
+  CHECK(none["first_gait_wall_s_all_seeds"].is_null());
+  CHECK(none["first_gait_evaluations_all_seeds"].is_null());
 }
 
 TEST_CASE("isee replicate refuses a run directory of another experiment and bad flags", "[cli][replicate][errors]") {
