@@ -262,43 +262,44 @@ TEST_CASE("a Welcome's heartbeat and liveness are clamped so that their product 
   CHECK(view.liveness == hinton::wire::kMaxLiveness);
 }
 
-TEST_CASE("a run whose tasks use an isee.farm 1.2 field refuses a 1.1 worker, which would drop it",
-          "[farm][robustness]") {
-  auto spec = point_spec();
-  spec.sim.gravity_scale = 0.5;
+namespace {
+
+// What a run of `spec` answers a worker of protocol minor `minor`: it must be a VERSION_MISMATCH
+// refusal, and a worker of the current minor must be welcome; returns the refusal's text.
+std::string refusal_of_older_worker(const hinton::EvalSpec& spec, unsigned minor) {
   evosun::FarmEvaluator farm(fast_options(), spec);
   auto old = hello("w");
-  old.mutable_hello()->set_minor(1);
+  old.mutable_hello()->set_minor(minor);
   const auto replies = farm.handle_offline("r", {old.SerializeAsString()});
   REQUIRE(replies.size() == 1);
   const auto m = parse(replies[0].second);
   REQUIRE(m.has_error());
   CHECK(m.error().code() == fpb::VERSION_MISMATCH);
-  CHECK_THAT(m.error().text(), Catch::Contains("gravity_scale (1.2)") && Catch::Contains("isee.farm 1.1"));
-  // The same worker at 1.2 is welcome.
   const auto ok = farm.handle_offline("r", {hello("w").SerializeAsString()});
   REQUIRE_FALSE(ok.empty());
   CHECK(parse(ok[0].second).has_welcome());
+  return m.error().text();
+}
+
+}  // namespace
+
+TEST_CASE("a run whose tasks use an isee.farm 1.2 field refuses a 1.1 worker, which would drop it",
+          "[farm][robustness]") {
+  auto spec = point_spec();
+  spec.sim.gravity_scale = 0.5;
+  CHECK_THAT(refusal_of_older_worker(spec, 1),
+             Catch::Contains("gravity_scale (1.2)") && Catch::Contains("isee.farm 1.1"));
 }
 
 TEST_CASE("a run whose fitness reads a neuron (isee.farm 1.5) refuses a 1.4 worker, which could not bind it",
           "[farm][robustness]") {
   auto spec = point_spec();
   spec.terms = {{hinton::TermKind::DirectionChanges, "@cpg_*", -0.5, "", 0.05}};
-  evosun::FarmEvaluator farm(fast_options(), spec);
+  CHECK_THAT(refusal_of_older_worker(spec, 4),
+             Catch::Contains("@cpg_*") && Catch::Contains("(1.5)") && Catch::Contains("isee.farm 1.4"));
+  // Without such a term a 1.4 worker is welcome.
   auto old = hello("w");
   old.mutable_hello()->set_minor(4);
-  const auto replies = farm.handle_offline("r", {old.SerializeAsString()});
-  REQUIRE(replies.size() == 1);
-  const auto m = parse(replies[0].second);
-  REQUIRE(m.has_error());
-  CHECK(m.error().code() == fpb::VERSION_MISMATCH);
-  CHECK_THAT(m.error().text(),
-             Catch::Contains("@cpg_*") && Catch::Contains("(1.5)") && Catch::Contains("isee.farm 1.4"));
-  const auto ok = farm.handle_offline("r", {hello("w").SerializeAsString()});
-  REQUIRE_FALSE(ok.empty());
-  CHECK(parse(ok[0].second).has_welcome());
-  // Without such a term a 1.4 worker is welcome.
   evosun::FarmEvaluator plain(fast_options(), point_spec());
   CHECK(parse(plain.handle_offline("r", {old.SerializeAsString()})[0].second).has_welcome());
 }
@@ -309,19 +310,8 @@ TEST_CASE("a run whose fitness frees a rhythm (free_hz, isee.farm 1.6) refuses a
   hinton::FitnessTerm term{hinton::TermKind::DirectionChanges, "x", -0.5, "wiggle", 0.05};
   term.free_hz = 4;
   spec.terms = {term};
-  evosun::FarmEvaluator farm(fast_options(), spec);
-  auto old = hello("w");
-  old.mutable_hello()->set_minor(5);
-  const auto replies = farm.handle_offline("r", {old.SerializeAsString()});
-  REQUIRE(replies.size() == 1);
-  const auto m = parse(replies[0].second);
-  REQUIRE(m.has_error());
-  CHECK(m.error().code() == fpb::VERSION_MISMATCH);
-  CHECK_THAT(m.error().text(),
+  CHECK_THAT(refusal_of_older_worker(spec, 5),
              Catch::Contains("wiggle") && Catch::Contains("free_hz (1.6)") && Catch::Contains("isee.farm 1.5"));
-  const auto ok = farm.handle_offline("r", {hello("w").SerializeAsString()});
-  REQUIRE_FALSE(ok.empty());
-  CHECK(parse(ok[0].second).has_welcome());
 }
 
 TEST_CASE("a worker keeps heartbeating through a long evaluation, and a refusal stops it for good",
