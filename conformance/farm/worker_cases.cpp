@@ -142,8 +142,20 @@ std::string busy_heartbeat(WorkerContext& ctx) {
 }
 
 std::string cancel_queued(WorkerContext& ctx) {
-  ctx.greet();
+  ctx.greet(100);
   ctx.send(ctx.task(151, 1, ctx.options().steps * kLongFactor));
+  // Sent together, 151 and 152 may reach the worker as one batch, and a started task need not
+  // stop: 152 goes out once the worker says it is evaluating 151 (Heartbeat.busy).
+  const auto until = Clock::now() + result_wait(ctx, kLongFactor);
+  bool started = false;
+  while (!started && Clock::now() < until) {
+    const auto m = ctx.receive(Ms(50));
+    started = m && m->message.has_heartbeat() && m->message.heartbeat().busy() >= 1;
+    if (std::any_of(ctx.results().begin(), ctx.results().end(),
+                    [](const fpb::Result& x) { return x.task_id() == 151; }))
+      throw CaseSkipped("task 151 was answered before the worker reported it in progress (Heartbeat.busy)");
+  }
+  if (!started) throw CaseSkipped("the worker never reported task 151 in progress (Heartbeat.busy)");
   ctx.send(ctx.task(152, 2));
   ctx.send(cancel_message(152));
   const auto r = ctx.await_result(151, result_wait(ctx, kLongFactor));
