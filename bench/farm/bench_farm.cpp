@@ -5,13 +5,16 @@
 //     driving its own yars server over TCP) divided by the same tasks evaluated in process on the
 //     same number of threads (goal >= 0.9). Workers and simulators run as threads of this process
 //     here; `isee run` runs them as processes.
-//  3. worker scaling: the farm's evaluations/s with 2 workers over 1 (goal >= 1.8 on 2 cores);
+//  3. worker scaling: the farm's evaluations/s with 2 workers over 1, and per core (2 workers on 2
+//     cores over 1 worker confined to 1 core; goal >= 1.8);
 //  4. cost per evaluation as the population grows (20 / 50 / 200 offspring per leg population,
 //     whole generations: ENS3 variation and selection included) and as the network grows (20 /
 //     100 / 500 hidden and output neurons, in process): it should grow no faster than the physics
 //     and the network step.
 // Ratios are medians of three back-to-back pairs: these machines are shared and their speed drifts.
 // Usage: bench_farm [tasks-for-dispatch]
+#include <sched.h>
+#include <sys/resource.h>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -40,6 +43,46 @@ namespace fpb = isee::farm::v1;
 namespace {
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// CPU seconds this process has used so far, all threads.
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
+
+// While alive, this thread and every thread it creates run on the first `cores` CPUs only (0: no
+// limit); the farm's threads, ZeroMQ's I/O threads included, inherit it.
+class CoreLimit {
+ public:
+  explicit CoreLimit(unsigned cores) {
+    if (cores == 0) return;
+    sched_getaffinity(0, sizeof(saved_), &saved_);
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    for (int c = 0, n = 0; c < CPU_SETSIZE && n < static_cast<int>(cores); ++c)
+      if (CPU_ISSET(c, &saved_)) {
+        CPU_SET(c, &set);
+        ++n;
+      }
+    active_ = sched_setaffinity(0, sizeof(set), &set) == 0;
+  }
+  ~CoreLimit() {
+    if (active_) sched_setaffinity(0, sizeof(saved_), &saved_);
+  }
+  CoreLimit(const CoreLimit&) = delete;
+  CoreLimit& operator=(const CoreLimit&) = delete;
+
+ private:
+  cpu_set_t saved_{};
+  bool active_ = false;
+};
 
 // A worker that answers every task at once with fitness 0.
 void trivial_worker(const std::string& endpoint, const std::string& id, std::atomic<bool>& stop) {
@@ -81,7 +124,9 @@ std::vector<evosun::EvalTask> demo_tasks(const evosun::Experiment& e, std::size_
 // Evaluations/s of `tasks` on a farm of `workers` hinton workers, each with its own yars server
 // over TCP, all threads of this process.
 double farm_rate(const evosun::Experiment& experiment, const std::shared_ptr<const yars::RobotModel>& model,
-                 const std::vector<evosun::EvalTask>& tasks, unsigned workers) {
+                 const std::vector<evosun::EvalTask>& tasks, unsigned workers, unsigned cores = 0,
+                 double* cores_busy = nullptr) {
+  const CoreLimit limit(cores);
   std::vector<std::unique_ptr<yars::wire::SimServer>> sims;
   std::vector<std::thread> sim_threads, worker_threads;
   std::atomic<bool> stop{false};
@@ -106,8 +151,11 @@ double farm_rate(const evosun::Experiment& experiment, const std::shared_ptr<con
     });
   farm.evaluate(std::vector<evosun::EvalTask>{});  // waits for the workers to join
   const auto t0 = Clock::now();
+  const double cpu0 = process_cpu_s();
   farm.evaluate(tasks);
-  const double rate = static_cast<double>(tasks.size()) / seconds_since(t0);
+  const double wall = seconds_since(t0);
+  if (cores_busy) *cores_busy = (process_cpu_s() - cpu0) / wall;
+  const double rate = static_cast<double>(tasks.size()) / wall;
   stop.store(true);
   for (auto& t : worker_threads) t.join();
   for (auto& s : sims) s->stop();
@@ -124,21 +172,24 @@ double inline_rate(const evosun::Experiment& experiment, const std::shared_ptr<c
   return static_cast<double>(tasks.size()) / seconds_since(t0);
 }
 
-// The median of three ratios a()/b(), each pair measured back to back.
+// The median of `pairs` ratios a()/b(), each pair measured back to back, in turn a first and b
+// first, so that a machine speeding up or slowing down during the run favours neither.
 double median_ratio(const std::function<double()>& a, const std::function<double()>& b, double* a_rate = nullptr,
-                    double* b_rate = nullptr) {
+                    double* b_rate = nullptr, int pairs = 3) {
   std::vector<double> r, ra, rb;
-  for (int k = 0; k < 3; ++k) {
-    ra.push_back(a());
-    rb.push_back(b());
+  for (int k = 0; k < pairs; ++k) {
+    if (k % 2 == 0) {
+      ra.push_back(a());
+      rb.push_back(b());
+    } else {
+      rb.push_back(b());
+      ra.push_back(a());
+    }
     r.push_back(ra.back() / rb.back());
   }
-  std::sort(r.begin(), r.end());
-  std::sort(ra.begin(), ra.end());
-  std::sort(rb.begin(), rb.end());
-  if (a_rate) *a_rate = ra[1];
-  if (b_rate) *b_rate = rb[1];
-  return r[1];
+  if (a_rate) *a_rate = median(ra);
+  if (b_rate) *b_rate = median(rb);
+  return median(r);
 }
 
 // A random network of `size` hidden and output neurons on the Aibo's sensors and motors, about
@@ -208,12 +259,35 @@ int main(int argc, char** argv) {
       "demo evaluations: in process %.1f eval/s, farm %.1f eval/s, ratio %.3f (goal >= 0.9), %u cores, %zu tasks\n",
       in_rate, f_rate, farm_ratio, threads, tasks.size());
 
-  // 3. Worker scaling.
+  // 3. Worker scaling. One worker alone is not one core's worth: with batches in flight its yars
+  // server steps one batch while its hinton computes the networks of another, so it keeps more
+  // than one core busy and 2 workers on 2 cores can never be twice as fast as it. The line "per
+  // core" therefore also confines the one worker (server, hinton, yars and ZeroMQ's threads) to
+  // one core: twice the cores, twice the workers.
+  // Five pairs over twice the tasks of line 2: this machine's speed varies from minute to minute.
+  const auto scaling_tasks = demo_tasks(experiment, 4);
+  auto rate_busy = [&](unsigned workers, unsigned cores, std::vector<double>& busy) {
+    double b = 0;
+    const double rate = farm_rate(experiment, model, scaling_tasks, workers, cores, &b);
+    busy.push_back(b);
+    return rate;
+  };
   double one = 0, two = 0;
-  const double scaling = median_ratio([&] { return farm_rate(experiment, model, tasks, 2); },
-                                      [&] { return farm_rate(experiment, model, tasks, 1); }, &two, &one);
-  std::printf("worker scaling: 1 worker %.1f eval/s, 2 workers %.1f eval/s, ratio %.3f (goal >= 1.8), %zu tasks\n", one,
-              two, scaling, tasks.size());
+  std::vector<double> one_busy, two_busy;
+  const double scaling =
+      median_ratio([&] { return rate_busy(2, 0, two_busy); }, [&] { return rate_busy(1, 0, one_busy); }, &two, &one, 5);
+  std::printf(
+      "worker scaling: 1 worker %.1f eval/s (%.2f cores busy), 2 workers %.1f eval/s (%.2f cores busy), ratio %.3f, "
+      "%zu tasks\n",
+      one, median(one_busy), two, median(two_busy), scaling, scaling_tasks.size());
+  double one_core = 0, two_cores = 0;
+  std::vector<double> confined_busy, spread_busy;
+  const double per_core = median_ratio([&] { return rate_busy(2, 2, spread_busy); },
+                                       [&] { return rate_busy(1, 1, confined_busy); }, &two_cores, &one_core, 5);
+  std::printf(
+      "worker scaling per core: 1 worker on 1 core %.1f eval/s (%.2f cores busy), 2 workers on 2 cores %.1f eval/s "
+      "(%.2f cores busy), ratio %.3f (goal >= 1.8)\n",
+      one_core, median(confined_busy), two_cores, median(spread_busy), per_core);
 
   // 4a. Population size: whole generations (ENS3 included) of 100-tick episodes, in process.
   double per_eval_20 = 0;
