@@ -3,9 +3,12 @@
 # with only their inputs, outputs and interneuron (leg-empty-ports.json), and each hears the CPG
 # only through its interneuron @leg_<leg> (port_wiring: interneuron, thesis 3.2). The coordination
 # module is the SO(2) CPG adapting as in 3.3.3. The thesis saw no usable gait from this setup in
-# days; it is the baseline the imposed leg networks of 3.3.2/3.3.3 improve on. Evaluation,
-# pairing and selection memory are 3.3.3's (docs/results.md, "Deviations from the thesis"), so the
-# experiments differ only in what the thesis varied: the start networks, sensors and ground.
+# days; it is the baseline the imposed leg networks of 3.3.2/3.3.3 improve on. The fitness is the
+# thesis's eq. 3.1 with eq. 3.2's cost on direction changes (the thesis's own countermeasure
+# against the vibration it met next, in 3.3.2), and nothing else: with 3.3.3's extra terms (a fall
+# charge, paw slip, sideways) seed 1 stood still for 150 generations (docs/results.md). A fall
+# still ends the trial (3.3.3's thresholds), which costs the distance not walked. Pairing and
+# selection memory are 3.3.3's (docs/results.md, "Deviations from the thesis").
 #   build/bin/isee run experiments/3.3.1-empty-legs.yaml --run-dir runs/3.3.1
 robot: aibo
 seed: 1
@@ -19,10 +22,7 @@ evaluation:
   seeding: shared
   fitness:
     - {kind: signed_square_sum, channel: x, weight: 1}                           # eq. 3.1
-    - {kind: final, channel: fell, weight: -100}                                 # a fall costs, so dying early never pays
-    - {kind: sum_of_squares, channel: y, weight: -10}                            # straight along +x
     - {kind: direction_changes, channel: "*.cmd", weight: -0.02, deadband: 0.02}  # eq. 3.2's c(t), against vibration
-    - {kind: sum, channel: "*.paw_slip", weight: -1}                             # push off, do not skate
   sensor_noise: 0.01
   contact_sensors: false
   randomization: {body_mass: 0.1, motor_strength: 0.2}

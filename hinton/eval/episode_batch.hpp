@@ -1,14 +1,17 @@
 #pragma once
 // The stages of hinton::evaluate (evaluate.cpp drives them), one function each:
 //   prepare_tasks   compile, bind channels and terms; queue every (task, trial) episode
+//   take_feed       tasks that arrived meanwhile join (prepared and queued), cancelled ones stop
 //   start_episodes  reset new episodes up to the concurrency limit, first motor commands
 //   retire_ended    episodes that ended at reset leave before stepping
 //   step_episodes   one tick of every running episode in one simulator batch, fitness, next motors
 //                   (begin_tick + end_tick over a group of episodes)
 //   run_overlapped  the whole evaluation with several groups in flight, on a port that overlaps
 //   abort_running   a cancelled evaluation closes what still runs
-//   combine_trials  trial fitness and terms -> one EvalResult per task
+//   combine_trials  trial fitness and terms -> one EvalResult per task (combine_task: one task,
+//                   reported through on_result as soon as its last trial ends)
 // Internal to hinton_eval: the header is not part of its interface.
+#include <cstdint>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -38,6 +41,10 @@ struct TaskAccount {
   std::uint64_t ticks = 0;
   bool fell = false;
   bool aborted = false;
+  bool cancelled = false;       // through the feed: its episodes stop, nothing is reported
+  bool reported = false;        // on_result has had it
+  std::size_t trials_left = 0;  // trials not ended yet
+  double joined_s = 0.0;        // options.clock when the task joined
   std::string error;
 };
 
@@ -54,14 +61,16 @@ struct RunningEpisode {
   SimObservation obs;
 };
 
-// Everything one evaluate() call works on.
+// Everything one evaluate() call works on. Deques: tasks join while episodes hold references into
+// them (a NetState keeps its CompiledNet).
 struct EpisodeBatch {
-  std::span<const EvalTask> tasks;
+  std::deque<EvalTask> tasks;
   SimPort& port;
   const EvaluateOptions& options;
   const SimLayout& layout;
-  std::vector<PreparedTask> prepared;
-  std::vector<TaskAccount> accounts;
+  std::deque<PreparedTask> prepared;
+  std::deque<TaskAccount> accounts;
+  TaskFeed feed;                                            // reused from call to call
   std::deque<std::pair<std::size_t, std::size_t>> pending;  // (task, trial) not started, in order
   std::vector<std::unique_ptr<RunningEpisode>> active;
   std::size_t elsewhere = 0;  // running episodes held outside `active` (run_overlapped's groups)
@@ -76,7 +85,10 @@ struct EpisodeBatch {
 };
 
 void prepare_tasks(EpisodeBatch& batch);
-void start_episodes(EpisodeBatch& batch);
+// Asks options.feed (if any); false when it brought nothing.
+bool take_feed(EpisodeBatch& batch);
+// Starts pending episodes while the concurrency limit allows, at most `most` of them.
+void start_episodes(EpisodeBatch& batch, std::size_t most = SIZE_MAX);
 void retire_ended(EpisodeBatch& batch);
 using Group = std::vector<std::unique_ptr<RunningEpisode>>;
 std::uint64_t begin_tick(EpisodeBatch& batch, const Group& group);
@@ -86,6 +98,9 @@ void step_episodes(EpisodeBatch& batch);
 // running are back in `active` for abort_running).
 bool run_overlapped(EpisodeBatch& batch, std::size_t groups);
 void abort_running(EpisodeBatch& batch);
+EvalResult combine_task(const EpisodeBatch& batch, std::size_t task, double wall_time_s);
 std::vector<EvalResult> combine_trials(const EpisodeBatch& batch, double wall_time_s);
+// A task's last trial has ended (or it has none to run): on_result hears of it.
+void report_if_done(EpisodeBatch& batch, std::size_t task);
 
 }  // namespace hinton::detail

@@ -51,7 +51,7 @@ std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks, SimPort& port,
   // its rows come tick by tick.
   const bool overlapped = port.overlaps() && !options.trace && options.in_flight > 1;
   if (overlapped) cancelled = run_overlapped(batch, options.in_flight);
-  while (!overlapped && (!batch.pending.empty() || !batch.active.empty())) {
+  while (!overlapped && (take_feed(batch), !batch.pending.empty() || !batch.active.empty())) {
     if (options.cancelled && options.cancelled()) {
       cancelled = true;
       break;

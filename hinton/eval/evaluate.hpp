@@ -80,15 +80,30 @@ struct TraceTick {
 // (docs/performance.md, bench_sim_transport).
 inline constexpr std::size_t kDefaultInFlight = 4;
 
+// What reached a running evaluation since it last asked (continuous batching, EvaluateOptions::feed).
+struct TaskFeed {
+  std::vector<EvalTask> tasks;           // join the evaluation
+  std::vector<std::uint64_t> cancelled;  // task ids: stop them, report nothing for them
+};
+
 struct EvaluateOptions {
   std::size_t max_concurrent_episodes = 256;    // episodes in flight on the port
   std::size_t in_flight = kDefaultInFlight;     // batches in flight on a port that overlaps; 1 = lockstep
   std::function<double()> clock;                // seconds; for wall_time_s (cores read no clock)
   std::function<void(const TraceTick&)> trace;  // called for every tick of every episode
   std::function<bool()> cancelled;              // polled every tick; true = stop, status Aborted
+  // Continuous batching (hinton's farm worker): asked, with an empty feed, wherever new episodes
+  // may start; the tasks it adds join the episodes already running instead of waiting for them to
+  // end, so a worker never idles while tasks are queued. The evaluation ends when nothing runs and
+  // the feed brings nothing.
+  std::function<void(TaskFeed&)> feed;
+  // Called once for each task as soon as its last trial has ended (or it could not be prepared),
+  // not for a task cancelled through the feed nor for one the evaluation aborted.
+  std::function<void(const EvalResult&)> on_result;
 };
 
-// Evaluates every task; results in task order. Never throws for a bad task (its result has status
+// Evaluates every task, and every task the feed adds; results in the order the tasks came (a task
+// cancelled through the feed is Aborted). Never throws for a bad task (its result has status
 // Error); rethrows transport failures of the port.
 std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks, SimPort& port, const EvaluateOptions& options = {});
 

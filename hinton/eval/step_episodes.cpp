@@ -31,6 +31,7 @@ void trace_tick(const EpisodeBatch& b, RunningEpisode& r, std::span<const double
 void finish(EpisodeBatch& b, RunningEpisode& r, bool counted) {
   auto& a = b.accounts[r.task];
   a.ticks += r.obs.step;
+  if (a.cancelled) counted = false;
   if (counted) {
     a.trial_fitness[r.trial] = r.fitness.total();
     a.trial_terms[r.trial] = r.fitness.term_values();
@@ -42,14 +43,17 @@ void finish(EpisodeBatch& b, RunningEpisode& r, bool counted) {
   // valid range, which must cost fitness but must not stop a long run.
   if (r.obs.status == SimStatus::Diverged) a.fell = true;
   b.to_close.push_back(r.episode_id);
+  --a.trials_left;
+  report_if_done(b, r.task);
 }
 
 }  // namespace
 
-void start_episodes(EpisodeBatch& b) {
+void start_episodes(EpisodeBatch& b, std::size_t most) {
   const std::size_t first_new = b.active.size();
   b.resets.clear();
-  while (!b.pending.empty() && b.active.size() + b.elsewhere < b.options.max_concurrent_episodes) {
+  while (!b.pending.empty() && b.active.size() + b.elsewhere < b.options.max_concurrent_episodes &&
+         b.resets.size() < most) {
     auto [ti, trial] = b.pending.front();
     b.pending.pop_front();
     const PreparedTask& p = b.prepared[ti];
@@ -112,7 +116,7 @@ void end_tick(EpisodeBatch& b, Group& group, std::uint64_t ticket) {
     RunningEpisode& r = *group[i];
     r.obs = std::move(b.out[i]);
     const auto& spec = b.tasks[r.task].spec;
-    if (r.obs.status == SimStatus::Error) {
+    if (r.obs.status == SimStatus::Error || b.accounts[r.task].cancelled) {
       finish(b, r, false);
       continue;
     }
@@ -150,25 +154,27 @@ bool run_overlapped(EpisodeBatch& b, std::size_t n) {
     for (const auto& g : groups) count += g.size();
     return count;
   };
-  auto refill = [&](Group& g) {  // new episodes join this group (b.active is where they start)
+  // New episodes join the group whose turn it is, up to its even share of what runs and may start
+  // (the first groups take the remainder), so that tasks arriving later through the feed spread
+  // over the groups too.
+  auto refill = [&](std::size_t g) {  // (b.active is where they start)
+    take_feed(b);
     b.elsewhere = held();
-    start_episodes(b);
+    const std::size_t limit = b.options.max_concurrent_episodes;
+    const std::size_t total = b.elsewhere + std::min(b.pending.size(), limit - std::min(b.elsewhere, limit));
+    const std::size_t share = total / n + (g < total % n ? 1 : 0);
+    start_episodes(b, share > groups[g].size() ? share - groups[g].size() : 0);
     retire_ended(b);
-    for (auto& r : b.active) g.push_back(std::move(r));
+    for (auto& r : b.active) groups[g].push_back(std::move(r));
     b.active.clear();
   };
-  refill(groups[0]);
-  // The first episodes are shared out: group g takes the g-th n-th of them.
-  Group first = std::move(groups[0]);
-  groups[0].clear();
-  for (std::size_t i = 0; i < first.size(); ++i) groups[i * n / first.size()].push_back(std::move(first[i]));
   bool cancelled = false;
   const auto waiting = [&] {
     for (const auto& t : tickets)
       if (t) return true;
     return false;
   };
-  while (held() > 0 || !b.pending.empty()) {
+  while ((take_feed(b), held() > 0 || !b.pending.empty())) {
     for (std::size_t g = 0; g < n; ++g) {
       if (tickets[g]) {
         end_tick(b, groups[g], *tickets[g]);
@@ -176,7 +182,7 @@ bool run_overlapped(EpisodeBatch& b, std::size_t n) {
       }
       if (b.options.cancelled && b.options.cancelled()) cancelled = true;
       if (cancelled) continue;
-      refill(groups[g]);
+      refill(g);
       if (!groups[g].empty()) tickets[g] = begin_tick(b, groups[g]);
     }
     if (cancelled && !waiting()) break;

@@ -3,7 +3,10 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <deque>
 #include <exception>
+#include <map>
+#include <mutex>
 #include <thread>
 #include <zmq.hpp>
 
@@ -27,8 +30,11 @@ struct FarmWorker::Impl {
   Clock::time_point last_heard;
   Clock::time_point last_sent;
   ServerView view;
-  std::size_t busy = 0;
-  std::uint64_t evaluations = 0;  // names each evaluation's wake-up endpoint
+  std::mutex inbox;                  // `view`'s queue and cancels, in_progress, outbox: both threads
+  std::atomic<std::size_t> busy{0};  // tasks in progress (Heartbeat.busy)
+  std::uint64_t evaluations = 0;     // names each evaluation's wake-up endpoint
+  std::uint64_t answered = 0;        // results sent
+  std::uint64_t errors = 0;
 
   Impl(WorkerOptions o, SimPort& p) : options(std::move(o)), port(p), robot(p.layout().robot) {
     view.heartbeat = options.heartbeat;
@@ -65,8 +71,10 @@ struct FarmWorker::Impl {
     last_sent = Clock::now();
   }
 
-  // Applies every message waiting on the socket.
+  // Applies every message waiting on the socket, as one step for the evaluation's feed: a Task and
+  // its Cancel that came together never reach it apart.
   void receive_waiting() {
+    std::lock_guard lock(inbox);
     for (;;) {
       zmq::message_t msg;
       if (!socket->recv(msg, zmq::recv_flags::dontwait)) return;
@@ -86,21 +94,77 @@ struct FarmWorker::Impl {
     rejoin_if_needed();
     if (Clock::now() - last_sent < view.heartbeat) return;
     fpb::WorkerMessage m;
-    m.mutable_heartbeat()->set_busy(static_cast<std::uint32_t>(busy));
+    m.mutable_heartbeat()->set_busy(static_cast<std::uint32_t>(busy.load()));
     send(m);
   }
 
   bool server_silent() const { return Clock::now() - last_heard > view.heartbeat * view.liveness; }
 
-  // Evaluates `tasks` on a thread of its own while this thread serves the connection, so the
-  // server hears from this worker however long the batch takes, and tasks leased meanwhile are
-  // queued. `stop` is asked here only; the evaluation sees an atomic flag. Rethrows what the
-  // evaluation threw (a failed simulator), and a FarmRefused of the server once the evaluation
-  // has stopped.
-  std::vector<EvalResult> evaluate_serving(const std::vector<EvalTask>& tasks, const std::function<bool()>& stop) {
-    const std::string wake = "inproc://evaluation-done-" + std::to_string(++evaluations);
-    zmq::socket_t done(context, zmq::socket_type::pair);
-    done.bind(wake);
+  // Tasks handed to the running evaluation and not answered yet: their attempts, to echo.
+  std::map<std::uint64_t, std::uint32_t> in_progress;
+  std::deque<EvalResult> outbox;  // answered by the evaluation, not sent yet
+
+  // The evaluation's feed (its thread): every task leased meanwhile joins it, every Cancel of a
+  // task it holds stops that task. A task that does not decode is answered ERROR here.
+  void feed(TaskFeed& f) {
+    std::lock_guard lock(inbox);
+    while (!view.queue.empty()) {
+      fpb::Task t = std::move(view.queue.front());
+      view.queue.pop_front();
+      in_progress[t.task_id()] = t.attempt();
+      try {
+        f.tasks.push_back(decode(t));
+      } catch (const std::exception& e) {
+        EvalResult bad;
+        bad.task_id = t.task_id();
+        bad.status = EvalStatus::Error;
+        bad.error = std::string("bad task: ") + e.what();
+        outbox.push_back(std::move(bad));
+        ++errors;
+      }
+    }
+    for (auto id : view.cancelled)
+      if (in_progress.erase(id) > 0) f.cancelled.push_back(id);
+    view.cancelled.clear();
+    busy = in_progress.size();
+  }
+
+  // Sends what the evaluation has answered (this thread), each echoing its task's attempt.
+  void send_answered() {
+    std::deque<EvalResult> ready;
+    {
+      std::lock_guard lock(inbox);
+      ready.swap(outbox);
+    }
+    for (const auto& r : ready) {
+      std::uint32_t attempt = 0;
+      {
+        std::lock_guard lock(inbox);
+        const auto it = in_progress.find(r.task_id);
+        if (it == in_progress.end()) continue;  // cancelled meanwhile
+        attempt = it->second;
+        in_progress.erase(it);
+        busy = in_progress.size();
+      }
+      fpb::WorkerMessage m;
+      encode(r, *m.mutable_result());
+      m.mutable_result()->set_attempt(attempt);
+      send(m);
+      ++answered;
+    }
+  }
+
+  // Evaluates the leased tasks on a thread of its own while this thread serves the connection:
+  // tasks leased meanwhile join the running episodes (continuous batching, so this worker never
+  // waits for a batch's slowest episode while tasks are queued), each result leaves as soon as its
+  // task is done, and the server hears from this worker however long it takes. Returns when
+  // nothing runs and nothing is queued. `stop` is asked here only; the evaluation sees an atomic
+  // flag. Rethrows what the evaluation threw (a failed simulator, after answering what it held
+  // ABORTED), and a FarmRefused of the server once the evaluation has stopped.
+  void evaluate_serving(const std::function<bool()>& stop) {
+    const std::string wake = "inproc://evaluation-" + std::to_string(++evaluations);
+    zmq::socket_t signals(context, zmq::socket_type::pair);
+    signals.bind(wake);
     std::atomic<bool> stopping{false};
     std::vector<EvalResult> results;
     std::exception_ptr failure;
@@ -112,8 +176,16 @@ struct FarmWorker::Impl {
       opt.in_flight = options.in_flight;
       opt.clock = [] { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); };
       opt.cancelled = [&] { return stopping.load(std::memory_order_relaxed); };
+      opt.feed = [&](TaskFeed& f) { feed(f); };
+      opt.on_result = [&](const EvalResult& r) {
+        {
+          std::lock_guard lock(inbox);
+          outbox.push_back(r);
+        }
+        (void)signal.send(zmq::str_buffer("result"), zmq::send_flags::dontwait);  // one pending wakes enough
+      };
       try {
-        results = evaluate(tasks, port, opt);
+        results = evaluate({}, port, opt);
       } catch (...) {
         failure = std::current_exception();
       }
@@ -123,11 +195,14 @@ struct FarmWorker::Impl {
     // kept until the evaluation has stopped: the thread must be joined before anything leaves.
     std::exception_ptr socket_failure;
     for (bool finished = false; !finished;) {
-      zmq::pollitem_t items[] = {{socket->handle(), 0, ZMQ_POLLIN, 0}, {done.handle(), 0, ZMQ_POLLIN, 0}};
+      zmq::pollitem_t items[] = {{socket->handle(), 0, ZMQ_POLLIN, 0}, {signals.handle(), 0, ZMQ_POLLIN, 0}};
       try {
         isee::transport::poll(items, std::min(view.heartbeat, std::chrono::milliseconds(100)));
+        for (zmq::message_t m; signals.recv(m, zmq::recv_flags::dontwait);)
+          finished = finished || m.to_string() == "done";
         if (!socket_failure) {
           if (items[0].revents & ZMQ_POLLIN) receive_waiting();
+          send_answered();
           keep_alive();
         }
         if (!stopping.load() && stop()) stopping.store(true);
@@ -135,12 +210,38 @@ struct FarmWorker::Impl {
         if (!socket_failure) socket_failure = std::current_exception();
         stopping.store(true);
       }
-      finished = (items[1].revents & ZMQ_POLLIN) != 0;
     }
     evaluation.join();
     if (socket_failure) std::rethrow_exception(socket_failure);
-    if (failure) std::rethrow_exception(failure);
-    return results;
+    // What the evaluation did not report as done (stopped: ABORTED) is answered from its results.
+    {
+      std::lock_guard lock(inbox);
+      for (auto& r : results)
+        if (in_progress.count(r.task_id) > 0) outbox.push_back(std::move(r));
+    }
+    if (failure) {  // the simulator connection failed: what is left is answered ABORTED
+      std::string why = "the evaluation failed";
+      try {
+        std::rethrow_exception(failure);
+      } catch (const std::exception& e) {
+        why = e.what();
+      } catch (...) {}
+      spdlog::error("evaluation failed: {}", why);
+      ++errors;
+      {
+        std::lock_guard lock(inbox);
+        for (const auto& [id, attempt] : in_progress) {
+          EvalResult r;
+          r.task_id = id;
+          r.status = EvalStatus::Aborted;
+          r.error = why;
+          outbox.push_back(std::move(r));
+        }
+      }
+      send_answered();
+      std::rethrow_exception(failure);  // the caller (hinton worker) restarts with a fresh simulator connection
+    }
+    send_answered();
   }
 };
 
@@ -154,8 +255,13 @@ void FarmWorker::run(const std::function<bool()>& stop) {
   Impl& w = *impl_;
   auto backoff = w.options.heartbeat;
   w.connect();
+  auto tally = [&] {
+    stats_.tasks = w.answered;
+    stats_.errors = w.errors;
+  };
   while (!stop()) {
     w.receive(std::min(w.view.heartbeat, std::chrono::milliseconds(100)));
+    w.view.cancelled.clear();  // nothing runs: a Cancel of a task not queued is ignored
     if (w.server_silent()) {
       spdlog::warn("server {} silent for {} ms; reconnecting in {} ms", w.options.server,
                    (w.view.heartbeat * w.view.liveness).count(), backoff.count());
@@ -170,60 +276,15 @@ void FarmWorker::run(const std::function<bool()>& stop) {
     if (w.view.welcomed) backoff = w.options.heartbeat;
     w.keep_alive();
     if (w.view.queue.empty()) continue;
-
-    // Evaluate everything leased so far as one batch.
-    std::vector<fpb::Task> batch;
-    while (!w.view.queue.empty() && batch.size() < w.options.capacity) {
-      batch.push_back(std::move(w.view.queue.front()));
-      w.view.queue.pop_front();
-    }
     // Tests wait for this line (tests/partition: a cut while the worker evaluates).
-    spdlog::debug("evaluating {} task(s) of generation {}", batch.size(), batch.front().generation());
-    std::vector<EvalTask> tasks;
-    std::vector<std::size_t> index;  // tasks[k] is batch[index[k]]
-    std::vector<EvalResult> results(batch.size());
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      try {
-        tasks.push_back(decode(batch[i]));
-        index.push_back(i);
-      } catch (const std::exception& e) {
-        results[i].task_id = batch[i].task_id();
-        results[i].status = EvalStatus::Error;
-        results[i].error = std::string("bad task: ") + e.what();
-        ++stats_.errors;
-      }
-    }
-    w.busy = batch.size();
-    std::vector<EvalResult> evaluated;
-    // One Result per leased task, echoing its attempt (bad tasks were answered ERROR above).
-    auto send_results = [&] {
-      for (std::size_t k = 0; k < tasks.size(); ++k) results[index[k]] = evaluated[k];
-      for (std::size_t i = 0; i < batch.size(); ++i) {
-        fpb::WorkerMessage m;
-        encode(results[i], *m.mutable_result());
-        m.mutable_result()->set_attempt(batch[i].attempt());
-        w.send(m);
-      }
-    };
+    spdlog::debug("evaluating {} task(s) of generation {}", w.view.queue.size(), w.view.queue.front().generation());
     try {
-      evaluated = w.evaluate_serving(tasks, stop);
-    } catch (const FarmRefused&) {
+      w.evaluate_serving(stop);
+    } catch (...) {
+      tally();
       throw;
-    } catch (const std::exception& e) {  // the simulator connection failed: report, let the server reissue
-      spdlog::error("evaluation failed: {}", e.what());
-      evaluated.assign(tasks.size(), EvalResult{});
-      for (std::size_t k = 0; k < tasks.size(); ++k) {
-        evaluated[k].task_id = tasks[k].task_id;
-        evaluated[k].status = EvalStatus::Aborted;
-        evaluated[k].error = e.what();
-      }
-      ++stats_.errors;
-      send_results();
-      throw;  // the caller (hinton worker) restarts with a fresh simulator connection
     }
-    send_results();
-    stats_.tasks += batch.size();
-    w.busy = 0;
+    tally();
   }
   fpb::WorkerMessage bye;
   bye.mutable_goodbye()->set_reason("stopped");

@@ -1,6 +1,6 @@
 #pragma once
 // The worker side of isee.farm: connect to an evolution server, say Hello, evaluate the tasks it
-// leases (all queued tasks together, so their episodes share simulator batches), reconnect with
+// leases (continuously: tasks leased while others run join their simulator batches), reconnect with
 // back-off when the server goes silent. The evaluation runs on a thread of its own while this
 // thread keeps the connection (heartbeats, newly leased tasks, a Hello again when needed): the
 // evaluation loop does no I/O of the farm.
@@ -20,7 +20,7 @@ namespace hinton::wire {
 struct WorkerOptions {
   std::string server;                         // endpoint of evosun's ROUTER
   std::string worker_id;                      // stable across reconnects
-  unsigned capacity = 32;                     // tasks evaluated at once
+  unsigned capacity = 32;                     // tasks leased and evaluated at once
   std::chrono::milliseconds heartbeat{1000};  // until the server's Welcome says otherwise
   unsigned liveness = 3;
   std::chrono::milliseconds max_backoff{32000};
@@ -43,7 +43,7 @@ class FarmWorker {
 
   // Serves until `stop` returns true (polled at least every heartbeat) or the server refuses
   // this worker for good (version mismatch, wrong robot): then throws FarmRefused
-  // (server_frame.hpp). A failing simulator throws too, after the batch was answered ABORTED.
+  // (server_frame.hpp). A failing simulator throws too, after the tasks it held were answered ABORTED.
   void run(const std::function<bool()>& stop);
 
   const WorkerStats& stats() const { return stats_; }

@@ -27,7 +27,8 @@ FrameOutcome apply_server_frame(std::string_view frame, ServerView& view) {
     case fpb::ServerMessage::kTask: view.queue.push_back(m.task()); break;
     case fpb::ServerMessage::kCancel:
       for (auto id : m.cancel().task_ids())
-        std::erase_if(view.queue, [&](const fpb::Task& t) { return t.task_id() == id; });
+        if (std::erase_if(view.queue, [&](const fpb::Task& t) { return t.task_id() == id; }) == 0)
+          view.cancelled.push_back(id);
       break;
     case fpb::ServerMessage::kError:
       if (m.error().code() == fpb::VERSION_MISMATCH || m.error().code() == fpb::BAD_REQUEST)

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hinton/wire/eval_codec.hpp"
 
@@ -15,8 +16,9 @@ namespace hinton::wire {
 
 // The part of the worker's state that server messages change.
 struct ServerView {
-  std::deque<fpb::Task> queue;          // leased tasks not yet evaluated
-  std::chrono::milliseconds heartbeat;  // the server's, once welcomed
+  std::deque<fpb::Task> queue;           // leased tasks not yet evaluated
+  std::vector<std::uint64_t> cancelled;  // Cancel ids not in `queue`: the task may be running
+  std::chrono::milliseconds heartbeat;   // the server's, once welcomed
   unsigned liveness;
   bool welcomed = false;
   // The server does not know this connection (Error NO_HELLO): it declared this worker dead while

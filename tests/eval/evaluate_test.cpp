@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
 
 #include "hinton/eval/evaluate.hpp"
 #include "tests/eval/fake_sim.hpp"
@@ -275,4 +276,81 @@ TEST_CASE("a fitness term reads a named neuron of the controller, as computed fo
   const auto bad = evaluate(tasks, sim);
   CHECK(bad[0].status == EvalStatus::Error);
   CHECK_THAT(bad[0].error, Catch::Contains("@nothing") && Catch::Contains("no neuron of the controller"));
+}
+
+// Continuous batching: the farm worker feeds tasks leased while others run.
+namespace {
+
+// Options with `depth` batches in flight (on a FakeSim that claims a wire) whose feed is `feed`,
+// called with the number of the call.
+EvaluateOptions fed(std::size_t depth, std::function<void(int, TaskFeed&)> feed) {
+  EvaluateOptions opt;
+  opt.in_flight = depth;
+  opt.feed = [feed = std::move(feed), calls = 0](TaskFeed& f) mutable { feed(++calls, f); };
+  return opt;
+}
+
+}  // namespace
+
+TEST_CASE("tasks fed to a running evaluation join its episodes and give the results they give alone", "[eval][feed]") {
+  std::vector<EvalTask> first{task(1, feedback_net(-0.2, 0.1), 60), task(2, feedback_net(0.1, 0.05), 60)};
+  std::vector<EvalTask> later{task(3, feedback_net(-0.1, 0.2), 8), task(4, constant_speed_net(0.3), 12)};
+  later[0].spec.trial_seeds = {3, 4};
+  later[1].network.neurons.push_back({9, Role::Output, 0.0, "no.such.cmd", ""});  // fails alone
+  FakeSim alone;
+  auto all = first;
+  all.insert(all.end(), later.begin(), later.end());
+  const auto want = evaluate(all, alone);
+  REQUIRE(want[3].status == EvalStatus::Error);
+  for (std::size_t depth : {1, 4}) {
+    INFO(depth << " batch(es) in flight");
+    FakeSim sim;
+    sim.overlapping = true;
+    auto opt = fed(depth, [&](int call, TaskFeed& f) {
+      if (call == 5) f.tasks = later;  // the first tasks are running by now
+    });
+    std::vector<EvalResult> reported;
+    opt.on_result = [&](const EvalResult& r) { reported.push_back(r); };
+    const auto r = evaluate(first, sim, opt);
+    REQUIRE(r.size() == 4);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      CHECK(r[i].task_id == want[i].task_id);
+      CHECK(r[i].fitness == want[i].fitness);
+      CHECK(r[i].trial_fitness == want[i].trial_fitness);
+      CHECK(r[i].ticks == want[i].ticks);
+      CHECK(r[i].status == want[i].status);
+    }
+    // Each task reported once, as soon as it was done: the short fed ones before the long first
+    // ones, which they did not wait for.
+    REQUIRE(reported.size() == 4);
+    CHECK(reported[0].task_id == 4);  // could not be prepared: at once
+    CHECK(reported[1].task_id == 3);
+    for (const auto& x : reported) CHECK(x.fitness == want[x.task_id - 1].fitness);
+    if (depth == 1) CHECK(sim.max_in_flight >= 3);  // a fed episode stepped in one batch with the first ones
+    CHECK(sim.open() == 0);
+  }
+}
+
+TEST_CASE("a task cancelled through the feed stops at once, reports nothing and spares the others", "[eval][feed]") {
+  for (std::size_t depth : {1, 3}) {
+    INFO(depth << " batch(es) in flight");
+    FakeSim sim;
+    sim.overlapping = true;
+    auto opt = fed(depth, [&](int call, TaskFeed& f) {
+      if (call == 4) f.cancelled = {2, 99};  // task 2 runs; 99 is not held and is ignored
+      if (call == 5) f.tasks = {task(3, constant_speed_net(0.1), 500)};
+      if (call == 6) f.cancelled = {3};  // queued or just started
+    });
+    std::vector<std::uint64_t> reported;
+    opt.on_result = [&](const EvalResult& r) { reported.push_back(r.task_id); };
+    std::vector<EvalTask> tasks{task(1, constant_speed_net(0.1), 50), task(2, constant_speed_net(0.1), 500)};
+    const auto r = evaluate(tasks, sim, opt);
+    REQUIRE(r.size() == 3);
+    CHECK(r[0].status == EvalStatus::Ok);
+    CHECK(r[1].status == EvalStatus::Aborted);
+    CHECK(r[2].status == EvalStatus::Aborted);
+    CHECK(r[1].ticks < 50);  // stopped at its next tick, not run to its end
+    CHECK(reported == std::vector<std::uint64_t>{1});
+    CHECK(sim.open() == 0);
+  }
 }

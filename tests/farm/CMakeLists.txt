@@ -1,4 +1,4 @@
-isee_add_test(test_farm LABELS "farm;evosun;hinton" SOURCES farm_test.cpp protocol_test.cpp control_test.cpp robustness_test.cpp LIBS evosun_wire hinton_wire)
+isee_add_test(test_farm LABELS "farm;evosun;hinton" SOURCES farm_test.cpp protocol_test.cpp control_test.cpp robustness_test.cpp worker_test.cpp LIBS evosun_wire hinton_wire)
 isee_add_test(test_farm_slow LABELS "farm;slow" SOURCES launcher_test.cpp LIBS evosun_store)
 # scripts/chaos in its short mode: a farm run of 3 workers while processes (workers, simulators,
 # evosun) are killed every 1.5 s, resumed when evosun was the victim; it must end with the
