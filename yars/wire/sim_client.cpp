@@ -63,7 +63,10 @@ isee::sim::v1::Reply SimClient::call(isee::sim::v1::Request& request) { return r
 std::uint64_t SimClient::send(isee::sim::v1::Request& request) {
   const std::uint64_t id = next_request_id_++;
   request.set_request_id(id);
-  socket_->dealer.send(zmq::buffer(request.SerializeAsString()), zmq::send_flags::none);
+  // Serialised straight into the message: no string to copy from.
+  zmq::message_t msg(request.ByteSizeLong());
+  request.SerializeWithCachedSizesToArray(static_cast<std::uint8_t*>(msg.data()));
+  socket_->dealer.send(msg, zmq::send_flags::none);
   expected_[id] = request.commands_size();
   return id;
 }
@@ -93,12 +96,15 @@ isee::sim::v1::Reply SimClient::receive(std::uint64_t id) {
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0)
       throw SimClientError(fmt::format("no reply from the simulator within {} ms", timeout_.count()));
-    if (!isee::transport::wait_readable(s, std::min(left, std::chrono::milliseconds(50)))) {
-      if (interrupted_ && interrupted_()) throw SimClientError("interrupted while waiting for the simulator");
-      continue;
-    }
+    // With several requests in flight the reply is often there already: take it without a poll.
     zmq::message_t msg;
-    (void)s.recv(msg, zmq::recv_flags::none);
+    if (!s.recv(msg, zmq::recv_flags::dontwait)) {
+      if (!isee::transport::wait_readable(s, std::min(left, std::chrono::milliseconds(50)))) {
+        if (interrupted_ && interrupted_()) throw SimClientError("interrupted while waiting for the simulator");
+        continue;
+      }
+      (void)s.recv(msg, zmq::recv_flags::none);
+    }
     isee::sim::v1::Reply reply;
     if (!reply.ParseFromArray(msg.data(), static_cast<int>(msg.size())))
       throw SimClientError("the simulator sent an unparsable reply");

@@ -42,8 +42,9 @@ void SimServer::run(const std::function<bool()>& also_stop) {
   std::vector<SimService::Incoming> batch;
   std::vector<std::vector<zmq::message_t>> envelopes;  // routing frames (+ empty delimiter for REQ)
   auto last_reap = std::chrono::steady_clock::now();
+  bool busy = false;  // the last round had requests: more are likely waiting, look without a poll
   while (!stop_.load() && !(also_stop && also_stop())) {
-    isee::transport::wait_readable(s, std::chrono::milliseconds(100));  // a signal too: the loop sees stop_
+    if (!busy) isee::transport::wait_readable(s, std::chrono::milliseconds(100));  // a signal too: the loop sees stop_
     batch.clear();
     envelopes.clear();
     // Drain everything that is waiting: requests of all clients are executed together.
@@ -80,6 +81,7 @@ void SimServer::run(const std::function<bool()>& also_stop) {
     }
     // Each reply goes out as soon as its group of requests is stepped (SimService::handle_each), so
     // a client with several requests in flight gets the first back while the next is stepped.
+    busy = !batch.empty();
     if (!batch.empty())
       service_.handle_each(batch, [&](std::size_t i, const std::string& reply) {
         try {
