@@ -5,9 +5,10 @@
 # module is the SO(2) CPG adapting as in 3.3.3. The thesis saw no usable gait from this setup in
 # days; it is the baseline the imposed leg networks of 3.3.2/3.3.3 improve on. The fitness is the
 # thesis's eq. 3.1 with eq. 3.2's cost on direction changes (the thesis's own countermeasure
-# against the vibration it met next, in 3.3.2), and nothing else: with 3.3.3's extra terms (a fall
-# charge, paw slip, sideways) seed 1 stood still for 150 generations (docs/results.md). A fall
-# still ends the trial (3.3.3's thresholds), which costs the distance not walked. Pairing and
+# against the vibration it met next, in 3.3.2), charged beyond a 4 Hz rhythm only, and nothing
+# else: with 3.3.3's extra terms (a fall charge, paw slip, sideways) seed 1 stood still for 150
+# generations, and with eq. 3.2's cost on every change (-0.02) it vibrated (docs/results.md). A
+# fall still ends the trial (3.3.3's thresholds), which costs the distance not walked. Pairing and
 # selection memory are 3.3.3's (docs/results.md, "Deviations from the thesis").
 #   build/bin/isee run experiments/3.3.1-empty-legs.yaml --run-dir runs/3.3.1
 robot: aibo
@@ -22,7 +23,7 @@ evaluation:
   seeding: shared
   fitness:
     - {kind: signed_square_sum, channel: x, weight: 1}                           # eq. 3.1
-    - {kind: direction_changes, channel: "*.cmd", weight: -0.02, deadband: 0.02}  # eq. 3.2's c(t), against vibration
+    - {kind: direction_changes, channel: "*.cmd", weight: -0.1, deadband: 0.02, free_hz: 4}  # eq. 3.2 beyond a 4 Hz rhythm
   sensor_noise: 0.01
   contact_sensors: false
   randomization: {body_mass: 0.1, motor_strength: 0.2}
