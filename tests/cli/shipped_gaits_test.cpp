@@ -25,9 +25,10 @@ TEST_CASE("shipped gaits walk as docs/results.md reports and pass isee gait", "[
     const char* file;
     double min_cm_s;  // mean of 3 nominal course runs, a margin below the reported 10-run mean
   };
-  for (const Expect& e : {Expect{"evolved.json", 42.0}, Expect{"evolved-tuned.json", 44.0},
-                          Expect{"evolved-small.json", 38.0}, Expect{"cpg-trot.json", 35.0},
-                          Expect{"frozen-cpg.json", 29.0}, Expect{"3.3.3.json", 46.0}, Expect{"3.3.2.json", 29.0}}) {
+  for (const Expect& e :
+       {Expect{"evolved.json", 42.0}, Expect{"evolved-tuned.json", 44.0}, Expect{"evolved-small.json", 38.0},
+        Expect{"cpg-trot.json", 35.0}, Expect{"frozen-cpg.json", 29.0}, Expect{"3.3.3.json", 46.0},
+        Expect{"3.3.2.json", 29.0}, Expect{"3.3.1.json", 28.0}}) {
     INFO(e.file);
     const auto speed = clitest::run("isee", "speed --net " + kGaits + e.file + " --runs 3 --json");
     REQUIRE(speed.code == 0);
