@@ -48,3 +48,14 @@ TEST_CASE("the shipped 3.3.3 gait walks at least 30 cm/s over 20 s episodes (iss
   CHECK(json_number(speed.out, "mean_cm_s") >= 30.0);
   CHECK(json_number(speed.out, "min_cm_s") >= 30.0);
 }
+
+TEST_CASE("the shipped 3.3.4 attempt creeps and fails isee gait, as docs/results.md reports", "[cli][gaits]") {
+  // Experiment 3.3.4 has no gait yet; its best attempt ships under its name (issue 13), and the
+  // report says it fails: if a change made it a gait, the report would be wrong.
+  const auto speed = clitest::run("isee", "speed --net " + kGaits + "3.3.4.json --runs 3 --json");
+  REQUIRE(speed.code == 0);
+  CHECK(json_number(speed.out, "mean_cm_s") >= 7.0);
+  CHECK(json_number(speed.out, "mean_cm_s") <= 12.0);
+  const auto gait = clitest::run("isee", "gait --net " + kGaits + "3.3.4.json --json");
+  CHECK(gait.out.find("\"pass\": false") != std::string::npos);
+}
