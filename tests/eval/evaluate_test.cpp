@@ -310,7 +310,13 @@ TEST_CASE("tasks fed to a running evaluation join its episodes and give the resu
       if (call == 5) f.tasks = later;  // the first tasks are running by now
     });
     std::vector<EvalResult> reported;
-    opt.on_result = [&](const EvalResult& r) { reported.push_back(r); };
+    std::vector<double> reported_at;  // the clock when each was reported
+    double now = 0.0;
+    opt.clock = [&] { return now += 1.0; };  // a tick of the clock per reading
+    opt.on_result = [&](const EvalResult& r) {
+      reported.push_back(r);
+      reported_at.push_back(now);
+    };
     const auto r = evaluate(first, sim, opt);
     REQUIRE(r.size() == 4);
     for (std::size_t i = 0; i < r.size(); ++i) {
@@ -325,7 +331,12 @@ TEST_CASE("tasks fed to a running evaluation join its episodes and give the resu
     REQUIRE(reported.size() == 4);
     CHECK(reported[0].task_id == 4);  // could not be prepared: at once
     CHECK(reported[1].task_id == 3);
-    for (const auto& x : reported) CHECK(x.fitness == want[x.task_id - 1].fitness);
+    for (std::size_t i = 0; i < reported.size(); ++i) {
+      CHECK(reported[i].fitness == want[reported[i].task_id - 1].fitness);
+      // From joining the evaluation to its last trial, not since the clock's zero.
+      CHECK(reported[i].wall_time_s > 0.0);
+      CHECK(reported[i].wall_time_s < reported_at[i]);
+    }
     if (depth == 1) CHECK(sim.max_in_flight >= 3);  // a fed episode stepped in one batch with the first ones
     CHECK(sim.open() == 0);
   }

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <zmq.hpp>
 
@@ -38,20 +39,23 @@ struct FakeServer {
     router.bind("tcp://127.0.0.1:*");
     endpoint = router.get(zmq::sockopt::last_endpoint);
   }
+  // The next worker message within `wait`, heartbeats included.
+  std::optional<fpb::WorkerMessage> receive(std::chrono::milliseconds wait) {
+    zmq::pollitem_t item{router.handle(), 0, ZMQ_POLLIN, 0};
+    if (zmq::poll(&item, 1, wait) == 0) return std::nullopt;
+    zmq::message_t id, body;
+    (void)router.recv(id);
+    (void)router.recv(body);
+    peer = id.to_string();
+    fpb::WorkerMessage m;
+    REQUIRE(m.ParseFromArray(body.data(), static_cast<int>(body.size())));
+    return m;
+  }
   // The next worker message, skipping heartbeats.
   fpb::WorkerMessage next(std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
     const auto until = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < until) {
-      zmq::pollitem_t item{router.handle(), 0, ZMQ_POLLIN, 0};
-      if (zmq::poll(&item, 1, std::chrono::milliseconds(50)) == 0) continue;
-      zmq::message_t id, body;
-      (void)router.recv(id);
-      (void)router.recv(body);
-      peer = id.to_string();
-      fpb::WorkerMessage m;
-      REQUIRE(m.ParseFromArray(body.data(), static_cast<int>(body.size())));
-      if (!m.has_heartbeat()) return m;
-    }
+    while (std::chrono::steady_clock::now() < until)
+      if (auto m = receive(std::chrono::milliseconds(50)); m && !m->has_heartbeat()) return *m;
     FAIL("no message from the worker");
     return {};
   }

@@ -2,8 +2,6 @@
 // is answered when it is done, and a Cancel stops a task that is already running (farm.md 3.5).
 #include <catch2/catch.hpp>
 
-#include <optional>
-
 #include "tests/farm/fake_server.hpp"
 #include "tests/farm/farm_fixture.hpp"
 #include "tests/wait_until.hpp"
@@ -11,18 +9,6 @@
 using namespace farmtest;
 
 namespace {
-
-// The next message from the worker, heartbeats included.
-std::optional<fpb::WorkerMessage> receive_any(FakeServer& server, std::chrono::milliseconds wait) {
-  zmq::pollitem_t item{server.router.handle(), 0, ZMQ_POLLIN, 0};
-  if (zmq::poll(&item, 1, wait) == 0) return std::nullopt;
-  zmq::message_t id, body;
-  (void)server.router.recv(id);
-  (void)server.router.recv(body);
-  fpb::WorkerMessage m;
-  REQUIRE(m.ParseFromArray(body.data(), static_cast<int>(body.size())));
-  return m;
-}
 
 fpb::ServerMessage leased(const evosun::EvalTask& t, std::uint32_t steps, std::uint64_t id) {
   auto spec = point_spec();
@@ -47,7 +33,7 @@ TEST_CASE("a task leased while another runs is evaluated beside it, and a Cancel
   server.send(leased(t, 50'000'000, 501));  // runs far longer than the test
   std::vector<fpb::WorkerMessage> seen;
   auto heard = [&](auto&& wanted) {
-    if (auto m = receive_any(server, std::chrono::milliseconds(50))) seen.push_back(*m);
+    if (auto m = server.receive(std::chrono::milliseconds(50))) seen.push_back(*m);
     return std::any_of(seen.begin(), seen.end(), wanted);
   };
   REQUIRE(testwait::wait_until(
