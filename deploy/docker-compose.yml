@@ -62,7 +62,7 @@ services:
   worker:
     image: isee:latest
     # hinton reconnects and retries on its own, so the start order does not matter.
-    command: [hinton, worker, --server, "tcp://evosun:5600", --sim, "tcp://yars:5555", --capacity, "32",
+    command: [hinton, worker, --server, "tcp://evosun:5600", --sim, "tcp://yars:5555", --capacity, "128",
               --curve-secret, /etc/isee-keys/worker.key, --server-key, /etc/isee-keys/evosun.pub,
               --sim-key, /etc/isee-keys/yars.pub]
     volumes:

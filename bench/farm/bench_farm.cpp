@@ -6,7 +6,7 @@
 //     same number of threads (goal >= 0.9). Workers and simulators run as threads of this process
 //     here; `isee run` runs them as processes.
 //  3. worker scaling: the farm's evaluations/s with 2 workers over 1, and per core (2 workers on 2
-//     cores over 1 worker confined to 1 core; goal >= 1.8);
+//     cores over 1 worker confined to 1 core; goal >= 1.8), and the effect of the workers' capacity;
 //  4. cost per evaluation as the population grows (20 / 50 / 200 offspring per leg population,
 //     whole generations: ENS3 variation and selection included) and as the network grows (20 /
 //     100 / 500 hidden and output neurons, in process): it should grow no faster than the physics
@@ -125,7 +125,7 @@ std::vector<evosun::EvalTask> demo_tasks(const evosun::Experiment& e, std::size_
 // over TCP, all threads of this process.
 double farm_rate(const evosun::Experiment& experiment, const std::shared_ptr<const yars::RobotModel>& model,
                  const std::vector<evosun::EvalTask>& tasks, unsigned workers, unsigned cores = 0,
-                 double* cores_busy = nullptr) {
+                 double* cores_busy = nullptr, unsigned capacity = hinton::wire::kDefaultCapacity) {
   const CoreLimit limit(cores);
   std::vector<std::unique_ptr<yars::wire::SimServer>> sims;
   std::vector<std::thread> sim_threads, worker_threads;
@@ -145,7 +145,7 @@ double farm_rate(const evosun::Experiment& experiment, const std::shared_ptr<con
       hinton::wire::WorkerOptions wo;
       wo.server = farm.endpoint();
       wo.worker_id = "bench/" + std::to_string(i);
-      wo.capacity = 64;
+      wo.capacity = capacity;
       hinton::wire::FarmWorker worker(wo, port);
       worker.run([&] { return stop.load(); });
     });
@@ -266,9 +266,10 @@ int main(int argc, char** argv) {
   // one core: twice the cores, twice the workers.
   // Five pairs over twice the tasks of line 2: this machine's speed varies from minute to minute.
   const auto scaling_tasks = demo_tasks(experiment, 4);
+  unsigned capacity = hinton::wire::kDefaultCapacity;  // as isee run gives its workers
   auto rate_busy = [&](unsigned workers, unsigned cores, std::vector<double>& busy) {
     double b = 0;
-    const double rate = farm_rate(experiment, model, scaling_tasks, workers, cores, &b);
+    const double rate = farm_rate(experiment, model, scaling_tasks, workers, cores, &b, capacity);
     busy.push_back(b);
     return rate;
   };
@@ -288,6 +289,24 @@ int main(int argc, char** argv) {
       "worker scaling per core: 1 worker on 1 core %.1f eval/s (%.2f cores busy), 2 workers on 2 cores %.1f eval/s "
       "(%.2f cores busy), ratio %.3f (goal >= 1.8)\n",
       one_core, median(confined_busy), two_cores, median(spread_busy), per_core);
+  // The capacity lever: with 140 tasks, workers of capacity 64 leave 12 to start late, as a tail
+  // that one worker runs while the other waits; 128 (the default) holds a worker's whole share.
+  std::vector<double> small_busy, large_busy;
+  double small_rate = 0, large_rate = 0;
+  const double lever = median_ratio(
+      [&] {
+        capacity = 128;
+        return rate_busy(2, 0, large_busy);
+      },
+      [&] {
+        capacity = 64;
+        return rate_busy(2, 0, small_busy);
+      },
+      &large_rate, &small_rate, 5);
+  std::printf(
+      "capacity lever, 2 workers: capacity 64 %.1f eval/s (%.2f cores busy), capacity 128 %.1f eval/s (%.2f cores "
+      "busy), ratio %.3f\n",
+      small_rate, median(small_busy), large_rate, median(large_busy), lever);
 
   // 4a. Population size: whole generations (ENS3 included) of 100-tick episodes, in process.
   double per_eval_20 = 0;

@@ -54,7 +54,7 @@ spec:
           imagePullPolicy: IfNotPresent
           # --id defaults to host/pid, i.e. the pod's name: stable while the pod lives.
           command: [hinton, worker]
-          args: [--server, "tcp://evosun:5600", --sim, "tcp://localhost:5555", --capacity, "32",
+          args: [--server, "tcp://evosun:5600", --sim, "tcp://localhost:5555", --capacity, "128",
                  --curve-secret, /etc/isee-keys/worker.key, --server-key, /etc/isee-keys/evosun.pub]
           resources:
             requests:

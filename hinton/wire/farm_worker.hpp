@@ -17,10 +17,16 @@
 
 namespace hinton::wire {
 
+// Tasks a worker leases at once, unless told otherwise. A worker's share of a generation should fit:
+// tasks beyond its capacity start only as others end, and run as a tail while the other workers
+// wait (bench_farm's "capacity lever": +13 % on 2 workers for 140 tasks at 128 against 64). 128
+// tasks of two trials fill max_concurrent_episodes.
+inline constexpr unsigned kDefaultCapacity = 128;
+
 struct WorkerOptions {
   std::string server;                         // endpoint of evosun's ROUTER
   std::string worker_id;                      // stable across reconnects
-  unsigned capacity = 32;                     // tasks leased and evaluated at once
+  unsigned capacity = kDefaultCapacity;       // tasks leased and evaluated at once
   std::chrono::milliseconds heartbeat{1000};  // until the server's Welcome says otherwise
   unsigned liveness = 3;
   std::chrono::milliseconds max_backoff{32000};

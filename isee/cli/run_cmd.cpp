@@ -35,7 +35,7 @@ constexpr const char* kLocalBind = "tcp://127.0.0.1:*";
 struct RunArgs {
   evosun::NewRunArgs run;
   bool inline_eval = false;
-  unsigned capacity = 64;
+  unsigned capacity = hinton::wire::kDefaultCapacity;
   std::string keys;  // CURVE key directory, empty = plaintext
   std::string bind = kLocalBind;
 };

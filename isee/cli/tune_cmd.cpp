@@ -153,7 +153,8 @@ class CandidateEvaluator {
       if (::mkdtemp(tmpl) == nullptr) throw std::runtime_error("cannot create a socket directory in /tmp");
       sockets_ = tmpl;
       supervisor_ = std::make_unique<launch::Supervisor>();
-      launch::start_local_workers(*supervisor_, {farm->endpoint(), robot, a.workers, 64, run_id, "warn", "", sockets_});
+      launch::start_local_workers(*supervisor_, {farm->endpoint(), robot, a.workers, hinton::wire::kDefaultCapacity,
+                                                 run_id, "warn", "", sockets_});
     }
     evaluator_ = std::move(farm);
   }

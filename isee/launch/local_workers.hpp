@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hinton/wire/farm_worker.hpp"
 #include "isee/launch/supervisor.hpp"
 
 namespace isee::launch {
@@ -14,8 +15,8 @@ struct LocalWorkers {
   std::string server;  // the farm server's endpoint
   std::string robot;
   unsigned workers = 1;
-  unsigned capacity = 64;  // tasks per worker at once
-  std::string id_prefix;   // worker ids are <prefix>/w<i>
+  unsigned capacity = hinton::wire::kDefaultCapacity;  // tasks per worker at once
+  std::string id_prefix;                               // worker ids are <prefix>/w<i>
   std::string log_level = "warn";
   std::string keys;               // CURVE key directory of the farm, empty = plaintext
   std::filesystem::path sockets;  // where the simulators' ipc sockets go
