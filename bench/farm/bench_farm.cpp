@@ -125,7 +125,8 @@ std::vector<evosun::EvalTask> demo_tasks(const evosun::Experiment& e, std::size_
 // over TCP, all threads of this process.
 double farm_rate(const evosun::Experiment& experiment, const std::shared_ptr<const yars::RobotModel>& model,
                  const std::vector<evosun::EvalTask>& tasks, unsigned workers, unsigned cores = 0,
-                 double* cores_busy = nullptr, unsigned capacity = hinton::wire::kDefaultCapacity) {
+                 double* cores_busy = nullptr, unsigned capacity = hinton::wire::kDefaultCapacity,
+                 std::size_t in_flight = hinton::kDefaultInFlight) {
   const CoreLimit limit(cores);
   std::vector<std::unique_ptr<yars::wire::SimServer>> sims;
   std::vector<std::thread> sim_threads, worker_threads;
@@ -146,6 +147,7 @@ double farm_rate(const evosun::Experiment& experiment, const std::shared_ptr<con
       wo.server = farm.endpoint();
       wo.worker_id = "bench/" + std::to_string(i);
       wo.capacity = capacity;
+      wo.in_flight = in_flight;
       hinton::wire::FarmWorker worker(wo, port);
       worker.run([&] { return stop.load(); });
     });
@@ -307,6 +309,26 @@ int main(int argc, char** argv) {
       "capacity lever, 2 workers: capacity 64 %.1f eval/s (%.2f cores busy), capacity 128 %.1f eval/s (%.2f cores "
       "busy), ratio %.3f\n",
       small_rate, median(small_busy), large_rate, median(large_busy), lever);
+  // The in-flight lever: batches in flight overlap a worker's hinton with its yars, which a lone
+  // worker needs to keep more than one core busy; with a worker on every core they only split
+  // each tick into more, smaller messages.
+  auto in_flight_rate = [&](unsigned workers, std::size_t depth, std::vector<double>& busy) {
+    double b = 0;
+    const double rate =
+        farm_rate(experiment, model, scaling_tasks, workers, 0, &b, hinton::wire::kDefaultCapacity, depth);
+    busy.push_back(b);
+    return rate;
+  };
+  for (unsigned workers : {1u, 2u}) {
+    std::vector<double> two_busy, four_busy;
+    double two_rate = 0, four_rate = 0;
+    const double lever = median_ratio([&] { return in_flight_rate(workers, 2, two_busy); },
+                                      [&] { return in_flight_rate(workers, 4, four_busy); }, &two_rate, &four_rate, 5);
+    std::printf(
+        "in-flight lever, %u worker(s): 4 in flight %.1f eval/s (%.2f cores busy), 2 in flight %.1f eval/s (%.2f "
+        "cores busy), ratio %.3f\n",
+        workers, four_rate, median(four_busy), two_rate, median(two_busy), lever);
+  }
 
   // 4a. Population size: whole generations (ENS3 included) of 100-tick episodes, in process.
   double per_eval_20 = 0;
