@@ -19,7 +19,7 @@ namespace hinton::wire {
 
 // Tasks a worker leases at once, unless told otherwise. A worker's share of a generation should fit:
 // tasks beyond its capacity start only as others end, and run as a tail while the other workers
-// wait (bench_farm's "capacity lever": +13 % on 2 workers for 140 tasks at 128 against 64). 128
+// wait (bench_farm's "capacity lever": about +10 % on 2 workers for 140 tasks at 128 against 64). 128
 // tasks of two trials fill max_concurrent_episodes.
 inline constexpr unsigned kDefaultCapacity = 128;
 
