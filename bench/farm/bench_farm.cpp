@@ -268,10 +268,12 @@ int main(int argc, char** argv) {
   // one core: twice the cores, twice the workers.
   // Five pairs over twice the tasks of line 2: this machine's speed varies from minute to minute.
   const auto scaling_tasks = demo_tasks(experiment, 4);
-  unsigned capacity = hinton::wire::kDefaultCapacity;  // as isee run gives its workers
-  auto rate_busy = [&](unsigned workers, unsigned cores, std::vector<double>& busy) {
+  // Workers as isee run starts them unless a lever says otherwise.
+  auto rate_busy = [&](unsigned workers, unsigned cores, std::vector<double>& busy,
+                       unsigned capacity = hinton::wire::kDefaultCapacity,
+                       std::size_t in_flight = hinton::kDefaultInFlight) {
     double b = 0;
-    const double rate = farm_rate(experiment, model, scaling_tasks, workers, cores, &b, capacity);
+    const double rate = farm_rate(experiment, model, scaling_tasks, workers, cores, &b, capacity, in_flight);
     busy.push_back(b);
     return rate;
   };
@@ -295,16 +297,8 @@ int main(int argc, char** argv) {
   // that one worker runs while the other waits; 128 (the default) holds a worker's whole share.
   std::vector<double> small_busy, large_busy;
   double small_rate = 0, large_rate = 0;
-  const double lever = median_ratio(
-      [&] {
-        capacity = 128;
-        return rate_busy(2, 0, large_busy);
-      },
-      [&] {
-        capacity = 64;
-        return rate_busy(2, 0, small_busy);
-      },
-      &large_rate, &small_rate, 5);
+  const double lever = median_ratio([&] { return rate_busy(2, 0, large_busy, 128); },
+                                    [&] { return rate_busy(2, 0, small_busy, 64); }, &large_rate, &small_rate, 5);
   std::printf(
       "capacity lever, 2 workers: capacity 64 %.1f eval/s (%.2f cores busy), capacity 128 %.1f eval/s (%.2f cores "
       "busy), ratio %.3f\n",
@@ -312,18 +306,12 @@ int main(int argc, char** argv) {
   // The in-flight lever: batches in flight overlap a worker's hinton with its yars, which a lone
   // worker needs to keep more than one core busy; with a worker on every core they only split
   // each tick into more, smaller messages.
-  auto in_flight_rate = [&](unsigned workers, std::size_t depth, std::vector<double>& busy) {
-    double b = 0;
-    const double rate =
-        farm_rate(experiment, model, scaling_tasks, workers, 0, &b, hinton::wire::kDefaultCapacity, depth);
-    busy.push_back(b);
-    return rate;
-  };
   for (unsigned workers : {1u, 2u}) {
     std::vector<double> two_busy, four_busy;
     double two_rate = 0, four_rate = 0;
-    const double lever = median_ratio([&] { return in_flight_rate(workers, 2, two_busy); },
-                                      [&] { return in_flight_rate(workers, 4, four_busy); }, &two_rate, &four_rate, 5);
+    const double lever = median_ratio(
+        [&] { return rate_busy(workers, 0, two_busy, hinton::wire::kDefaultCapacity, 2); },
+        [&] { return rate_busy(workers, 0, four_busy, hinton::wire::kDefaultCapacity, 4); }, &two_rate, &four_rate, 5);
     std::printf(
         "in-flight lever, %u worker(s): 4 in flight %.1f eval/s (%.2f cores busy), 2 in flight %.1f eval/s (%.2f "
         "cores busy), ratio %.3f\n",

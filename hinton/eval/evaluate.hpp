@@ -80,6 +80,9 @@ struct TraceTick {
 // (docs/performance.md, bench_sim_transport).
 inline constexpr std::size_t kDefaultInFlight = 4;
 
+// Episodes in flight on a port at once, unless told otherwise.
+inline constexpr std::size_t kDefaultMaxConcurrentEpisodes = 256;
+
 // What reached a running evaluation since it last asked (continuous batching, EvaluateOptions::feed).
 struct TaskFeed {
   std::vector<EvalTask> tasks;           // join the evaluation
@@ -87,7 +90,7 @@ struct TaskFeed {
 };
 
 struct EvaluateOptions {
-  std::size_t max_concurrent_episodes = 256;    // episodes in flight on the port
+  std::size_t max_concurrent_episodes = kDefaultMaxConcurrentEpisodes;  // episodes in flight on the port
   std::size_t in_flight = kDefaultInFlight;     // batches in flight on a port that overlaps; 1 = lockstep
   std::function<double()> clock;                // seconds; for wall_time_s (cores read no clock)
   std::function<void(const TraceTick&)> trace;  // called for every tick of every episode

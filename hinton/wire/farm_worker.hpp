@@ -20,8 +20,11 @@ namespace hinton::wire {
 // Tasks a worker leases at once, unless told otherwise. A worker's share of a generation should fit:
 // tasks beyond its capacity start only as others end, and run as a tail while the other workers
 // wait (bench_farm's "capacity lever": about +10 % on 2 workers for 140 tasks at 128 against 64). 128
-// tasks of two trials fill max_concurrent_episodes.
+// tasks of two trials (the thesis experiments') fill the episodes a worker runs at once; more would
+// wait inside the worker, where no other worker can take them.
 inline constexpr unsigned kDefaultCapacity = 128;
+static_assert(2 * kDefaultCapacity <= kDefaultMaxConcurrentEpisodes,
+              "a default lease of two-trial tasks must fit the worker's concurrent episodes");
 
 struct WorkerOptions {
   std::string server;                         // endpoint of evosun's ROUTER
@@ -30,7 +33,7 @@ struct WorkerOptions {
   std::chrono::milliseconds heartbeat{1000};  // until the server's Welcome says otherwise
   unsigned liveness = 3;
   std::chrono::milliseconds max_backoff{32000};
-  std::size_t max_concurrent_episodes = 256;
+  std::size_t max_concurrent_episodes = kDefaultMaxConcurrentEpisodes;
   std::size_t in_flight = kDefaultInFlight;                  // batches in flight on a remote simulator (1 = lockstep)
   std::int64_t max_message_bytes = std::int64_t{256} << 20;  // larger server messages drop the connection
   isee::curve::ClientSecurity security;                      // CURVE to the server when enabled
