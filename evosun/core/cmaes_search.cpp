@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <boost/archive/text_iarchive.hpp>
 #include <boost/archive/text_oarchive.hpp>
+#include <boost/math/special_functions/nonfinite_num_facets.hpp>
 #include <cmath>
+#include <locale>
 #include <nlohmann/json.hpp>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
@@ -60,6 +62,14 @@ struct UnitCubeProblem {
     return {pagmo::vector_double(dim, 0.0), pagmo::vector_double(dim, 1.0)};
   }
 };
+
+// pagmo's cmaes leaves a vector of its memory (`variation`) uninitialised: whatever the heap held
+// there is archived, sometimes a NaN, which a plain text archive writes but cannot read back. The
+// value never changes a result; these facets let the archive read and write it as "nan" or "inf".
+std::locale archive_locale() {
+  const std::locale classic_nonfinite(std::locale::classic(), new boost::math::nonfinite_num_put<char>);
+  return std::locale(classic_nonfinite, new boost::math::nonfinite_num_get<char>);
+}
 
 // Scores for `n` candidates: one each, finite.
 void check_scores(const std::vector<double>& scores, std::size_t n) {
@@ -168,7 +178,8 @@ CmaesSearch::CmaesSearch(const std::string& state, Objective objective) : impl_(
     impl_->start = candidate_of(j.at("start"));
     impl_->best = candidate_of(j.at("best"));
     std::istringstream in(j.at("cmaes").get<std::string>());
-    boost::archive::text_iarchive archive(in);
+    in.imbue(archive_locale());
+    boost::archive::text_iarchive archive(in, boost::archive::no_codecvt);
     archive >> impl_->algorithm;
     impl_->fill_population(j.at("population_unit_x").get<std::vector<std::vector<double>>>(),
                            j.at("population_score").get<std::vector<double>>());
@@ -240,8 +251,9 @@ const SearchSpec& CmaesSearch::spec() const { return impl_->shared->spec; }
 std::string CmaesSearch::state() const {
   const auto& sh = *impl_->shared;
   std::ostringstream out;
+  out.imbue(archive_locale());
   {
-    boost::archive::text_oarchive archive(out);
+    boost::archive::text_oarchive archive(out, boost::archive::no_codecvt);
     archive << impl_->algorithm;
   }
   std::vector<std::vector<double>> xs;

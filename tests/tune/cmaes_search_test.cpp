@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "evosun/core/cmaes_search.hpp"
 
@@ -92,6 +93,29 @@ TEST_CASE("cmaes search: a search resumed from its state continues bit-identical
   CHECK(outcome(resumed) == outcome(straight));
   CHECK(resumed.best().x == straight.best().x);
   CHECK(resumed.best().score == straight.best().score);
+}
+
+// pagmo 2.18's cmaes never initialises its `variation` vector, so the archive holds whatever the
+// heap held there: a NaN about once in 2000 states (CI saw "input stream error" from one). Put
+// one there on purpose (the archive's layout: sigma, then mean as "2 1 m0 m1", then variation).
+TEST_CASE("cmaes search: a state whose archive holds a NaN in pagmo's uninitialised memory resumes", "[tune]") {
+  CmaesSearch straight(box2(3), bowl);
+  run(straight, 12);
+  CmaesSearch first(box2(3), bowl);
+  run(first, 5);
+  auto state = nlohmann::json::parse(first.state());
+  const std::string archive = state.at("cmaes");
+  const std::regex variation(R"((pagmo::cmaes .*? 2 1 \S+ \S+ 2 1 )(\S+))");
+  std::smatch m;
+  REQUIRE(std::regex_search(archive, m, variation));
+  state["cmaes"] = std::string(m.prefix()) + std::string(m[1]) + "nan" + std::string(m.suffix());
+  CmaesSearch holding(state.dump(), bowl);
+  // A search holding that NaN writes it too, in a state that reads back.
+  REQUIRE_THAT(holding.state(), Catch::Contains(" nan "));
+  CmaesSearch resumed(holding.state(), bowl);
+  run(resumed, 7);
+  CHECK(outcome(resumed) == outcome(straight));
+  CHECK(resumed.best().x == straight.best().x);
 }
 
 TEST_CASE("cmaes search: a generation's candidates are scored in one batch, told their generation", "[tune]") {
