@@ -285,6 +285,8 @@ void FarmWorker::run(const std::function<bool()>& stop) {
       throw;
     }
     tally();
+    // Beside "evaluating", this shows how long a worker waits between generations.
+    spdlog::debug("idle after {} task(s) in all", w.answered);
   }
   fpb::WorkerMessage bye;
   bye.mutable_goodbye()->set_reason("stopped");
