@@ -39,11 +39,15 @@ class Checker {
 
 }  // namespace
 
-std::optional<std::string> field_newer_than(const EpisodeSettings& s, unsigned minor) {
+std::optional<std::string> field_newer_than(const EpisodeSettings& s, unsigned minor, SettingsProtocol protocol) {
   // Only fields newer than this rule are listed: the fall_ fields (1.1) predate it, and 1.0 peers
   // are not refused for them.
   if (s.gravity_scale && minor < 2) return "gravity_scale (1.2)";
   if ((s.scale_body_mass || s.scale_motor_strength || s.scale_ground_friction) && minor < 4) return "scale (1.4)";
+  if (s.scale_motor_speed) {
+    const unsigned since = protocol == SettingsProtocol::Sim ? 5 : 7;
+    if (minor < since) return "scale.motor_speed (1." + std::to_string(since) + ")";
+  }
   return std::nullopt;
 }
 
@@ -74,6 +78,9 @@ std::vector<SettingsProblem> settings_problems(const EpisodeSettings& s) {
   if (s.scale_body_mass) c.positive("scale.body_mass", *s.scale_body_mass, lim::kMaxScale);
   if (s.scale_motor_strength) c.fraction("scale.motor_strength", *s.scale_motor_strength, lim::kMaxScale);
   if (s.scale_ground_friction) c.fraction("scale.ground_friction", *s.scale_ground_friction, lim::kMaxScale);
+  // Motors may be off (strength 0), but a servo with no speed at all is a locked joint, not a
+  // slower servo.
+  if (s.scale_motor_speed) c.positive("scale.motor_speed", *s.scale_motor_speed, lim::kMaxScale);
   return c.problems;
 }
 

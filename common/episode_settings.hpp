@@ -28,8 +28,9 @@ struct EpisodeSettings {
   std::optional<double> fall_min_height_m, fall_max_tilt_rad;  // when an episode ends as Fell; unset = the robot's
   std::optional<double> gravity_scale;  // multiplies the robot's gravity (tropism, other worlds); unset = 1
   // Fixed scales (a heavier robot, weaker motors, another floor), unset = 1; randomisation draws
-  // around them. Since isee.sim/farm 1.4.
-  std::optional<double> scale_body_mass, scale_motor_strength, scale_ground_friction;
+  // around them. Since isee.sim/farm 1.4; scale_motor_speed (the servos' speed limit) since
+  // isee.sim 1.5 / isee.farm 1.7.
+  std::optional<double> scale_body_mass, scale_motor_strength, scale_ground_friction, scale_motor_speed;
   bool operator==(const EpisodeSettings&) const = default;
 };
 
@@ -42,11 +43,14 @@ struct SettingsProblem {
 // Every problem of `settings`, in field order; empty if it is valid.
 std::vector<SettingsProblem> settings_problems(const EpisodeSettings& settings);
 
-// The first field `settings` sets that a peer of protocol minor version `minor` (isee.sim and
-// isee.farm 1.x: they add settings fields together) does not know and would silently ignore, e.g.
-// "gravity_scale (1.2)"; nullopt when the peer knows every field that is set. Senders refuse such
-// peers instead of running a different experiment than asked.
-std::optional<std::string> field_newer_than(const EpisodeSettings& settings, unsigned minor);
+// Which protocol a peer speaks: isee.sim and isee.farm added the settings fields together up to
+// 1.4; since then each has its own minor versions (farm 1.5 and 1.6 added fitness terms).
+enum class SettingsProtocol { Sim, Farm };
+
+// The first field `settings` sets that a peer of `protocol` minor version `minor` does not know
+// and would silently ignore, e.g. "gravity_scale (1.2)"; nullopt when the peer knows every field
+// that is set. Senders refuse such peers instead of running a different experiment than asked.
+std::optional<std::string> field_newer_than(const EpisodeSettings& settings, unsigned minor, SettingsProtocol protocol);
 
 // The documented ranges (also in proto/sim.proto and docs/protocols/sim.md).
 namespace settings_limits {
@@ -60,7 +64,7 @@ inline constexpr double kMaxSensorNoise = 1.0;
 inline constexpr std::uint32_t kMaxSubsteps = 1000;
 inline constexpr double kMaxFallHeightM = 10.0;
 inline constexpr double kMaxGravityScale = 10.0;
-inline constexpr double kMaxScale = 10.0;  // scale.body_mass, scale.motor_strength, scale.ground_friction
+inline constexpr double kMaxScale = 10.0;  // scale.body_mass, .motor_strength, .ground_friction, .motor_speed
 }  // namespace settings_limits
 
 }  // namespace isee

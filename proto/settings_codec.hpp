@@ -83,6 +83,7 @@ inline void encode_settings_message(const EpisodeSettings& s, isee::sim::v1::Epi
   if (s.scale_body_mass) out.mutable_scale()->set_body_mass(*s.scale_body_mass);
   if (s.scale_motor_strength) out.mutable_scale()->set_motor_strength(*s.scale_motor_strength);
   if (s.scale_ground_friction) out.mutable_scale()->set_ground_friction(*s.scale_ground_friction);
+  if (s.scale_motor_speed) out.mutable_scale()->set_motor_speed(*s.scale_motor_speed);
 }
 
 inline void decode_settings_message(const isee::sim::v1::EpisodeSettings& in, EpisodeSettings& s,
@@ -93,6 +94,7 @@ inline void decode_settings_message(const isee::sim::v1::EpisodeSettings& in, Ep
   if (scale.has_body_mass()) s.scale_body_mass = scale.body_mass();
   if (scale.has_motor_strength()) s.scale_motor_strength = scale.motor_strength();
   if (scale.has_ground_friction()) s.scale_ground_friction = scale.ground_friction();
+  if (scale.has_motor_speed()) s.scale_motor_speed = scale.motor_speed();
 }
 
 // Into a Reset or an EvalSpec: the message, and the 1.2 fields flat for older readers.

@@ -79,12 +79,14 @@ void read_randomization(const Reader& r, const YAML::Node& n, const std::string&
   r.read(n, p, "start_joint_rad", s.rand_start_joint_rad);
 }
 
-// Fixed scales of the robot and its floor, the same in every episode (isee.sim/farm 1.4).
+// Fixed scales of the robot and its floor, the same in every episode (isee.sim/farm 1.4;
+// motor_speed isee.sim 1.5, isee.farm 1.7).
 void read_scale(const Reader& r, const YAML::Node& n, const std::string& p, hinton::SimSettings& s) {
-  r.expect_map(n, p, {"body_mass", "motor_strength", "ground_friction"});
+  r.expect_map(n, p, {"body_mass", "motor_strength", "ground_friction", "motor_speed"});
   if (auto v = r.optional<double>(n, p, "body_mass")) s.scale_body_mass = *v;
   if (auto v = r.optional<double>(n, p, "motor_strength")) s.scale_motor_strength = *v;
   if (auto v = r.optional<double>(n, p, "ground_friction")) s.scale_ground_friction = *v;
+  if (auto v = r.optional<double>(n, p, "motor_speed")) s.scale_motor_speed = *v;
 }
 
 // When an episode counts as fallen (and ends): a walking posture an experiment demands.

@@ -109,7 +109,7 @@ struct FarmEvaluator::Impl {
     if (h.worker_id().empty()) return send_error(routing, fpb::BAD_REQUEST, "hello.worker_id is empty");
     // A worker ignores fields newer than its minor version: one that would drop a setting of this
     // run's tasks must not evaluate them.
-    auto newer = isee::field_newer_than(spec.sim, h.minor());
+    auto newer = isee::field_newer_than(spec.sim, h.minor(), isee::SettingsProtocol::Farm);
     if (!newer) newer = hinton::wire::term_newer_than(spec, h.minor());
     if (newer)
       return send_error(

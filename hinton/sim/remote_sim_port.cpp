@@ -65,7 +65,9 @@ void RemoteSimPort::reset(std::span<const SimReset> resets, std::span<SimObserva
   const auto minor = client_.welcome().minor();
   std::vector<std::size_t> sent;
   for (std::size_t i = 0; i < resets.size(); ++i) {
-    const auto newer = resets[i].settings ? isee::field_newer_than(*resets[i].settings, minor) : std::nullopt;
+    const auto newer = resets[i].settings
+                           ? isee::field_newer_than(*resets[i].settings, minor, isee::SettingsProtocol::Sim)
+                           : std::nullopt;
     if (newer) {
       out[i] = SimObservation{};
       out[i].done = true;

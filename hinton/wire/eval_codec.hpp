@@ -15,7 +15,7 @@ inline constexpr unsigned kFarmMajor = 1;
 // 1.1: EvalSpec.fall_*; 1.2: gravity_scale; 1.3: EvalSpec.settings; 1.4: settings.scale;
 // 1.5: fitness terms may read the controller's neurons (a channel naming a port, "@..."), and
 //      COURSE_SPEED with its distance; 1.6: FitnessTerm.free_hz
-inline constexpr unsigned kFarmMinor = 6;
+inline constexpr unsigned kFarmMinor = 7;
 
 // The first fitness term of `spec` that a worker of protocol minor `minor` would not evaluate
 // (as "term 'LABEL' reads neuron '@...' (1.5)"), or nullopt.

@@ -15,12 +15,13 @@ struct AxisInfo {
   double nominal;
 };
 
-constexpr std::array<AxisInfo, 5> kAxes{{
+constexpr std::array<AxisInfo, 6> kAxes{{
     {RobustAxis::BodyMass, "mass", "x body mass", 1.0},
     {RobustAxis::MotorStrength, "strength", "x motor strength", 1.0},
     {RobustAxis::GroundFriction, "friction", "x ground friction", 1.0},
     {RobustAxis::SensorNoise, "noise", "sensor noise sigma", 0.0},
     {RobustAxis::BarrierHeight, "barrier_cm", "cm barrier height", 0.0},
+    {RobustAxis::ServoSpeed, "servo_speed", "x servo speed limit", 1.0},
 }};
 
 const AxisInfo& info(RobustAxis axis) {
@@ -52,7 +53,8 @@ std::vector<AxisGrid> default_grids() {
           {RobustAxis::MotorStrength, {0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2}},
           {RobustAxis::GroundFriction, {0.6, 0.8, 1.0, 1.2, 1.4}},
           {RobustAxis::SensorNoise, {0.0, 0.01, 0.02, 0.03, 0.05}},
-          {RobustAxis::BarrierHeight, {0.0, 0.5, 1.0, 1.5, 2.0}}};
+          {RobustAxis::BarrierHeight, {0.0, 0.5, 1.0, 1.5, 2.0}},
+          {RobustAxis::ServoSpeed, {0.6, 0.8, 1.0, 1.2, 1.5}}};
 }
 
 AxisGrid default_grid(RobustAxis axis) {
@@ -67,6 +69,7 @@ void apply_axis(RobustAxis axis, double value, EpisodeSettings& s) {
     case RobustAxis::MotorStrength: s.scale_motor_strength = value; return;
     case RobustAxis::GroundFriction: s.scale_ground_friction = value; return;
     case RobustAxis::SensorNoise: s.sensor_noise = value; return;
+    case RobustAxis::ServoSpeed: s.scale_motor_speed = value; return;
     case RobustAxis::BarrierHeight:
       if (value == 0.0) {
         s.terrain = EpisodeSettings::Terrain::Flat;

@@ -1,7 +1,7 @@
 #pragma once
 // The conditions of isee robust: where does a gait break? Each axis moves one setting of the
 // episode away from the nominal robot (heavier, weaker motors as with low batteries - thesis
-// 2.4.1 - another floor, noisier sensors, barriers); a map crosses two axes. Pure: naming,
+// 2.4.1 - another floor, noisier sensors, barriers, slower or faster servos); a map crosses two axes. Pure: naming,
 // default grids and how a value sets the episode; the measuring is the caller's.
 #include <optional>
 #include <string>
@@ -12,7 +12,7 @@
 
 namespace isee::analysis {
 
-enum class RobustAxis { BodyMass, MotorStrength, GroundFriction, SensorNoise, BarrierHeight };
+enum class RobustAxis { BodyMass, MotorStrength, GroundFriction, SensorNoise, BarrierHeight, ServoSpeed };
 
 struct AxisGrid {
   RobustAxis axis;

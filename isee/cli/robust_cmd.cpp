@@ -2,8 +2,8 @@
 // [--map ROWS,COLUMNS | none] [--json] [--svg FILE]`: where does a gait break? The thesis's own
 // argument (2.4.1): low batteries must not stop the gait. The gait walks the test course with one
 // condition changed at a time (body mass, motor strength, ground friction, sensor noise, barrier
-// height; isee/analysis/robustness.hpp), then over a map of two of them. Every condition runs the
-// same seeds (common random numbers), so a difference between two cells is the condition's.
+// height, the servos' speed limit; isee/analysis/robustness.hpp), then over a map of two of them. Every condition runs
+// the same seeds (common random numbers), so a difference between two cells is the condition's.
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -28,7 +28,7 @@ using json = nlohmann::json;
 struct RobustArgs {
   std::string net;
   CourseOptions course;
-  std::vector<std::string> axes{"mass", "strength", "friction", "noise", "barrier_cm"};
+  std::vector<std::string> axes{"mass", "strength", "friction", "noise", "barrier_cm", "servo_speed"};
   std::vector<std::string> grids;  // NAME=v1,v2,... replacing an axis's default values
   std::string map = "strength,friction";
   bool json_out = false;
@@ -106,7 +106,8 @@ void add_robust_command(Program& program) {
   auto a = std::make_shared<RobustArgs>();
   a->course.runs = 5;
   auto* cmd = program.add_command(
-      "robust", "Where does a gait break? Speed and falls over body mass, motor strength, friction, noise, barriers",
+      "robust",
+      "Where does a gait break? Speed and falls over body mass, motor strength, friction, noise, barriers, servo speed",
       [a] {
         auto grids = analysis::default_grids();
         for (const auto& text : a->grids) {
@@ -226,7 +227,7 @@ void add_robust_command(Program& program) {
       });
   cmd->add_option("--net", a->net, "Controller network (JSON)")->required();
   add_course_options(cmd, a->course);
-  cmd->add_option("--axes", a->axes, "Axes of the tables, e.g. mass,strength (default: all five)")->delimiter(',');
+  cmd->add_option("--axes", a->axes, "Axes of the tables, e.g. mass,strength (default: all six)")->delimiter(',');
   cmd->add_option("--axis", a->grids, "Values of an axis, e.g. strength=0.5,0.75,1 (repeatable)");
   cmd->add_option("--map", a->map, "Two axes crossed in a map, ROWS,COLUMNS, or none")->capture_default_str();
   cmd->add_flag("--json", a->json_out, "Print JSON");

@@ -9,7 +9,7 @@ using Catch::Matchers::Contains;
 
 TEST_CASE("robust: the default grids span the conditions the issue names", "[analysis][robust]") {
   const auto grids = default_grids();
-  REQUIRE(grids.size() == 5);
+  REQUIRE(grids.size() == 6);
   auto range = [&](RobustAxis axis) {
     for (const auto& g : grids)
       if (g.axis == axis) return std::pair{g.values.front(), g.values.back()};
@@ -21,6 +21,7 @@ TEST_CASE("robust: the default grids span the conditions the issue names", "[ana
   CHECK(range(RobustAxis::GroundFriction) == std::pair{0.6, 1.4});
   CHECK(range(RobustAxis::SensorNoise) == std::pair{0.0, 0.05});
   CHECK(range(RobustAxis::BarrierHeight) == std::pair{0.0, 2.0});
+  CHECK(range(RobustAxis::ServoSpeed) == std::pair{0.6, 1.5});
   for (const auto& g : grids) {
     INFO(axis_name(g.axis));
     CHECK(axis_named(axis_name(g.axis)) == g.axis);
@@ -35,6 +36,8 @@ TEST_CASE("robust: an axis value sets its one setting of the episode", "[analysi
   apply_axis(RobustAxis::MotorStrength, 0.6, s);
   apply_axis(RobustAxis::GroundFriction, 1.4, s);
   apply_axis(RobustAxis::SensorNoise, 0.03, s);
+  apply_axis(RobustAxis::ServoSpeed, 0.8, s);
+  CHECK(s.scale_motor_speed == 0.8);
   CHECK(s.scale_body_mass == 1.2);
   CHECK(s.scale_motor_strength == 0.6);
   CHECK(s.scale_ground_friction == 1.4);

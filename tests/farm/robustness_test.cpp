@@ -248,6 +248,14 @@ TEST_CASE("a run whose fitness frees a rhythm (free_hz, isee.farm 1.6) refuses a
              Catch::Contains("wiggle") && Catch::Contains("free_hz (1.6)") && Catch::Contains("isee.farm 1.5"));
 }
 
+TEST_CASE("a run whose episodes scale the servos' speed (isee.farm 1.7) refuses a 1.6 worker, which would drop it",
+          "[farm][robustness]") {
+  auto spec = point_spec();
+  spec.sim.scale_motor_speed = 0.8;
+  CHECK_THAT(refusal_of_older_worker(spec, 6),
+             Catch::Contains("scale.motor_speed (1.7)") && Catch::Contains("isee.farm 1.6"));
+}
+
 TEST_CASE("a worker keeps heartbeating through a long evaluation, and a refusal stops it for good",
           "[farm][robustness][worker]") {
   // The test is the server: a ROUTER that welcomes the worker and leases it one long task.

@@ -164,6 +164,8 @@ std::vector<Field> fields() {
        [](auto& s, double v) { s.scale_motor_strength = v; }, 0.0, 10.5},
       {"scale.ground_friction", [](double v) { return "  scale: {ground_friction: " + num(v) + "}\n"; },
        [](auto& s, double v) { s.scale_ground_friction = v; }, 10.0, -0.5},
+      {"scale.motor_speed", [](double v) { return "  scale: {motor_speed: " + num(v) + "}\n"; },
+       [](auto& s, double v) { s.scale_motor_speed = v; }, 10.0, 0.0},
   };
 }
 
@@ -243,6 +245,10 @@ TEST_CASE("episode settings: the sim codec round-trips every field", "[settings]
   s.fall_min_height_m = 0.07;
   s.fall_max_tilt_rad = 1.0;
   s.gravity_scale = 0.4;
+  s.scale_body_mass = 1.1;
+  s.scale_motor_strength = 0.8;
+  s.scale_ground_friction = 0.7;
+  s.scale_motor_speed = 1.3;
   isee::sim::v1::Reset reset;
   isee::encode_settings(s, reset);
   EpisodeSettings back;
@@ -258,10 +264,12 @@ TEST_CASE("episode settings: the sim codec round-trips every field", "[settings]
   REQUIRE(reset.has_settings());
   REQUIRE(spec.has_settings());
   CHECK(reset.settings().SerializeAsString() == spec.settings().SerializeAsString());
-  isee::sim::v1::Reset flat_only = reset;  // what a 1.2 client sends
+  isee::sim::v1::Reset flat_only = reset;  // what a 1.2 client sends: the scales (1.4, 1.5) are not flat
   flat_only.clear_settings();
   CHECK(isee::decode_settings(flat_only, back).empty());
-  CHECK(back == s);
+  auto v12 = s;
+  v12.scale_body_mass = v12.scale_motor_strength = v12.scale_ground_friction = v12.scale_motor_speed = std::nullopt;
+  CHECK(back == v12);
   isee::sim::v1::Reset message_only;  // what a client that writes only the message sends
   *message_only.mutable_settings() = reset.settings();
   CHECK(isee::decode_settings(message_only, back).empty());
@@ -281,14 +289,25 @@ TEST_CASE("episode settings: the sim codec round-trips every field", "[settings]
 
 TEST_CASE("episode settings: a peer too old for a field that is set is named, one that knows them all is not",
           "[settings]") {
+  using isee::SettingsProtocol;
+  for (const auto protocol : {SettingsProtocol::Sim, SettingsProtocol::Farm}) {
+    EpisodeSettings s;
+    s.fall_max_tilt_rad = 1.0;  // 1.1, before the rule
+    CHECK_FALSE(isee::field_newer_than(s, 0, protocol));
+    s.gravity_scale = 1.0;  // set, even to its default: the sender asked for it
+    CHECK(isee::field_newer_than(s, 1, protocol) == std::optional<std::string>("gravity_scale (1.2)"));
+    CHECK_FALSE(isee::field_newer_than(s, 2, protocol));
+    CHECK_FALSE(isee::field_newer_than(s, 7, protocol));
+    s.scale_ground_friction = 0.8;
+    CHECK(isee::field_newer_than(s, 3, protocol) == std::optional<std::string>("scale (1.4)"));
+    CHECK_FALSE(isee::field_newer_than(s, 4, protocol));
+  }
+  // Since 1.4 the two protocols count their own minors: motor_speed is isee.sim 1.5, isee.farm 1.7
+  // (whose 1.5 and 1.6 added fitness terms).
   EpisodeSettings s;
-  s.fall_max_tilt_rad = 1.0;  // 1.1, before the rule
-  CHECK_FALSE(isee::field_newer_than(s, 0));
-  s.gravity_scale = 1.0;  // set, even to its default: the sender asked for it
-  CHECK(isee::field_newer_than(s, 1) == std::optional<std::string>("gravity_scale (1.2)"));
-  CHECK_FALSE(isee::field_newer_than(s, 2));
-  CHECK_FALSE(isee::field_newer_than(s, 7));
-  s.scale_ground_friction = 0.8;
-  CHECK(isee::field_newer_than(s, 3) == std::optional<std::string>("scale (1.4)"));
-  CHECK_FALSE(isee::field_newer_than(s, 4));
+  s.scale_motor_speed = 1.2;
+  CHECK(isee::field_newer_than(s, 4, SettingsProtocol::Sim) == std::optional<std::string>("scale.motor_speed (1.5)"));
+  CHECK_FALSE(isee::field_newer_than(s, 5, SettingsProtocol::Sim));
+  CHECK(isee::field_newer_than(s, 6, SettingsProtocol::Farm) == std::optional<std::string>("scale.motor_speed (1.7)"));
+  CHECK_FALSE(isee::field_newer_than(s, 7, SettingsProtocol::Farm));
 }

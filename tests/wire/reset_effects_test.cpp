@@ -1,7 +1,7 @@
 // The settings a Reset carries do what they say, over the wire (isee.sim through SimService, the
 // settings as the EpisodeSettings message): barriers stop a walking robot, sensor_noise 0 gives
 // noise-free sensors, contact sensors off read a constant 0, substeps change the trajectory, and
-// the scales (1.4) change the robot.
+// the scales (1.4, motor_speed 1.5) change the robot.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -134,4 +134,23 @@ TEST_CASE("reset over the wire: the scales of 1.4 change the robot", "[wire][eff
   auto heavy = nominal;
   heavy.scale_body_mass = 1.5;
   CHECK(run(heavy, 1, 250, false).observables.back()[iz] < stands);  // more weight on the servos
+}
+
+TEST_CASE("reset over the wire: scale.motor_speed (1.5) slows or speeds the servos", "[wire][effects]") {
+  isee::EpisodeSettings nominal;
+  nominal.sensor_noise = 0.0;
+  auto slow = nominal, fast = nominal;
+  slow.scale_motor_speed = 0.25;
+  fast.scale_motor_speed = 4.0;
+  // The same walking gait: slower servos lag its commands and cover less ground, faster ones
+  // follow them at least as well; the same scale repeats itself.
+  const auto ix = index_of(yars::describe(*aibo()).observables, "x");
+  const double walked = run(nominal, 1, 300, true).observables.back()[ix];
+  const double lagging = run(slow, 1, 300, true).observables.back()[ix];
+  const auto quick = run(fast, 1, 300, true);
+  CHECK(walked > 0.05);
+  CHECK(lagging < 0.5 * walked);
+  CHECK(quick.observables.back()[ix] > 0.8 * walked);
+  CHECK(quick.observables != run(nominal, 1, 300, true).observables);
+  CHECK(run(fast, 1, 300, true).observables == quick.observables);
 }

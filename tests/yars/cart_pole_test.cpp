@@ -180,6 +180,10 @@ TEST_CASE("cart-pole robots: channels, a fall, a balance", "[yars][cart_pole]") 
     EpisodeSpec height;
     height.fall_min_height_m = 0.1;
     CHECK_THROWS_AS(Episode(dbl, height), std::invalid_argument);
+    EpisodeSpec speed;
+    speed.scale_motor_speed = 1.2;  // a force pushes the cart: there is no servo to speed up
+    CHECK_THROWS_WITH(Episode(dbl, speed),
+                      "the cart-pole has no servo speed limit (scale.motor_speed: a force pushes the cart)");
   }
 }
 

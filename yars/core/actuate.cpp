@@ -50,7 +50,7 @@ void actuate(EpisodeState& s) {
   read_angles(s, s.q);
   for (int i = 0; i < m.n_dof(); ++i) {
     const Dof& d = m.dofs[i];
-    const double v = std::clamp(s.target_rate[i] + gain * (s.target[i] - s.q[i]), -d.max_speed, d.max_speed);
+    const double v = std::clamp(s.target_rate[i] + gain * (s.target[i] - s.q[i]), -s.max_speed[i], s.max_speed[i]);
     const int group = d.axis == 0 ? 0 : dParamGroup2;
     dJointID joint = s.joints[d.joint];
     if (m.joints[d.joint].type == JointType::Hinge) {

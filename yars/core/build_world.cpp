@@ -254,6 +254,10 @@ void build_world(EpisodeState& s) {
   for (std::size_t i = 0; i < m.dofs.size(); ++i)
     s.max_torque[i] = m.dofs[i].max_torque * s.spec.scale_motor_strength.value_or(1.0) *
                       scale(rng, s.spec.randomization.motor_strength);
+  // Not randomised, so no draw: the stream's order (and every earlier run) stays as it was.
+  s.max_speed.resize(m.dofs.size());
+  for (std::size_t i = 0; i < m.dofs.size(); ++i)
+    s.max_speed[i] = m.dofs[i].max_speed * s.spec.scale_motor_speed.value_or(1.0);
   s.mu = m.contact.mu * s.spec.scale_ground_friction.value_or(1.0) * scale(rng, s.spec.randomization.ground_friction);
   create_geoms(s);
   s.sensor_geom.assign(m.contact_sensors.size(), -1);

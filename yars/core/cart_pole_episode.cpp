@@ -45,6 +45,7 @@ std::unique_ptr<CartPoleRun> start_cart_pole(std::shared_ptr<const RobotModel> m
   if (spec.randomization.start_yaw_rad != 0.0) refuse("start heading (randomization.start_yaw_rad)");
   if (spec.contact_sensors.value_or(false)) refuse("contact sensors");
   if (spec.fall_min_height_m) refuse("fall height (the poles fail by angle: fall_max_tilt_rad)");
+  if (spec.scale_motor_speed) refuse("servo speed limit (scale.motor_speed: a force pushes the cart)");
   auto run = std::make_unique<CartPoleRun>();
   CartPoleRun& r = *run;
   r.model = std::move(model);

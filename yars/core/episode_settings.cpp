@@ -26,6 +26,7 @@ EpisodeSpec episode_spec(const isee::EpisodeSettings& s, std::uint64_t seed, std
   spec.scale_body_mass = s.scale_body_mass;
   spec.scale_motor_strength = s.scale_motor_strength;
   spec.scale_ground_friction = s.scale_ground_friction;
+  spec.scale_motor_speed = s.scale_motor_speed;
   return spec;
 }
 
@@ -58,6 +59,7 @@ isee::EpisodeSettings settings_of(const EpisodeSpec& spec) {
   s.scale_body_mass = spec.scale_body_mass;
   s.scale_motor_strength = spec.scale_motor_strength;
   s.scale_ground_friction = spec.scale_ground_friction;
+  s.scale_motor_speed = spec.scale_motor_speed;
   return s;
 }
 

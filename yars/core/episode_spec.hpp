@@ -61,7 +61,7 @@ struct EpisodeSpec {
   std::optional<int> substeps;              // physics steps per control tick; default from the robot file
   std::optional<double> gravity_scale;      // multiplies the robot file's gravity; default 1
   // Fixed scales of every episode alike, default 1; the randomisation draws around them.
-  std::optional<double> scale_body_mass, scale_motor_strength, scale_ground_friction;
+  std::optional<double> scale_body_mass, scale_motor_strength, scale_ground_friction, scale_motor_speed;
 };
 
 // The episode of `settings` (what a client asked for: unset values are the robot's or these

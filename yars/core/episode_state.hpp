@@ -42,6 +42,7 @@ struct EpisodeState {
   double mu = 1;
   double soft_erp = 0.2, soft_cfm = 1e-5;  // contact spring-damper at dt
   std::vector<double> max_torque;          // per DOF, N m
+  std::vector<double> max_speed;           // per DOF, rad/s (the servo's speed limit, scaled)
 
   std::vector<double> target;        // per DOF, servo target angle (rad)
   std::vector<double> target_rate;   // per DOF, change of the target over the last tick / period (rad/s)

@@ -15,7 +15,7 @@ namespace pb = isee::sim::v1;
 inline constexpr const char* kSimProtocol = "isee.sim";
 inline constexpr unsigned kSimMajor = 1;
 // 1.1: Reset.fall_*; 1.2: gravity_scale; 1.3: Reset.settings; 1.4: settings.scale
-inline constexpr unsigned kSimMinor = 4;
+inline constexpr unsigned kSimMinor = 5;
 
 // A validation failure: the error code and a text naming the offending field.
 struct WireError {
