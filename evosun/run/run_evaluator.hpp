@@ -45,6 +45,10 @@ class RunEvaluator {
   virtual std::vector<RunEvent> drain_events() { return {}; }
   // A note for the progress line, e.g. "3 workers".
   virtual std::string progress_note() const { return {}; }
+  // Runs `work` (the caller's own, in process: isee tune's gait checks) and returns when it has;
+  // an evaluator with peers keeps serving them meanwhile, so that workers do not take its silence
+  // for a dead server. Rethrows what `work` threw.
+  virtual void while_idle(const std::function<void()>& work) { work(); }
 };
 
 // The hinton task of an evosun task: its assembled network and the experiment's evaluation spec,

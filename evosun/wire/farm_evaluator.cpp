@@ -2,8 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <deque>
+#include <exception>
 #include <map>
+#include <thread>
 #include <unordered_map>
 #include <zmq.hpp>
 #include <zmq_addon.hpp>
@@ -326,6 +329,22 @@ void FarmEvaluator::serve_idle(std::chrono::milliseconds duration) {
     impl_->receive(std::chrono::milliseconds(20));
     impl_->housekeeping();
   }
+}
+
+void FarmEvaluator::while_idle(const std::function<void()>& work) {
+  std::atomic<bool> done{false};
+  std::exception_ptr failure;
+  std::thread worker([&] {
+    try {
+      work();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    done.store(true);
+  });
+  while (!done.load()) serve_idle(std::chrono::milliseconds(20));
+  worker.join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 std::vector<TaskOutcome> FarmEvaluator::evaluate(std::span<const EvalTask> tasks, const StopCheck& stop) {

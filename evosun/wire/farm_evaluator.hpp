@@ -62,6 +62,8 @@ class FarmEvaluator final : public RunEvaluator {
   bool paused() const;
   // Serves workers (hello, heartbeats) for `duration` without tasks, e.g. between generations.
   void serve_idle(std::chrono::milliseconds duration);
+  // Runs `work` on a thread of its own while this one serves the workers, as serve_idle.
+  void while_idle(const std::function<void()>& work) override;
 
   std::vector<WorkerInfo> workers() const;
   FarmCounters counters() const;

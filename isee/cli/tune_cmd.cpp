@@ -294,7 +294,11 @@ int run_tune(const TuneArgs& a, const fs::path& dir, bool resuming) {
   const evosun::Candidate best{candidates[chosen], validated[chosen].score, 0};
   auto tuned = with_values(start_net, setup.params, best.x);
   tuned.name = start_net.name + "-tuned";
-  const auto before = measure(start_net, a), after = measure(tuned, a);
+  Measured before, after;  // in process; a farm keeps serving its workers meanwhile
+  evaluator.get().while_idle([&] {
+    before = measure(start_net, a);
+    after = measure(tuned, a);
+  });
   json params = json::array();
   std::string summary;
   for (std::size_t i = 0; i < setup.params.size(); ++i) {

@@ -98,19 +98,22 @@ std::vector<CandidateScore> score_candidates(const TuneSetup& setup, evosun::Run
       s.fell += r.status == hinton::EvalStatus::Fell;
     }
     s.score = s.mean_cm_s - kFallPenaltyCmS * s.fell / std::max(1u, runs);
-    if (setup.gait_check != GaitCheck::None) {
-      // An exploit of the simulator (a shin crawler, a skater; with Full also a dt-dependent
-      // vibration) never wins.
-      const bool full = setup.gait_check == GaitCheck::Full;
-      CourseOptions check;
-      check.robot = setup.course.robot;
-      check.runs = full ? 3 : 1;
-      check.seed = full ? 1 : course_seed;  // Full: as isee gait runs it
-      s.gait_ok = check_controller_gait(nets[i], check, full ? 8.0 : 6.0, full).pass;
-      if (!s.gait_ok) s.score -= kGaitCheckPenaltyCmS;
-    }
     out.push_back(s);
   }
+  if (setup.gait_check == GaitCheck::None) return out;
+  // An exploit of the simulator (a shin crawler, a skater; with Full also a dt-dependent
+  // vibration) never wins. The checks run in process; a farm keeps serving its workers meanwhile.
+  evaluator.while_idle([&] {
+    const bool full = setup.gait_check == GaitCheck::Full;
+    CourseOptions check;
+    check.robot = setup.course.robot;
+    check.runs = full ? 3 : 1;
+    check.seed = full ? 1 : course_seed;  // Full: as isee gait runs it
+    for (std::size_t i = 0; i < nets.size(); ++i) {
+      out[i].gait_ok = check_controller_gait(nets[i], check, full ? 8.0 : 6.0, full).pass;
+      if (!out[i].gait_ok) out[i].score -= kGaitCheckPenaltyCmS;
+    }
+  });
   return out;
 }
 

@@ -144,3 +144,27 @@ TEST_CASE("an expired lease is reissued and the first result wins", "[farm]") {
   CHECK(farm.counters().worker_deaths == 0);
   CHECK(farm.counters().reissued > 0);
 }
+
+TEST_CASE("a farm keeps serving its workers while its caller works in process (while_idle)", "[farm]") {
+  const auto options = fast_options();
+  evosun::FarmEvaluator farm(options, point_spec());
+  WorkerThread live(farm.endpoint(), "live", 4);
+  REQUIRE(testwait::wait_until([&] {
+    farm.serve_idle(std::chrono::milliseconds(20));
+    return farm.workers().size() == 1;
+  }));
+  // In-process work (isee tune's gait checks) five times as long as the farm may stay silent
+  // before its workers give it up, and they a worker.
+  bool ran = false;
+  farm.while_idle([&] {
+    std::this_thread::sleep_for(5 * options.liveness * options.heartbeat);
+    ran = true;
+  });
+  CHECK(ran);
+  CHECK(evolve(farm, 1) == inline_reference(1));
+  CHECK(farm.counters().worker_deaths == 0);
+  CHECK(farm.counters().reissued == 0);
+  for (const auto& e : farm.drain_events()) CHECK(e.kind != "worker_left");
+  CHECK_THROWS_WITH(farm.while_idle([] { throw std::runtime_error("the gait check failed"); }),
+                    "the gait check failed");
+}
