@@ -25,3 +25,8 @@ add_test(NAME "rules: stress-test names every failing test of every run and stop
          COMMAND sh -c "before=$(pgrep stress-ng | sort); d=$(mktemp -d) && printf 'add_test(fine true)\\nadd_test(fails-under-load false)\\n' > $d/CTestTestfile.cmake && out=$(ISEE_BUILD_DIR=$d ${CMAKE_SOURCE_DIR}/scripts/stress-test 2); r=$?; echo \"$out\"; rm -rf $d; [ $r -eq 1 ] && echo \"$out\" | grep -q 'run 1: 2 - fails-under-load' && echo \"$out\" | grep -q 'run 2: 2 - fails-under-load' && echo \"$out\" | grep -q '2 of 2 run(s) had failures' && [ \"$(pgrep stress-ng | sort)\" = \"$before\" ]")
 set_tests_properties("rules: stress-test names every failing test of every run and stops its load"
                      PROPERTIES LABELS rules TIMEOUT 120)
+# CMake splits a test's name on ";": a Catch2 test case named with one becomes two ctest entries
+# that match no test (and fail with --warn NoTests, less clearly than this).
+add_test(NAME "rules: no Catch2 test case name holds a semicolon"
+         COMMAND sh -c "! grep -rnE 'TEST_CASE\\(\"[^\"]*;' ${CMAKE_SOURCE_DIR}/tests")
+set_tests_properties("rules: no Catch2 test case name holds a semicolon" PROPERTIES LABELS rules TIMEOUT 60)

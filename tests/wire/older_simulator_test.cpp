@@ -59,7 +59,7 @@ class OlderSimulator {
 
 }  // namespace
 
-TEST_CASE("a setting newer than the simulator's minor ends its episode with an error; the rest run",
+TEST_CASE("a setting newer than the simulator's minor ends its episode with an error, and the rest run",
           "[wire][versions]") {
   OlderSimulator sim(4);  // isee.sim 1.4: knows scale, not scale.motor_speed (1.5)
   hinton::RemoteSimPort port(sim.endpoint());
