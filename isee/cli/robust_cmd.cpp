@@ -25,10 +25,17 @@ using analysis::AxisGrid;
 using analysis::RobustAxis;
 using json = nlohmann::json;
 
+// Every axis, in the order of its default grid (isee/analysis/robustness.cpp).
+std::vector<std::string> all_axes() {
+  std::vector<std::string> names;
+  for (const auto& g : analysis::default_grids()) names.emplace_back(analysis::axis_name(g.axis));
+  return names;
+}
+
 struct RobustArgs {
   std::string net;
   CourseOptions course;
-  std::vector<std::string> axes{"mass", "strength", "friction", "noise", "barrier_cm", "servo_speed"};
+  std::vector<std::string> axes = all_axes();
   std::vector<std::string> grids;  // NAME=v1,v2,... replacing an axis's default values
   std::string map = "strength,friction";
   bool json_out = false;
@@ -227,7 +234,7 @@ void add_robust_command(Program& program) {
       });
   cmd->add_option("--net", a->net, "Controller network (JSON)")->required();
   add_course_options(cmd, a->course);
-  cmd->add_option("--axes", a->axes, "Axes of the tables, e.g. mass,strength (default: all six)")->delimiter(',');
+  cmd->add_option("--axes", a->axes, "Axes of the tables, e.g. mass,strength (default: all of them)")->delimiter(',');
   cmd->add_option("--axis", a->grids, "Values of an axis, e.g. strength=0.5,0.75,1 (repeatable)");
   cmd->add_option("--map", a->map, "Two axes crossed in a map, ROWS,COLUMNS, or none")->capture_default_str();
   cmd->add_flag("--json", a->json_out, "Print JSON");

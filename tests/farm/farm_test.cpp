@@ -153,18 +153,42 @@ TEST_CASE("a farm keeps serving its workers while its caller works in process (w
     farm.serve_idle(std::chrono::milliseconds(20));
     return farm.workers().size() == 1;
   }));
-  // In-process work (isee tune's gait checks) five times as long as the farm may stay silent
-  // before its workers give it up, and they a worker.
-  bool ran = false;
+  // The in-process work (isee tune's gait checks) lasts until a worker of its own has heard
+  // twice as many of the server's heartbeats as the silence a worker tolerates: it can end only
+  // if the farm serves its workers meanwhile (the deadline, if not).
+  bool heard_enough = false;
   farm.while_idle([&] {
-    std::this_thread::sleep_for(5 * options.liveness * options.heartbeat);
-    ran = true;
+    zmq::context_t ctx;
+    zmq::socket_t probe(ctx, zmq::socket_type::dealer);
+    probe.set(zmq::sockopt::linger, 0);
+    probe.connect(farm.endpoint());
+    auto send = [&](const isee::farm::v1::WorkerMessage& m) {
+      probe.send(zmq::buffer(m.SerializeAsString()), zmq::send_flags::none);
+    };
+    isee::farm::v1::WorkerMessage hello, beat, bye;
+    *hello.mutable_hello() = hinton::wire::make_farm_hello("probe", 1, "point");
+    beat.mutable_heartbeat();
+    bye.mutable_goodbye()->set_reason("done");
+    send(hello);
+    unsigned heartbeats = 0;
+    heard_enough = testwait::wait_until(
+        [&] { return heartbeats >= 2 * options.liveness; }, std::chrono::seconds(30),
+        [&] {
+          send(beat);
+          zmq::pollitem_t item{probe.handle(), 0, ZMQ_POLLIN, 0};
+          zmq::poll(&item, 1, std::chrono::milliseconds(20));
+          for (zmq::message_t m; probe.recv(m, zmq::recv_flags::dontwait);) {
+            isee::farm::v1::ServerMessage reply;
+            if (reply.ParseFromArray(m.data(), static_cast<int>(m.size())) && reply.has_heartbeat()) ++heartbeats;
+          }
+        });
+    send(bye);
   });
-  CHECK(ran);
+  CHECK(heard_enough);
   CHECK(evolve(farm, 1) == inline_reference(1));
   CHECK(farm.counters().worker_deaths == 0);
   CHECK(farm.counters().reissued == 0);
-  for (const auto& e : farm.drain_events()) CHECK(e.kind != "worker_left");
+  for (const auto& e : farm.drain_events()) CHECK_FALSE((e.kind == "worker_left" && e.text.rfind("live:", 0) == 0));
   CHECK_THROWS_WITH(farm.while_idle([] { throw std::runtime_error("the gait check failed"); }),
                     "the gait check failed");
 }
