@@ -1,6 +1,6 @@
 # isee_common: what every executable shares (version, logging set-up, data and sibling paths).
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/common/version.hpp @ONLY)
-add_library(isee_common STATIC app.cpp paths.cpp stop_signal.cpp)
+add_library(isee_common STATIC app.cpp host_steal.cpp paths.cpp stop_signal.cpp)
 target_include_directories(isee_common PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_compile_definitions(isee_common PRIVATE ISEE_DATA_DIR_DEFAULT="${ISEE_DATA_DIR}")
 target_link_libraries(isee_common PUBLIC spdlog::spdlog CLI11::CLI11)

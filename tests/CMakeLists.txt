@@ -37,6 +37,6 @@ function(isee_add_test name)
                        DISCOVERY_TIMEOUT 30)
 endfunction()
 
-foreach(area analysis browser cli conformance deploy eval evosun farm format hinton partition rules run security settings tune view wire yars)
+foreach(area analysis browser cli common conformance deploy eval evosun farm format hinton partition rules run security settings tune view wire yars)
   add_subdirectory(${area})
 endforeach()

@@ -12,6 +12,7 @@
 //     100 / 500 hidden and output neurons, in process): it should grow no faster than the physics
 //     and the network step.
 // Ratios are medians of three back-to-back pairs: these machines are shared and their speed drifts.
+// The last line gives the host's steal time meanwhile (common/host_steal.hpp).
 // Usage: bench_farm [tasks-for-dispatch]
 #include <sched.h>
 #include <sys/resource.h>
@@ -23,6 +24,7 @@
 #include <thread>
 #include <zmq.hpp>
 
+#include "common/host_steal.hpp"
 #include "common/paths.hpp"
 #include "common/rng.hpp"
 #include "evosun/config/experiment.hpp"
@@ -224,6 +226,7 @@ evosun::Genome random_net(const yars::RobotDescription& d, std::size_t size, std
 int main(int argc, char** argv) {
   const std::size_t n_dispatch = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 20000;
   const auto experiment = evosun::load_experiment(isee::resolve_data_file("experiments/demo.yaml"));
+  const auto cpu_at_start = isee::read_cpu_times();
 
   // 1. Dispatch rate, the median of three runs.
   std::vector<double> dispatch;
@@ -372,5 +375,7 @@ int main(int argc, char** argv) {
     std::printf("network %3zu neurons: %.0f ticks/s, %.3f of the physics alone (%.0f ticks/s)\n", size, rate, ratio,
                 physics);
   }
+  std::printf("%s during this benchmark (above 5 %%, the host was busy: its ratios scatter)\n",
+              isee::describe_steal(isee::steal_share(cpu_at_start, isee::read_cpu_times())).c_str());
   return 0;
 }

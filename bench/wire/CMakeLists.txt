@@ -1,3 +1,3 @@
 add_executable(bench_sim_transport bench_sim_transport.cpp)
-target_link_libraries(bench_sim_transport PRIVATE yars_wire)
+target_link_libraries(bench_sim_transport PRIVATE yars_wire isee_common)
 add_dependencies(bench bench_sim_transport)

@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/host_steal.hpp"
 #include "hinton/eval/evaluate.hpp"
 #include "yars/core/episode.hpp"
 #include "yars/core/sine_gait.hpp"
@@ -104,6 +105,7 @@ double over_wire(const std::shared_ptr<const yars::RobotModel>& model, const std
 int main(int argc, char** argv) {
   const std::uint64_t ticks = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 400;
   const std::size_t batch = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 32;
+  const auto cpu_at_start = isee::read_cpu_times();
   auto model = yars::load_robot("aibo");
   for (std::uint64_t k = 0; k < ticks * 4; ++k)
     g_gait.push_back(yars::sine_gait_commands(*model, 0.008 * static_cast<double>(k)));
@@ -141,5 +143,7 @@ int main(int argc, char** argv) {
          paired(k * per, t, [&] { return over_wire(model, tcp, per, k, t, 2); }));
   }
   std::printf("real-time factor per core in process: %.0f x\n", in_process(model, 1, ticks) * 0.008);
+  std::printf("%s during this benchmark (above 5 %%, the host was busy: its ratios scatter)\n",
+              isee::describe_steal(isee::steal_share(cpu_at_start, isee::read_cpu_times())).c_str());
   return 0;
 }
