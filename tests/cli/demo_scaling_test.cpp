@@ -38,7 +38,7 @@ TEST_CASE("demo-scaling runs interleaved pairs of 1 and 2 workers on the same ta
     CHECK(std::stod(m[3]) <= one);  // the evolution is part of the whole command
     CHECK(std::stod(m[5]) <= two);
     CHECK(std::stod(m[6]) == Approx(one / two).epsilon(0.05));  // printed rounded to 0.1 s
-    for (int k : {8, 9})  // a share of the CPU time, where /proc/stat tells it
+    for (int k : {8, 9})                                        // a share of the CPU time, where /proc/stat tells it
       if (m[k] != "n/a") CHECK((std::stod(m[k]) >= 0.0 && std::stod(m[k]) <= 100.0));
   }
   CHECK(pairs == 2);
