@@ -1,7 +1,11 @@
 # isee: the user-facing command (run, resume, stats) and the local farm launcher.
-add_executable(isee main.cpp cli/run_cmd.cpp cli/stats_cmd.cpp cli/control_cmd.cpp cli/speed_cmd.cpp cli/course.cpp cli/fft_cmd.cpp cli/export_cmd.cpp cli/simplify_cmd.cpp cli/plot_cmd.cpp cli/best_cmd.cpp cli/gait_cmd.cpp cli/keygen_cmd.cpp cli/replay_cmd.cpp cli/report_cmd.cpp cli/dashboard_cmd.cpp cli/gait_run.cpp cli/best_controller.cpp cli/replicate.cpp cli/replicate_cmd.cpp cli/seed_runs.cpp cli/solve.cpp cli/solve_cmd.cpp cli/robust_cmd.cpp cli/speed_map.cpp cli/tune_cmd.cpp cli/tune_objective.cpp launch/supervisor.cpp launch/local_workers.cpp)
+add_executable(isee main.cpp cli/run_cmd.cpp cli/stats_cmd.cpp cli/control_cmd.cpp cli/speed_cmd.cpp cli/course.cpp cli/fft_cmd.cpp cli/export_cmd.cpp cli/simplify_cmd.cpp cli/plot_cmd.cpp cli/best_cmd.cpp cli/gait_cmd.cpp cli/keygen_cmd.cpp cli/replay_cmd.cpp cli/report_cmd.cpp cli/dashboard_cmd.cpp cli/gait_run.cpp cli/best_controller.cpp cli/replicate.cpp cli/replicate_cmd.cpp cli/seed_runs.cpp cli/solve.cpp cli/solve_cmd.cpp cli/robust_cmd.cpp cli/speed_map.cpp cli/tune_cmd.cpp cli/tune_objective.cpp)
 target_include_directories(isee PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(isee PRIVATE evosun_run evosun_wire hinton_sim yars_load isee_common isee_transport isee_proto cppzmq PkgConfig::ZMQ)
+# Starting the farm's processes on this machine (isee run, isee tune), a library for its tests.
+add_library(isee_launch STATIC launch/supervisor.cpp launch/local_workers.cpp)
+target_include_directories(isee_launch PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(isee_launch PUBLIC hinton_wire isee_common)
+target_link_libraries(isee PRIVATE isee_launch evosun_run evosun_wire hinton_sim yars_load isee_common isee_transport isee_proto cppzmq PkgConfig::ZMQ)
 # Analysis of walking behaviour (thesis chapter 4): pure functions over trajectories.
 add_library(isee_analysis STATIC analysis/speed.cpp analysis/spectrum.cpp analysis/net_params.cpp analysis/export_c.cpp analysis/simplify.cpp analysis/svg_plot.cpp analysis/gait_check.cpp analysis/net_size.cpp analysis/spread.cpp analysis/robustness.cpp analysis/svg_heat_map.cpp)
 target_include_directories(isee_analysis PUBLIC ${CMAKE_SOURCE_DIR})

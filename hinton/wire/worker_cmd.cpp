@@ -60,7 +60,10 @@ void add_worker_command(isee::Program& program) {
                                                             "hinton " + args->options.worker_id, args->sim_security);
               remote->set_interrupt([] { return isee::stop_requested(); });
               port = std::move(remote);
-              spdlog::info("worker {}: simulator {} ({})", args->options.worker_id, args->sim, port->layout().robot);
+              spdlog::info("worker {}: simulator {} ({}), {}", args->options.worker_id, args->sim, port->layout().robot,
+                           args->options.in_flight == 1
+                               ? std::string("lockstep (1 batch in flight)")
+                               : std::to_string(args->options.in_flight) + " batches in flight");
             }
             FarmWorker worker(args->options, *port);
             worker.run([] { return isee::stop_requested(); });

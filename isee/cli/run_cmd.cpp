@@ -32,12 +32,18 @@ namespace {
 // workers on other machines, which then join the launcher's own.
 constexpr const char* kLocalBind = "tcp://127.0.0.1:*";
 
+// How the farm's processes start on this machine.
+struct FarmArgs {
+  unsigned capacity = hinton::wire::kDefaultCapacity;
+  std::size_t in_flight = 0;  // batches each worker keeps in flight; 0 = launch::local_in_flight
+  std::string keys;           // CURVE key directory, empty = plaintext
+  std::string bind = kLocalBind;
+};
+
 struct RunArgs {
   evosun::NewRunArgs run;
   bool inline_eval = false;
-  unsigned capacity = hinton::wire::kDefaultCapacity;
-  std::string keys;  // CURVE key directory, empty = plaintext
-  std::string bind = kLocalBind;
+  FarmArgs farm;
 };
 
 // The key pairs of a local secure farm in `dir`: made when missing, used when present.
@@ -61,9 +67,10 @@ void ensure_farm_keys(const std::filesystem::path& dir) {
 
 // Starts evosun with `evosun_args`, then per worker a yars and a hinton worker; supervises them
 // until evosun exits. Returns evosun's exit code.
-int run_farm(std::vector<std::string> evosun_args, const std::string& robot, unsigned workers, unsigned capacity,
-             const std::string& run_id, const std::string& log_level, const std::string& keys,
-             const std::string& bind) {
+int run_farm(std::vector<std::string> evosun_args, const std::string& robot, unsigned workers, const FarmArgs& farm,
+             const std::string& run_id, const std::string& log_level) {
+  const std::string& keys = farm.keys;
+  const std::string& bind = farm.bind;
   if (!keys.empty()) ensure_farm_keys(keys);
   if (keys.empty() && bind.rfind("tcp://127.", 0) != 0 && bind.rfind("tcp://localhost:", 0) != 0 &&
       bind.rfind("ipc://", 0) != 0)
@@ -84,7 +91,8 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
     evosun_args.insert(evosun_args.end(), {"--min-workers", std::to_string(workers)});  // they start together
     for (auto& f : launch::key_flags(keys, "evosun")) evosun_args.push_back(std::move(f));
     const auto server = sup.start({"evosun", evosun_args, true, false}, std::chrono::seconds(60)).endpoint;
-    launch::start_local_workers(sup, {server, robot, workers, capacity, run_id, log_level, keys, sockets});
+    launch::start_local_workers(
+        sup, {server, robot, workers, farm.capacity, run_id, log_level, keys, sockets, farm.in_flight});
     const std::string operator_keys =
         keys.empty() ? "" : " --server-key " + keys + "/evosun.pub --curve-secret " + keys + "/operator.key";
     spdlog::info("farm up: evosun at {}, {} worker(s) with their simulators{}", server, workers,
@@ -158,9 +166,7 @@ void add_run_commands(Program& program) {
     if (a->run.seed) args.insert(args.end(), {"--seed", std::to_string(*a->run.seed)});
     if (a->run.generations) args.insert(args.end(), {"--generations", std::to_string(*a->run.generations)});
     const std::string run_id = std::filesystem::path(a->run.run_dir).filename().string();
-    return hint_after(
-        run_farm(args, experiment.robot, workers, a->capacity, run_id, program.log_level(), a->keys, a->bind),
-        a->run.run_dir);
+    return hint_after(run_farm(args, experiment.robot, workers, a->farm, run_id, program.log_level()), a->run.run_dir);
   });
   cmd->add_option("config", a->run.config, "Experiment file (YAML), e.g. experiments/demo.yaml")->required();
   cmd->add_option("--run-dir", a->run.run_dir, "Directory for the run (holds run.db)")->required();
@@ -168,13 +174,20 @@ void add_run_commands(Program& program) {
   cmd->add_option("--generations", a->run.generations, "Generation budget (default: the experiment's)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--workers", a->run.workers, "Workers (default: the experiment's)")->check(CLI::Range(1u, 1024u));
-  cmd->add_option("--capacity", a->capacity, "Tasks per worker at once")
-      ->check(CLI::Range(1u, 4096u))
-      ->capture_default_str();
   cmd->add_flag("--inline", a->inline_eval, "Evaluate in this process (threads) instead of a farm of processes");
-  cmd->add_option("--keys", a->keys, "Secure the farm with CURVE: key directory (key pairs made there when missing)")
+  cmd->add_option("--capacity", a->farm.capacity, "Tasks per worker at once")
+      ->check(CLI::Range(1u, 4096u))
+      ->capture_default_str()
       ->excludes("--inline");
-  cmd->add_option("--bind", a->bind,
+  cmd->add_option("--in-flight", a->farm.in_flight,
+                  "Batches each worker keeps in flight on its simulator (default: 1, lockstep, when the workers "
+                  "fill this machine's cores, else 4)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
+      ->excludes("--inline");
+  cmd->add_option("--keys", a->farm.keys,
+                  "Secure the farm with CURVE: key directory (key pairs made there when missing)")
+      ->excludes("--inline");
+  cmd->add_option("--bind", a->farm.bind,
                   "Endpoint evosun listens on for workers, e.g. tcp://0.0.0.0:5555 so that workers on other "
                   "machines join the local ones")
       ->capture_default_str()
@@ -183,12 +196,11 @@ void add_run_commands(Program& program) {
   auto dir = std::make_shared<std::string>();
   auto gens = std::make_shared<std::optional<std::uint64_t>>();
   auto inline_resume = std::make_shared<bool>(false);
-  auto keys = std::make_shared<std::string>();
+  auto resume_farm = std::make_shared<FarmArgs>();
   auto resume_workers = std::make_shared<std::optional<unsigned>>();
-  auto resume_bind = std::make_shared<std::string>(kLocalBind);
   auto* res = program.add_command(
       "resume", "Continue a stopped or killed run with its recorded settings",
-      [dir, gens, inline_resume, keys, resume_workers, resume_bind, a, &program] {
+      [dir, gens, inline_resume, resume_farm, resume_workers, &program] {
         // A run is a function of its config and seed, not of how it is evaluated: it may resume
         // in process after a farm start and the other way round, with any number of workers.
         if (*inline_resume) {
@@ -206,16 +218,23 @@ void add_run_commands(Program& program) {
         std::vector<std::string> args{"--resume", *dir};
         if (*gens) args.insert(args.end(), {"--generations", std::to_string(**gens)});
         const std::string run_id = std::filesystem::path(*dir).filename().string();
-        return hint_after(run_farm(args, robot, workers, a->capacity, run_id, program.log_level(), *keys, *resume_bind),
-                          *dir);
+        return hint_after(run_farm(args, robot, workers, *resume_farm, run_id, program.log_level()), *dir);
       });
   res->add_option("dir", *dir, "Run directory")->required();
   res->add_option("--generations", *gens, "New generation budget (recorded in the run)")->check(CLI::PositiveNumber);
   res->add_flag("--inline", *inline_resume, "Evaluate in this process instead of a farm of processes");
   res->add_option("--workers", *resume_workers, "Workers (threads with --inline); default: as the run started")
       ->check(CLI::Range(1u, 1024u));
-  res->add_option("--keys", *keys, "Secure the farm with CURVE: key directory (as for isee run)")->excludes("--inline");
-  res->add_option("--bind", *resume_bind, "Endpoint evosun listens on for workers (as for isee run)")
+  res->add_option("--capacity", resume_farm->capacity, "Tasks per worker at once (as for isee run)")
+      ->check(CLI::Range(1u, 4096u))
+      ->capture_default_str()
+      ->excludes("--inline");
+  res->add_option("--in-flight", resume_farm->in_flight, "Batches each worker keeps in flight (as for isee run)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
+      ->excludes("--inline");
+  res->add_option("--keys", resume_farm->keys, "Secure the farm with CURVE: key directory (as for isee run)")
+      ->excludes("--inline");
+  res->add_option("--bind", resume_farm->bind, "Endpoint evosun listens on for workers (as for isee run)")
       ->capture_default_str()
       ->excludes("--inline");
 }

@@ -1,8 +1,16 @@
 #include "isee/launch/local_workers.hpp"
 
+#include <sched.h>
+
+#include <thread>
+
 #include "common/paths.hpp"
 
 namespace isee::launch {
+
+std::size_t local_in_flight(unsigned workers, unsigned cores) {
+  return cores > 0 && workers >= cores ? 1 : hinton::kDefaultInFlight;
+}
 
 std::vector<std::string> key_flags(const std::string& dir, const std::string& daemon) {
   if (dir.empty()) return {};
@@ -13,13 +21,15 @@ std::vector<std::string> key_flags(const std::string& dir, const std::string& da
   return {"--curve-secret", f("hinton.key"), "--server-key", f("evosun.pub"), "--sim-key", f("yars.pub")};
 }
 
-void start_local_workers(Supervisor& sup, const LocalWorkers& w) {
+std::vector<ChildSpec> local_worker_children(const LocalWorkers& w, unsigned cores) {
+  const std::size_t in_flight = w.in_flight > 0 ? w.in_flight : local_in_flight(w.workers, cores);
+  std::vector<ChildSpec> children;
   for (unsigned i = 0; i < w.workers; ++i) {
     const std::string sim = "ipc://" + (w.sockets / ("yars-" + std::to_string(i))).string();
     std::vector<std::string> yars{
         sibling_executable("yars").string(), "serve", "--bind", sim, "--robot", w.robot, "--log-level", "warn"};
     for (auto& f : key_flags(w.keys, "yars")) yars.push_back(std::move(f));
-    sup.start({"yars-" + std::to_string(i), yars, true, true});
+    children.push_back({"yars-" + std::to_string(i), yars, true, true});
     std::vector<std::string> hinton{sibling_executable("hinton").string(),
                                     "worker",
                                     "--server",
@@ -30,11 +40,30 @@ void start_local_workers(Supervisor& sup, const LocalWorkers& w) {
                                     w.id_prefix + "/w" + std::to_string(i),
                                     "--capacity",
                                     std::to_string(w.capacity),
+                                    "--in-flight",
+                                    std::to_string(in_flight),
                                     "--log-level",
                                     w.log_level == "info" ? "warn" : w.log_level};
     for (auto& f : key_flags(w.keys, "hinton")) hinton.push_back(std::move(f));
-    sup.start({"hinton-" + std::to_string(i), hinton, false, true});
+    children.push_back({"hinton-" + std::to_string(i), hinton, false, true});
   }
+  return children;
+}
+
+namespace {
+
+// The cores this process may run on (taskset, a container's cpuset), which may be fewer than the
+// machine has.
+unsigned usable_cores() {
+  cpu_set_t set;
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return static_cast<unsigned>(CPU_COUNT(&set));
+  return std::thread::hardware_concurrency();
+}
+
+}  // namespace
+
+void start_local_workers(Supervisor& sup, const LocalWorkers& w) {
+  for (auto& child : local_worker_children(w, usable_cores())) sup.start(std::move(child));
 }
 
 }  // namespace isee::launch

@@ -152,6 +152,29 @@ TEST_CASE("killing a worker mid-run leaves the statistics identical to an inline
   fs::remove_all(dir);
 }
 
+TEST_CASE("isee run --in-flight: each worker keeps the batches asked for, the statistics unchanged", "[farm][slow]") {
+  const auto dir = scratch("inflight");
+  const auto exp = write_experiment(dir);
+  REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline",
+                           "--log-level", "warn"})) == 0);
+  // Each worker names its simulator and its batches in flight once, at debug level and above.
+  const auto count_in = [](const fs::path& log, const std::string& what) {
+    std::ifstream in(log);
+    int n = 0;
+    for (std::string line; std::getline(in, line);) n += line.find(what) != std::string::npos;
+    return n;
+  };
+  for (const std::string in_flight : {"3", "1"}) {
+    const auto run_dir = dir / ("farm" + in_flight);
+    const auto log = dir / ("farm" + in_flight + ".log");
+    REQUIRE(sh(kIsee + " run " + exp.string() + " --run-dir " + run_dir.string() + " --in-flight " + in_flight +
+               " --log-level debug > " + log.string() + " 2>&1"));
+    CHECK(count_in(log, in_flight == "1" ? "lockstep (1 batch in flight)" : "3 batches in flight") == 2);
+    CHECK(stats_of(run_dir) == stats_of(dir / "inline"));
+  }
+  fs::remove_all(dir);
+}
+
 TEST_CASE("no farm process outlives a launcher killed with SIGKILL", "[farm][slow]") {
   const auto dir = scratch("orphans");
   const auto exp = write_experiment(dir);

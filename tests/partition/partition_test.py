@@ -4,12 +4,14 @@
 Host A (a private namespace made with `unshare --net`) runs evosun and the worker "near"; host B (a
 second namespace) runs the worker "far", each worker with its simulator in process. While far
 evaluates a batch, it is paused (SIGSTOP) and the link cut (ip link set down); once the server has
-declared far dead the link heals and far resumes, so its results come late on any machine. Checked:
+declared far dead and near has finished far's reissued tasks (near starts the next generation), the
+link heals and far resumes, so its results come late, for a generation already closed, on any
+machine. Checked:
   - far is declared dead no earlier than its heartbeat liveness (heartbeat_ms x liveness) allows,
     and in time (a generous deadline: how soon is a matter of load);
   - its leased tasks are reissued (to near);
-  - after healing, far's late results are dropped and counted (duplicate or stale), never counted
-    twice: the ledger accepts exactly one result per task of the run;
+  - after healing, far's late results are dropped and counted (stale), never counted twice: the
+    ledger accepts exactly one result per task of the run;
   - far rejoins (a Hello after healing, on its surviving connection or a new one);
   - the run's statistics equal those of an undisturbed (inline) run of the same experiment and seed.
 Without root, `ip` or `unshare --net` it prints why and exits 77 (ctest: skipped). Everything it
@@ -125,8 +127,9 @@ def inner(args):
                        server_log)
         endpoint = f"tcp://{ADDR_A}:{PORT}"
         # far holds most of a generation (capacity 16 against 4), so its batch outlasts the cut.
-        spawn([hinton, "worker", "--server", endpoint, "--id", "near", "--capacity", "4", "--threads", "1"],
-              os.path.join(work, "near.log"))
+        near_log = os.path.join(work, "near.log")
+        spawn([hinton, "worker", "--server", endpoint, "--id", "near", "--capacity", "4", "--threads", "1",
+               "--log-level", "debug"], near_log)
         far_log = os.path.join(work, "far.log")
         far = spawn(isee_netns.in_host_b(host_b, [hinton, "worker", "--server", endpoint, "--id", "far",
                                                   "--capacity", "16", "--threads", "1", "--log-level", "debug"]),
@@ -154,6 +157,21 @@ def inner(args):
         print(f"far paused and the link cut while far evaluates {batch.group(1)} tasks of generation "
               f"{batch.group(2)}", flush=True)
         while time.time() < cut + 10 and "worker_left: far" not in open(server_log).read():
+            time.sleep(0.02)
+        # far's results must come late whatever the load: had far resumed while near still worked
+        # through far's reissued tasks, far's results for the tasks near had not yet answered would
+        # be accepted (rightly: each task counts once, from whoever answers first), and on a busy
+        # host all of them were. So far stays paused until near evaluates the next generation: far's
+        # generation is closed, and each of its results is stale. The run's later generations (it
+        # needs at least two after far's) keep the server up while far finishes its batch.
+        later = int(batch.group(2)) + 1
+        if later > args.generations - 2:
+            raise Failure(f"far's batch of generation {batch.group(2)} leaves fewer than two generations of "
+                          f"the {args.generations} to run after it")
+        deadline = time.time() + 180
+        while not re.search(rf"evaluating \d+ task\(s\) of generation {later}\b", open(near_log).read()):
+            if server.poll() is not None or time.time() > deadline:
+                raise Failure(f"near did not start generation {later} after far's death (see {near_log})")
             time.sleep(0.02)
         time.sleep(args.heal_after_dead_s)
         isee_netns.set_link(True)
@@ -192,7 +210,7 @@ def inner(args):
             tasks = c.execute("SELECT sum(evaluations) FROM generations").fetchone()[0]
         print(f"{ledger[0].split('ledger: ', 1)[1]}; the run had {tasks} tasks", flush=True)
         check(n["results"] == tasks, "every task's result is counted exactly once")
-        check(n["duplicates"] + n["stale"] >= 1, "far's late results are dropped and counted")
+        check(n["stale"] >= 1, "far's late results are dropped and counted as stale")
         check(n["worker deaths"] >= 1, "the ledger counts far's death")
         check(stats(isee, run_dir) == stats(isee, ref), "the statistics equal the undisturbed run's")
         return 0
@@ -215,7 +233,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bin-dir", required=True)
     ap.add_argument("--source-dir", required=True)
-    ap.add_argument("--generations", type=int, default=3)
+    ap.add_argument("--generations", type=int, default=5)
     ap.add_argument("--heal-after-dead-s", type=float, default=0.1,
                     help="how long the link stays down after far is declared dead")
     ap.add_argument("--inner", action="store_true", help=argparse.SUPPRESS)

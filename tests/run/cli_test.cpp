@@ -129,8 +129,13 @@ TEST_CASE("bad isee command lines exit 2", "[run][cli][errors]") {
        {std::string("run"), "run " + config, "run " + config + " --run-dir " + dir + " --workers 0",
         "run " + config + " --run-dir " + dir + " --generations 0",
         "run " + config + " --run-dir " + dir + " --generations many",
-        "run " + config + " --run-dir " + dir + " --bogus", std::string("resume"), "resume " + dir + " --generations 0",
-        std::string("stats"), std::string("frobnicate"), std::string("")}) {
+        "run " + config + " --run-dir " + dir + " --bogus", "run " + config + " --run-dir " + dir + " --in-flight 0",
+        "run " + config + " --run-dir " + dir + " --in-flight 65",
+        "run " + config + " --run-dir " + dir + " --in-flight 2 --inline",
+        "run " + config + " --run-dir " + dir + " --capacity 8 --inline", std::string("resume"),
+        "resume " + dir + " --generations 0", "resume " + dir + " --in-flight 0",
+        "resume " + dir + " --in-flight 2 --inline", std::string("stats"), std::string("frobnicate"),
+        std::string("")}) {
     INFO("isee " << args);
     const auto r = run_isee(tmp, args);
     CHECK(r.code == 2);
