@@ -47,4 +47,11 @@ std::string describe_steal(const std::optional<double>& share) {
   return text;
 }
 
+std::string steal_verdict(const std::optional<double>& share) {
+  const std::string head = describe_steal(share) + " during this benchmark";
+  if (!share) return head + " (unknown here: compare its ratios with care)";
+  return head + (*share > kBusyHostSteal ? " (above 5 %: the host was busy, its ratios scatter)"
+                                         : " (at most 5 %: a quiet host)");
+}
+
 }  // namespace isee

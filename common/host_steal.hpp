@@ -27,4 +27,11 @@ std::optional<double> steal_share(const std::optional<CpuTimes>& before, const s
 // "12.3 % host steal" or "host steal n/a", for benchmark lines.
 std::string describe_steal(const std::optional<double>& share);
 
+// Above this share of steal a benchmark's ratios are not comparable with a quiet host's.
+inline constexpr double kBusyHostSteal = 0.05;
+
+// A benchmark's closing line: the steal during it and what that means for its ratios, e.g.
+// "0.4 % host steal during this benchmark (at most 5 %: a quiet host)".
+std::string steal_verdict(const std::optional<double>& share);
+
 }  // namespace isee

@@ -1,3 +1,3 @@
 add_executable(bench_farm bench_farm.cpp)
-target_link_libraries(bench_farm PRIVATE evosun_wire evosun_config hinton_sim hinton_wire yars_wire yars_load isee_common)
+target_link_libraries(bench_farm PRIVATE evosun_wire evosun_config hinton_sim hinton_wire yars_wire yars_load isee_common isee_launch)
 add_dependencies(bench bench_farm)

@@ -36,6 +36,7 @@
 #include "hinton/sim/remote_sim_port.hpp"
 #include "hinton/wire/eval_codec.hpp"
 #include "hinton/wire/farm_worker.hpp"
+#include "isee/launch/local_workers.hpp"
 #include "yars/load/robot_loader.hpp"
 #include "yars/wire/sim_server.hpp"
 
@@ -124,11 +125,14 @@ std::vector<evosun::EvalTask> demo_tasks(const evosun::Experiment& e, std::size_
 }
 
 // Evaluations/s of `tasks` on a farm of `workers` hinton workers, each with its own yars server
-// over TCP, all threads of this process.
+// over TCP, all threads of this process; `cores` 0 = all. Batches in flight 0: as isee run picks
+// them (in lockstep once the workers fill the cores).
 double farm_rate(const evosun::Experiment& experiment, const std::shared_ptr<const yars::RobotModel>& model,
                  const std::vector<evosun::EvalTask>& tasks, unsigned workers, unsigned cores = 0,
                  double* cores_busy = nullptr, unsigned capacity = hinton::wire::kDefaultCapacity,
-                 std::size_t in_flight = hinton::kDefaultInFlight) {
+                 std::size_t in_flight = 0) {
+  if (in_flight == 0)
+    in_flight = isee::launch::local_in_flight(workers, cores > 0 ? cores : std::thread::hardware_concurrency());
   const CoreLimit limit(cores);
   std::vector<std::unique_ptr<yars::wire::SimServer>> sims;
   std::vector<std::thread> sim_threads, worker_threads;
@@ -271,10 +275,10 @@ int main(int argc, char** argv) {
   // one core: twice the cores, twice the workers.
   // Five pairs over twice the tasks of line 2: this machine's speed varies from minute to minute.
   const auto scaling_tasks = demo_tasks(experiment, 4);
-  // Workers as isee run starts them unless a lever says otherwise.
+  // Workers as isee run starts them unless a lever says otherwise: in lockstep once they fill the
+  // cores (in_flight 0: launch::local_in_flight).
   auto rate_busy = [&](unsigned workers, unsigned cores, std::vector<double>& busy,
-                       unsigned capacity = hinton::wire::kDefaultCapacity,
-                       std::size_t in_flight = hinton::kDefaultInFlight) {
+                       unsigned capacity = hinton::wire::kDefaultCapacity, std::size_t in_flight = 0) {
     double b = 0;
     const double rate = farm_rate(experiment, model, scaling_tasks, workers, cores, &b, capacity, in_flight);
     busy.push_back(b);
@@ -308,18 +312,21 @@ int main(int argc, char** argv) {
       small_rate, median(small_busy), large_rate, median(large_busy), lever);
   // The in-flight lever: batches in flight overlap a worker's hinton with its yars, which a lone
   // worker needs to keep more than one core busy; with a worker on every core they only split
-  // each tick into more, smaller messages.
-  for (unsigned workers : {1u, 2u}) {
-    std::vector<double> two_busy, four_busy;
-    double two_rate = 0, four_rate = 0;
-    const double lever = median_ratio(
-        [&] { return rate_busy(workers, 0, two_busy, hinton::wire::kDefaultCapacity, 2); },
-        [&] { return rate_busy(workers, 0, four_busy, hinton::wire::kDefaultCapacity, 4); }, &two_rate, &four_rate, 5);
-    std::printf(
-        "in-flight lever, %u worker(s): 4 in flight %.1f eval/s (%.2f cores busy), 2 in flight %.1f eval/s (%.2f "
-        "cores busy), ratio %.3f\n",
-        workers, four_rate, median(four_busy), two_rate, median(two_busy), lever);
-  }
+  // each tick into more, smaller messages (isee run then starts its workers in lockstep).
+  for (unsigned workers : {1u, 2u})
+    for (std::size_t fewer : {std::size_t{2}, std::size_t{1}}) {
+      std::vector<double> fewer_busy, four_busy;
+      double fewer_rate = 0, four_rate = 0;
+      const double lever =
+          median_ratio([&] { return rate_busy(workers, 0, fewer_busy, hinton::wire::kDefaultCapacity, fewer); },
+                       [&] { return rate_busy(workers, 0, four_busy, hinton::wire::kDefaultCapacity, 4); }, &fewer_rate,
+                       &four_rate, 5);
+      std::printf(
+          "in-flight lever, %u worker(s): 4 in flight %.1f eval/s (%.2f cores busy), %s %.1f eval/s (%.2f "
+          "cores busy), ratio %.3f\n",
+          workers, four_rate, median(four_busy), fewer == 1 ? "lockstep" : "2 in flight", fewer_rate,
+          median(fewer_busy), lever);
+    }
 
   // 4a. Population size: whole generations (ENS3 included) of 100-tick episodes, in process.
   double per_eval_20 = 0;
@@ -375,7 +382,6 @@ int main(int argc, char** argv) {
     std::printf("network %3zu neurons: %.0f ticks/s, %.3f of the physics alone (%.0f ticks/s)\n", size, rate, ratio,
                 physics);
   }
-  std::printf("%s during this benchmark (above 5 %%, the host was busy: its ratios scatter)\n",
-              isee::describe_steal(isee::steal_share(cpu_at_start, isee::read_cpu_times())).c_str());
+  std::printf("%s\n", isee::steal_verdict(isee::steal_share(cpu_at_start, isee::read_cpu_times())).c_str());
   return 0;
 }

@@ -143,7 +143,6 @@ int main(int argc, char** argv) {
          paired(k * per, t, [&] { return over_wire(model, tcp, per, k, t, 2); }));
   }
   std::printf("real-time factor per core in process: %.0f x\n", in_process(model, 1, ticks) * 0.008);
-  std::printf("%s during this benchmark (above 5 %%, the host was busy: its ratios scatter)\n",
-              isee::describe_steal(isee::steal_share(cpu_at_start, isee::read_cpu_times())).c_str());
+  std::printf("%s\n", isee::steal_verdict(isee::steal_share(cpu_at_start, isee::read_cpu_times())).c_str());
   return 0;
 }

@@ -48,3 +48,13 @@ TEST_CASE("this machine's reading, where Linux gives one, moves forward", "[comm
   REQUIRE(share);
   CHECK((*share >= 0.0 && *share <= 1.0));
 }
+
+TEST_CASE("a benchmark's steal verdict says busy only above 5 %", "[common]") {
+  using isee::steal_verdict;
+  CHECK(steal_verdict(0.0) == "0.0 % host steal during this benchmark (at most 5 %: a quiet host)");
+  CHECK(steal_verdict(0.05) == "5.0 % host steal during this benchmark (at most 5 %: a quiet host)");
+  CHECK(steal_verdict(0.253) ==
+        "25.3 % host steal during this benchmark (above 5 %: the host was busy, its ratios scatter)");
+  CHECK(steal_verdict(std::nullopt) ==
+        "host steal n/a during this benchmark (unknown here: compare its ratios with care)");
+}
