@@ -9,6 +9,8 @@ namespace evosun {
 class InlineEvaluator final : public RunEvaluator {
  public:
   InlineEvaluator(hinton::SimPort& port, hinton::EvalSpec spec);
+  // Several lanes (hinton::evaluate_in_lanes): a port, and a thread, for each.
+  InlineEvaluator(std::vector<hinton::SimPort*> lanes, hinton::EvalSpec spec);
 
   using RunEvaluator::evaluate;
   std::vector<TaskOutcome> evaluate(std::span<const EvalTask> tasks, const StopCheck& stop) override;
@@ -16,7 +18,7 @@ class InlineEvaluator final : public RunEvaluator {
   void set_spec(hinton::EvalSpec spec) { spec_ = std::move(spec); }
 
  private:
-  hinton::SimPort& port_;
+  std::vector<hinton::SimPort*> lanes_;
   hinton::EvalSpec spec_;
 };
 

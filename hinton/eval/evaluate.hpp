@@ -110,4 +110,14 @@ struct EvaluateOptions {
 // Error); rethrows transport failures of the port.
 std::vector<EvalResult> evaluate(std::span<const EvalTask> tasks, SimPort& port, const EvaluateOptions& options = {});
 
+// The same on several ports at once, each a lane with a thread of its own: the tasks are dealt in
+// turn and each lane evaluates its share as `evaluate` does, so every result is the one
+// `evaluate` gives, in the order the tasks came. For ports in this process that step on the
+// caller's thread (LocalSimPort with one thread each): faster than one port with a thread pool,
+// which meets its threads every tick and computes all networks on one. on_result, trace and
+// cancelled are called under one lock (a task's trace rows still come tick by tick, the tasks'
+// interleaved); a feed needs a single lane (std::invalid_argument).
+std::vector<EvalResult> evaluate_in_lanes(std::span<const EvalTask> tasks, std::span<SimPort* const> lanes,
+                                          const EvaluateOptions& options = {});
+
 }  // namespace hinton

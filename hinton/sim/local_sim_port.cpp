@@ -1,5 +1,6 @@
 #include "hinton/sim/local_sim_port.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace hinton {
@@ -86,6 +87,16 @@ void LocalSimPort::step(std::span<const SimStep> steps, std::span<SimObservation
 
 void LocalSimPort::close(std::span<const std::uint64_t> ids) {
   for (auto id : ids) episodes_.erase(id);
+}
+
+LocalLanes::LocalLanes(const std::shared_ptr<const yars::RobotModel>& model, unsigned lanes) {
+  for (unsigned i = 0; i < std::max(1u, lanes); ++i) ports_.push_back(std::make_unique<LocalSimPort>(model, 1));
+}
+
+std::vector<SimPort*> LocalLanes::ports() const {
+  std::vector<SimPort*> out;
+  for (const auto& p : ports_) out.push_back(p.get());
+  return out;
 }
 
 }  // namespace hinton

@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <vector>
 
 #include "hinton/eval/sim_port.hpp"
 #include "yars/core/episode.hpp"
@@ -33,6 +34,19 @@ class LocalSimPort final : public SimPort {
   std::map<std::uint64_t, std::unique_ptr<yars::Episode>> episodes_;
   std::uint64_t next_id_ = 1;
   EpisodeObserver observer_;
+};
+
+// In-process simulators of one robot, a port each, for the lanes of hinton::evaluate_in_lanes: each
+// steps its episodes on the lane's own thread.
+class LocalLanes {
+ public:
+  LocalLanes(const std::shared_ptr<const yars::RobotModel>& model, unsigned lanes);
+
+  std::vector<SimPort*> ports() const;
+  std::size_t size() const { return ports_.size(); }
+
+ private:
+  std::vector<std::unique_ptr<LocalSimPort>> ports_;
 };
 
 // yars::EpisodeSpec for a reset (shared with the remote port's encoder through the same fields).

@@ -46,8 +46,8 @@ std::vector<CourseSummary> run_course(const std::vector<hinton::NetSpec>& nets, 
 std::vector<CourseSummary> run_course_cases(const std::vector<CourseCase>& cases) {
   if (cases.empty()) return {};
   const auto gait = gait_settings_of(*cases[0].net);  // a sweep's variants share their file's settings
-  hinton::LocalSimPort port(yars::load_robot(hinton::gait_robot(gait, cases[0].options->robot)), 2);
-  const auto& layout = port.layout();
+  const hinton::LocalLanes lanes(yars::load_robot(hinton::gait_robot(gait, cases[0].options->robot)), 2);
+  const auto& layout = lanes.ports()[0]->layout();
   const std::size_t ix = observable_index(layout.observables, "x"), iy = observable_index(layout.observables, "y"),
                     iyaw = observable_index(layout.observables, "yaw");
   std::vector<hinton::EvalTask> tasks;
@@ -66,7 +66,7 @@ std::vector<CourseSummary> run_course_cases(const std::vector<CourseCase>& cases
     const auto& v = tick.observation.observables;
     paths[tick.task_id].push_back({tick.observation.t, v[ix], v[iy], v[iyaw]});
   };
-  const auto results = hinton::evaluate(tasks, port, opt);
+  const auto results = hinton::evaluate_in_lanes(tasks, lanes.ports(), opt);
   std::vector<CourseSummary> out(cases.size());
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     if (results[i].status == hinton::EvalStatus::Error) throw InputError(results[i].error);

@@ -22,8 +22,8 @@ GaitVerdict check_controller_gait(const hinton::NetSpec& net, const CourseOption
                                   bool halved_step) {
   const auto gait = gait_settings_of(net);
   const auto model = yars::load_robot(hinton::gait_robot(gait, course.robot));
-  hinton::LocalSimPort port(model, 2);
-  const auto& layout = port.layout();
+  const hinton::LocalLanes lanes(model, 2);
+  const auto& layout = lanes.ports()[0]->layout();
   const std::size_t ix = observable_index(layout.observables, "x"), iy = observable_index(layout.observables, "y"),
                     iz = observable_index(layout.observables, "z"),
                     iroll = observable_index(layout.observables, "roll"),
@@ -50,7 +50,7 @@ GaitVerdict check_controller_gait(const hinton::NetSpec& net, const CourseOption
     rec[tick.task_id].samples.push_back(std::move(s));
     rec[tick.task_id].swing.push_back(v[iswing]);
   };
-  const auto results = hinton::evaluate(tasks, port, opt);
+  const auto results = hinton::evaluate_in_lanes(tasks, lanes.ports(), opt);
   GaitVerdict verdict;
   verdict.pass = true;
   for (std::size_t k = 0; k < tasks.size(); ++k) {

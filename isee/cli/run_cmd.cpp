@@ -136,8 +136,8 @@ int hint_after(int code, const std::string& run_dir) {
 
 int run_inline(evosun::Session& session, std::optional<unsigned> threads_override) {
   const unsigned threads = std::max(1u, threads_override.value_or(session.store.record().workers));
-  hinton::LocalSimPort port(yars::load_robot(session.experiment.robot), threads);
-  evosun::InlineEvaluator evaluator(port, session.experiment.evaluation);
+  const hinton::LocalLanes lanes(yars::load_robot(session.experiment.robot), threads);
+  evosun::InlineEvaluator evaluator(lanes.ports(), session.experiment.evaluation);
   return evosun::drive_session(session, evaluator, stop_signals(), std::to_string(threads) + " thread(s) in process");
 }
 

@@ -136,8 +136,8 @@ class CandidateEvaluator {
     const auto model = yars::load_robot(robot);
     const auto spec = course_spec(setup, model->control_period_s);
     if (a.workers == 0 && a.bind.empty()) {
-      port_ = std::make_unique<hinton::LocalSimPort>(model, 2);
-      evaluator_ = std::make_unique<evosun::InlineEvaluator>(*port_, spec);
+      lanes_ = std::make_unique<hinton::LocalLanes>(model, 2);
+      evaluator_ = std::make_unique<evosun::InlineEvaluator>(lanes_->ports(), spec);
       return;
     }
     evosun::FarmOptions o;
@@ -169,7 +169,7 @@ class CandidateEvaluator {
   }
 
  private:
-  std::unique_ptr<hinton::LocalSimPort> port_;
+  std::unique_ptr<hinton::LocalLanes> lanes_;
   std::unique_ptr<evosun::RunEvaluator> evaluator_;
   std::unique_ptr<launch::Supervisor> supervisor_;
   fs::path sockets_;
