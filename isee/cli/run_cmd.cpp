@@ -1,7 +1,8 @@
 // `isee run CONFIG --run-dir DIR [--seed S] [--generations G] [--workers N] [--inline]` and
 // `isee resume DIR [--generations G] [--inline] [--workers N]`.
-// By default the farm runs as separate processes on this machine: evosun, and per worker a yars
-// simulator and a hinton worker, supervised until the run ends. --inline evaluates in this
+// By default the farm runs as separate processes on this machine: evosun and per worker a hinton
+// worker with yars inside it (--simulator-processes: a yars process per worker, as on a cluster),
+// supervised until the run ends. --inline evaluates in this
 // process instead (same results, handy for debugging). --keys DIR secures the farm with CURVE:
 // key pairs evosun, yars, hinton and operator are made in DIR unless there, and every daemon gets
 // its flags (docs/protocols/farm.md, "Security").
@@ -35,8 +36,9 @@ constexpr const char* kLocalBind = "tcp://127.0.0.1:*";
 // How the farm's processes start on this machine.
 struct FarmArgs {
   unsigned capacity = hinton::wire::kDefaultCapacity;
-  std::size_t in_flight = 0;  // batches each worker keeps in flight; 0 = launch::local_in_flight
-  std::string keys;           // CURVE key directory, empty = plaintext
+  bool simulator_processes = false;  // a yars process per worker instead of yars inside it
+  std::size_t in_flight = 0;         // with simulator processes; 0 = launch::local_in_flight
+  std::string keys;                  // CURVE key directory, empty = plaintext
   std::string bind = kLocalBind;
 };
 
@@ -91,11 +93,12 @@ int run_farm(std::vector<std::string> evosun_args, const std::string& robot, uns
     evosun_args.insert(evosun_args.end(), {"--min-workers", std::to_string(workers)});  // they start together
     for (auto& f : launch::key_flags(keys, "evosun")) evosun_args.push_back(std::move(f));
     const auto server = sup.start({"evosun", evosun_args, true, false}, std::chrono::seconds(60)).endpoint;
-    launch::start_local_workers(
-        sup, {server, robot, workers, farm.capacity, run_id, log_level, keys, sockets, farm.in_flight});
+    launch::start_local_workers(sup, {server, robot, workers, farm.capacity, run_id, log_level, keys, sockets,
+                                      farm.simulator_processes, farm.in_flight});
     const std::string operator_keys =
         keys.empty() ? "" : " --server-key " + keys + "/evosun.pub --curve-secret " + keys + "/operator.key";
-    spdlog::info("farm up: evosun at {}, {} worker(s) with their simulators{}", server, workers,
+    spdlog::info("farm up: evosun at {}, {} worker(s){}{}", server, workers,
+                 farm.simulator_processes ? " with their simulators" : " (yars inside each)",
                  keys.empty() ? "" : ", CURVE with the keys in " + keys);
     spdlog::info("watch it live: isee dashboard --server {}{} (then open http://127.0.0.1:8080)", control,
                  operator_keys);
@@ -179,11 +182,15 @@ void add_run_commands(Program& program) {
       ->check(CLI::Range(1u, 4096u))
       ->capture_default_str()
       ->excludes("--inline");
-  cmd->add_option("--in-flight", a->farm.in_flight,
-                  "Batches each worker keeps in flight on its simulator (default: 1, lockstep, when the workers "
-                  "fill this machine's cores, else 4)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
+  cmd->add_flag("--simulator-processes", a->farm.simulator_processes,
+                "Each worker's simulator as a process of its own (yars serve), as on a cluster, instead of yars "
+                "inside the worker")
       ->excludes("--inline");
+  cmd->add_option("--in-flight", a->farm.in_flight,
+                  "With --simulator-processes: batches each worker keeps in flight on its simulator (default: 1, "
+                  "lockstep, when the workers fill this machine's cores, else 4)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
+      ->needs("--simulator-processes");
   cmd->add_option("--keys", a->farm.keys,
                   "Secure the farm with CURVE: key directory (key pairs made there when missing)")
       ->excludes("--inline");
@@ -229,9 +236,13 @@ void add_run_commands(Program& program) {
       ->check(CLI::Range(1u, 4096u))
       ->capture_default_str()
       ->excludes("--inline");
-  res->add_option("--in-flight", resume_farm->in_flight, "Batches each worker keeps in flight (as for isee run)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
+  res->add_flag("--simulator-processes", resume_farm->simulator_processes,
+                "Each worker's simulator as a process of its own (as for isee run)")
       ->excludes("--inline");
+  res->add_option("--in-flight", resume_farm->in_flight,
+                  "With --simulator-processes: batches each worker keeps in flight (as for isee run)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
+      ->needs("--simulator-processes");
   res->add_option("--keys", resume_farm->keys, "Secure the farm with CURVE: key directory (as for isee run)")
       ->excludes("--inline");
   res->add_option("--bind", resume_farm->bind, "Endpoint evosun listens on for workers (as for isee run)")

@@ -1,7 +1,7 @@
 #pragma once
 // The worker side of a farm on this machine, shared by isee run (with evosun) and isee tune (with
-// its own farm server): per worker a yars simulator and a hinton worker connected to a server,
-// supervised (restarted when they die).
+// its own farm server): hinton workers connected to a server, each with yars in its process or,
+// as on a cluster, with a yars simulator process of its own; supervised (restarted when they die).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,7 +20,11 @@ struct LocalWorkers {
   std::string log_level = "warn";
   std::string keys;               // CURVE key directory of the farm, empty = plaintext
   std::filesystem::path sockets;  // where the simulators' ipc sockets go
-  std::size_t in_flight = 0;      // batches each worker keeps in flight on its simulator; 0 = local_in_flight()
+  // Each worker's simulator a process of its own (yars serve, over ipc) rather than yars inside
+  // the worker. Inside, a worker steps its episodes on its own thread and nothing crosses a wire:
+  // faster on one machine (docs/performance.md, "Simulators inside the workers").
+  bool simulator_processes = false;
+  std::size_t in_flight = 0;  // with simulator processes: batches in flight on each; 0 = local_in_flight()
 };
 
 // The batches in flight that suit `workers` local workers on `cores` cores (0: unknown). Keeping
@@ -31,11 +35,11 @@ struct LocalWorkers {
 std::size_t local_in_flight(unsigned workers, unsigned cores);
 
 // The CURVE flags of one daemon ("evosun", "yars", "hinton") of a farm keyed in `dir`; none
-// without keys.
-std::vector<std::string> key_flags(const std::string& dir, const std::string& daemon);
+// without keys. A hinton without a simulator process (`remote_sim` false) gets no simulator key.
+std::vector<std::string> key_flags(const std::string& dir, const std::string& daemon, bool remote_sim = true);
 
-// The processes of the local workers, in start order: per worker its simulator, then its hinton.
-// `cores` as for local_in_flight.
+// The processes of the local workers, in start order: per worker its simulator process (if any),
+// then its hinton. `cores` as for local_in_flight.
 std::vector<ChildSpec> local_worker_children(const LocalWorkers& w, unsigned cores);
 
 // Starts the workers and their simulators under `sup`.

@@ -39,8 +39,26 @@ TEST_CASE("workers that fill the cores step in lockstep, fewer keep batches in f
   CHECK(local_in_flight(2, 0) == hinton::kDefaultInFlight);  // cores unknown: hinton's default
 }
 
-TEST_CASE("each local worker is a simulator and a hinton worker connected to it", "[launch]") {
+TEST_CASE("a local worker steps yars inside itself, on one thread", "[launch]") {
   const auto children = local_worker_children(two_workers(), 2);
+  REQUIRE(children.size() == 2);
+  for (unsigned i = 0; i < 2; ++i) {
+    const auto& hinton = children[i].argv;
+    CHECK(children[i].name == "hinton-" + std::to_string(i));
+    CHECK(value_of(hinton, "--server") == "tcp://127.0.0.1:5555");
+    CHECK(value_of(hinton, "--id") == "run/w" + std::to_string(i));
+    CHECK(value_of(hinton, "--robot") == "aibo");
+    CHECK(value_of(hinton, "--threads") == "1");
+    CHECK(value_of(hinton, "--sim").empty());
+    CHECK(value_of(hinton, "--in-flight").empty());
+    CHECK(children[i].restart);
+  }
+}
+
+TEST_CASE("with simulator processes each local worker is a simulator and a hinton worker connected to it", "[launch]") {
+  auto w = two_workers();
+  w.simulator_processes = true;
+  const auto children = local_worker_children(w, 2);
   REQUIRE(children.size() == 4);
   CHECK(children[0].name == "yars-0");
   CHECK(children[1].name == "hinton-0");
@@ -50,6 +68,7 @@ TEST_CASE("each local worker is a simulator and a hinton worker connected to it"
     const auto& yars = children[i].argv;
     const auto& hinton = children[i + 1].argv;
     CHECK(value_of(yars, "--bind") == "ipc:///tmp/isee-sockets/yars-" + std::to_string(i / 2));
+    CHECK(value_of(yars, "--robot") == "aibo");
     CHECK(value_of(hinton, "--sim") == value_of(yars, "--bind"));
     CHECK(value_of(hinton, "--server") == "tcp://127.0.0.1:5555");
     CHECK(value_of(hinton, "--id") == "run/w" + std::to_string(i / 2));
@@ -61,6 +80,7 @@ TEST_CASE("each local worker is a simulator and a hinton worker connected to it"
 
 TEST_CASE("the batches in flight follow the cores unless the user sets them", "[launch]") {
   auto w = two_workers();
+  w.simulator_processes = true;
   CHECK(value_of(local_worker_children(w, 2)[1].argv, "--in-flight") == "1");
   CHECK(value_of(local_worker_children(w, 4)[1].argv, "--in-flight") == std::to_string(hinton::kDefaultInFlight));
   w.in_flight = 3;
@@ -74,6 +94,11 @@ TEST_CASE("the batches in flight follow the cores unless the user sets them", "[
 TEST_CASE("a secure local farm gives its simulators and workers their CURVE keys", "[launch]") {
   auto w = two_workers();
   w.keys = "/keys";
+  const auto inside = local_worker_children(w, 2);
+  CHECK(value_of(inside[0].argv, "--curve-secret") == "/keys/hinton.key");
+  CHECK(value_of(inside[0].argv, "--server-key") == "/keys/evosun.pub");
+  CHECK(value_of(inside[0].argv, "--sim-key").empty());  // no simulator to reach
+  w.simulator_processes = true;
   const auto children = local_worker_children(w, 2);
   CHECK(value_of(children[0].argv, "--curve-secret") == "/keys/yars.key");
   CHECK(value_of(children[0].argv, "--curve-allow") == "/keys/hinton.pub");

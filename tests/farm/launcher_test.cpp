@@ -152,7 +152,9 @@ TEST_CASE("killing a worker mid-run leaves the statistics identical to an inline
   fs::remove_all(dir);
 }
 
-TEST_CASE("isee run --in-flight: each worker keeps the batches asked for, the statistics unchanged", "[farm][slow]") {
+TEST_CASE(
+    "isee run --simulator-processes --in-flight: each worker keeps the batches asked for, the statistics unchanged",
+    "[farm][slow]") {
   const auto dir = scratch("inflight");
   const auto exp = write_experiment(dir);
   REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline",
@@ -167,8 +169,8 @@ TEST_CASE("isee run --in-flight: each worker keeps the batches asked for, the st
   for (const std::string in_flight : {"3", "1"}) {
     const auto run_dir = dir / ("farm" + in_flight);
     const auto log = dir / ("farm" + in_flight + ".log");
-    REQUIRE(sh(kIsee + " run " + exp.string() + " --run-dir " + run_dir.string() + " --in-flight " + in_flight +
-               " --log-level debug > " + log.string() + " 2>&1"));
+    REQUIRE(sh(kIsee + " run " + exp.string() + " --run-dir " + run_dir.string() +
+               " --simulator-processes --in-flight " + in_flight + " --log-level debug > " + log.string() + " 2>&1"));
     CHECK(count_in(log, in_flight == "1" ? "lockstep (1 batch in flight)" : "3 batches in flight") == 2);
     CHECK(stats_of(run_dir) == stats_of(dir / "inline"));
   }
@@ -197,7 +199,8 @@ TEST_CASE("killing a simulator under a worker leaves the statistics identical", 
   REQUIRE(wait_exit(spawn({kIsee, "run", exp.string(), "--run-dir", (dir / "inline").string(), "--inline",
                            "--log-level", "warn"})) == 0);
   const auto run_dir = dir / "yarskill";
-  const pid_t pid = spawn({kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--log-level", "warn"});
+  const pid_t pid = spawn(
+      {kIsee, "run", exp.string(), "--run-dir", run_dir.string(), "--simulator-processes", "--log-level", "warn"});
   wait_for_generation(run_dir);
   // The simulator of worker 0: its endpoint is on the worker's command line.
   const std::string kill =

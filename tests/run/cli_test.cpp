@@ -125,17 +125,26 @@ TEST_CASE("bad isee command lines exit 2", "[run][cli][errors]") {
   ScratchDir tmp("cliflags");
   const auto config = quoted(testdata("tiny_aibo.yaml").string());
   const auto dir = quoted((tmp / "d").string());
-  for (const std::string& args :
-       {std::string("run"), "run " + config, "run " + config + " --run-dir " + dir + " --workers 0",
-        "run " + config + " --run-dir " + dir + " --generations 0",
-        "run " + config + " --run-dir " + dir + " --generations many",
-        "run " + config + " --run-dir " + dir + " --bogus", "run " + config + " --run-dir " + dir + " --in-flight 0",
-        "run " + config + " --run-dir " + dir + " --in-flight 65",
-        "run " + config + " --run-dir " + dir + " --in-flight 2 --inline",
-        "run " + config + " --run-dir " + dir + " --capacity 8 --inline", std::string("resume"),
-        "resume " + dir + " --generations 0", "resume " + dir + " --in-flight 0",
-        "resume " + dir + " --in-flight 2 --inline", std::string("stats"), std::string("frobnicate"),
-        std::string("")}) {
+  for (const std::string& args : {std::string("run"),
+                                  "run " + config,
+                                  "run " + config + " --run-dir " + dir + " --workers 0",
+                                  "run " + config + " --run-dir " + dir + " --generations 0",
+                                  "run " + config + " --run-dir " + dir + " --generations many",
+                                  "run " + config + " --run-dir " + dir + " --bogus",
+                                  "run " + config + " --run-dir " + dir + " --in-flight 0",
+                                  "run " + config + " --run-dir " + dir + " --in-flight 65",
+                                  "run " + config + " --run-dir " + dir + " --in-flight 2 --inline",
+                                  "run " + config + " --run-dir " + dir + " --in-flight 2",
+                                  "run " + config + " --run-dir " + dir + " --simulator-processes --inline",
+                                  "run " + config + " --run-dir " + dir + " --capacity 8 --inline",
+                                  std::string("resume"),
+                                  "resume " + dir + " --generations 0",
+                                  "resume " + dir + " --in-flight 0",
+                                  "resume " + dir + " --simulator-processes --in-flight 2 --inline",
+                                  "resume " + dir + " --in-flight 2",
+                                  std::string("stats"),
+                                  std::string("frobnicate"),
+                                  std::string("")}) {
     INFO("isee " << args);
     const auto r = run_isee(tmp, args);
     CHECK(r.code == 2);
