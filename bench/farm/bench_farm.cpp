@@ -132,7 +132,7 @@ double farm_rate(const evosun::Experiment& experiment, const std::shared_ptr<con
                  double* cores_busy = nullptr, unsigned capacity = hinton::wire::kDefaultCapacity,
                  std::size_t in_flight = 0) {
   if (in_flight == 0)
-    in_flight = isee::launch::local_in_flight(workers, cores > 0 ? cores : std::thread::hardware_concurrency());
+    in_flight = isee::launch::local_in_flight(workers, cores > 0 ? cores : isee::launch::usable_cores());
   const CoreLimit limit(cores);
   std::vector<std::unique_ptr<yars::wire::SimServer>> sims;
   std::vector<std::thread> sim_threads, worker_threads;

@@ -43,7 +43,6 @@ class LocalLanes {
   LocalLanes(const std::shared_ptr<const yars::RobotModel>& model, unsigned lanes);
 
   std::vector<SimPort*> ports() const;
-  std::size_t size() const { return ports_.size(); }
 
  private:
   std::vector<std::unique_ptr<LocalSimPort>> ports_;

@@ -67,8 +67,8 @@ void ensure_farm_keys(const std::filesystem::path& dir) {
   std::filesystem::permissions(dir, std::filesystem::perms::owner_all, std::filesystem::perm_options::replace);
 }
 
-// Starts evosun with `evosun_args`, then per worker a yars and a hinton worker; supervises them
-// until evosun exits. Returns evosun's exit code.
+// Starts evosun with `evosun_args`, then the local workers (launch::start_local_workers);
+// supervises them until evosun exits. Returns evosun's exit code.
 int run_farm(std::vector<std::string> evosun_args, const std::string& robot, unsigned workers, const FarmArgs& farm,
              const std::string& run_id, const std::string& log_level) {
   const std::string& keys = farm.keys;

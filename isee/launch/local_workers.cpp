@@ -53,17 +53,11 @@ std::vector<ChildSpec> local_worker_children(const LocalWorkers& w, unsigned cor
   return children;
 }
 
-namespace {
-
-// The cores this process may run on (taskset, a container's cpuset), which may be fewer than the
-// machine has.
 unsigned usable_cores() {
   cpu_set_t set;
   if (::sched_getaffinity(0, sizeof set, &set) == 0) return static_cast<unsigned>(CPU_COUNT(&set));
   return std::thread::hardware_concurrency();
 }
-
-}  // namespace
 
 void start_local_workers(Supervisor& sup, const LocalWorkers& w) {
   for (auto& child : local_worker_children(w, usable_cores())) sup.start(std::move(child));

@@ -34,6 +34,10 @@ struct LocalWorkers {
 // (docs/performance.md, "in flight").
 std::size_t local_in_flight(unsigned workers, unsigned cores);
 
+// The cores this process may run on (taskset, a container's cpuset), which may be fewer than the
+// machine has; what start_local_workers passes to local_in_flight.
+unsigned usable_cores();
+
 // The CURVE flags of one daemon ("evosun", "yars", "hinton") of a farm keyed in `dir`; none
 // without keys. A hinton without a simulator process (`remote_sim` false) gets no simulator key.
 std::vector<std::string> key_flags(const std::string& dir, const std::string& daemon, bool remote_sim = true);

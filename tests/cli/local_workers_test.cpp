@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <thread>
 
 #include "isee/launch/local_workers.hpp"
 
@@ -107,4 +108,11 @@ TEST_CASE("a secure local farm gives its simulators and workers their CURVE keys
   CHECK(value_of(children[1].argv, "--server-key") == "/keys/evosun.pub");
   w.keys.clear();
   CHECK(value_of(local_worker_children(w, 2)[1].argv, "--curve-secret").empty());
+}
+
+TEST_CASE("the usable cores are those this process may run on", "[launch]") {
+  const unsigned cores = isee::launch::usable_cores();
+  CHECK(cores >= 1);
+  const unsigned machine = std::thread::hardware_concurrency();
+  if (machine > 0) CHECK(cores <= machine);
 }

@@ -89,6 +89,19 @@ class Failure(Exception):
     pass
 
 
+def wait_for(find, proc, timeout, what):
+    """What `find()` returns once it returns something, looking every 20 ms; a Failure naming
+    `what` if `proc` (evosun) exits first or `timeout` seconds pass."""
+    deadline = time.time() + timeout
+    while True:
+        found = find()
+        if found:
+            return found
+        if proc.poll() is not None or time.time() > deadline:
+            raise Failure(what)
+        time.sleep(0.02)
+
+
 def check(cond, what):
     if not cond:
         raise Failure(what)
@@ -141,23 +154,20 @@ def inner(args):
         # so the test controls it: once far logs a batch of a generation after the first, far is
         # paused (SIGSTOP, mid-batch) and the link cut; far resumes only after the heal. It then
         # finishes the batch and sends its results on the connection that survived.
-        deadline = time.time() + 180
-        batch = None
-        while batch is None:
-            if server.poll() is not None or time.time() > deadline:
-                raise Failure(f"far evaluated no batch of {MIN_FAR_BATCH} or more tasks after generation 0 "
-                              f"(see {far_log})")
+        def far_batch():
             for m in re.finditer(r"evaluating (\d+) task\(s\) of generation (\d+)", open(far_log).read()):
                 if int(m.group(1)) >= MIN_FAR_BATCH and int(m.group(2)) >= 1:
-                    batch = m
-            time.sleep(0.02)
+                    return m
+            return None
+        batch = wait_for(far_batch, server, 180,
+                         f"far evaluated no batch of {MIN_FAR_BATCH} or more tasks after generation 0 (see {far_log})")
         os.killpg(far.pid, signal.SIGSTOP)
         isee_netns.set_link(False)
         cut = time.time()
         print(f"far paused and the link cut while far evaluates {batch.group(1)} tasks of generation "
               f"{batch.group(2)}", flush=True)
-        while time.time() < cut + 10 and "worker_left: far" not in open(server_log).read():
-            time.sleep(0.02)
+        wait_for(lambda: "worker_left: far" in open(server_log).read(), server, 60,
+                 f"evosun did not declare far dead (see {server_log})")
         # far's results must come late whatever the load: had far resumed while near still worked
         # through far's reissued tasks, far's results for the tasks near had not yet answered would
         # be accepted (rightly: each task counts once, from whoever answers first), and on a busy
@@ -168,11 +178,8 @@ def inner(args):
         if later > args.generations - 2:
             raise Failure(f"far's batch of generation {batch.group(2)} leaves fewer than two generations of "
                           f"the {args.generations} to run after it")
-        deadline = time.time() + 180
-        while not re.search(rf"evaluating \d+ task\(s\) of generation {later}\b", open(near_log).read()):
-            if server.poll() is not None or time.time() > deadline:
-                raise Failure(f"near did not start generation {later} after far's death (see {near_log})")
-            time.sleep(0.02)
+        wait_for(lambda: re.search(rf"evaluating \d+ task\(s\) of generation {later}\b", open(near_log).read()),
+                 server, 180, f"near did not start generation {later} after far's death (see {near_log})")
         time.sleep(args.heal_after_dead_s)
         isee_netns.set_link(True)
         os.killpg(far.pid, signal.SIGCONT)
